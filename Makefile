@@ -1,0 +1,43 @@
+# Thin wrapper around CMake: `make demo` and `make test` work on a fresh Debian 12 machine
+# (as root: missing packages are installed with apt-get).
+PRESET ?= default
+BUILD_DIR := build/$(PRESET)
+DEMO_S ?= 60
+JOBS ?= 2
+
+DEBIAN_PACKAGES := cmake g++ make pkg-config libfastrtps-dev fastddsgen fastdds-tools libyaml-cpp-dev \
+  libspdlog-dev libeigen3-dev libgtest-dev libsqlite3-dev sqlite3 libsystemd-dev libcli11-dev \
+  nlohmann-json3-dev cpp
+
+.PHONY: all deps configure build test demo clean
+
+all: build
+
+deps:
+	@missing=""; for p in $(DEBIAN_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages:$$missing"; \
+	  if [ "$$(id -u)" != 0 ]; then echo "run as root (or install:$$missing)"; exit 1; fi; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing; \
+	fi
+
+configure: deps
+	@cmake --preset $(PRESET) >/dev/null
+
+build: configure
+	cmake --build $(BUILD_DIR) -j$(JOBS)
+
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS) -LE "bench|soak|fuzz"
+
+demo: build
+	@mkdir -p demo-output
+	@rm -f demo-output/recording.db demo-output/recording.db-wal demo-output/recording.db-shm
+	$(BUILD_DIR)/bin/shipauto launch config/demo.yaml --duration $(DEMO_S)
+	@echo
+	@cat demo-output/summary.txt
+	@echo
+	$(BUILD_DIR)/bin/shipauto record-info demo-output/recording.db
+
+clean:
+	rm -rf build demo-output

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/config/document.hpp"
+
+namespace shipauto::config {
+
+// `service:` — the part of every service's file that names it and sets its logging.
+struct ServiceSettings {
+  std::string name;
+  std::string log_level = "info";  // trace, debug, info, warn, error, critical, off
+  double status_log_period_s = 10; // how often the service logs its counters
+};
+
+// `dds.security:` — DDS Security builtin plugins (PKI-DH, Access-Permissions, AES-GCM-GMAC).
+struct SecuritySettings {
+  bool enabled = false;
+  std::string identity_ca, cert, key, permissions_ca, governance, permissions;  // file paths
+};
+
+// `dds:` — participant and transports.
+struct DdsSettings {
+  int domain_id = 0;
+  bool udp = true;
+  bool shm = true;
+  std::vector<std::string> interfaces;     // IPv4 addresses to bind UDP to (empty: all)
+  std::vector<std::string> initial_peers;  // "host" or "host:port"
+  std::string discovery_server;            // "host:port" of a Fast DDS discovery server (empty: simple discovery)
+  double lease_duration_s = 3.0;           // participant lease: a dead process leaves discovery after this
+  double announcement_period_s = 1.0;
+  SecuritySettings security;
+};
+
+enum class Reliability { kBestEffort, kReliable };
+enum class Durability { kVolatile, kTransientLocal };
+
+// One entry of `topics:` — the topic's name and its QoS, with the service's defaults.
+struct TopicSettings {
+  std::string name;
+  Reliability reliability = Reliability::kReliable;
+  Durability durability = Durability::kVolatile;
+  int depth = 1;                    // KEEP_LAST depth per instance
+  double deadline_ms = 0;           // 0: no deadline
+  double liveliness_lease_ms = 0;   // 0: infinite (LIVELINESS AUTOMATIC)
+  int max_instances = 64;           // keys kept per reader/writer
+};
+
+struct CommonSettings {
+  ServiceSettings service;
+  DdsSettings dds;
+};
+
+// Reads `service:` and `dds:` of a service file.
+CommonSettings parse_common(Section root, const std::string& default_service_name);
+
+// Reads `topics.<role>` with `defaults`; every key optional.
+TopicSettings parse_topic(Section topics, const std::string& role, const TopicSettings& defaults);
+
+std::string to_string(Reliability);
+std::string to_string(Durability);
+
+}  // namespace shipauto::config

@@ -1,0 +1,161 @@
+#include "common/dds/participant.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+#include <spdlog/spdlog.h>
+
+#include <netdb.h>
+#include <arpa/inet.h>
+
+#include <stdexcept>
+
+namespace shipauto::dds {
+
+namespace {
+
+using eprosima::fastrtps::rtps::IPLocator;
+using eprosima::fastrtps::rtps::Locator_t;
+
+// Resolves a host name or dotted address to an IPv4 dotted address.
+std::string resolve_ipv4(const std::string& host) {
+  in_addr addr{};
+  if (inet_pton(AF_INET, host.c_str(), &addr) == 1) return host;
+  addrinfo hints{};
+  hints.ai_family = AF_INET;
+  addrinfo* result = nullptr;
+  if (getaddrinfo(host.c_str(), nullptr, &hints, &result) != 0 || result == nullptr) {
+    throw std::runtime_error("dds: cannot resolve host '" + host + "' to an IPv4 address");
+  }
+  char text[INET_ADDRSTRLEN] = {};
+  inet_ntop(AF_INET, &reinterpret_cast<sockaddr_in*>(result->ai_addr)->sin_addr, text, sizeof(text));
+  freeaddrinfo(result);
+  return text;
+}
+
+Locator_t make_locator(const std::string& host_port, bool port_required) {
+  Locator_t locator;
+  const auto colon = host_port.rfind(':');
+  std::string host = host_port;
+  uint32_t port = 0;  // 0: Fast DDS derives the well-known ports of the domain
+  if (colon != std::string::npos) {
+    host = host_port.substr(0, colon);
+    port = static_cast<uint32_t>(std::stoul(host_port.substr(colon + 1)));
+  } else if (port_required) {
+    throw std::runtime_error("dds: '" + host_port + "' needs a port");
+  }
+  IPLocator::setIPv4(locator, resolve_ipv4(host));
+  locator.port = port;
+  return locator;
+}
+
+eprosima::fastrtps::Duration_t seconds(double s) { return eprosima::fastrtps::Duration_t(s); }
+
+void add_property(fdds::DomainParticipantQos& qos, const std::string& name, const std::string& value) {
+  qos.properties().properties().emplace_back(name, value);
+}
+
+}  // namespace
+
+fdds::DomainParticipantQos participant_qos(const config::DdsSettings& settings, const std::string& name) {
+  fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
+  qos.name(name);
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.leaseDuration = seconds(settings.lease_duration_s);
+  discovery.leaseDuration_announcementperiod = seconds(settings.announcement_period_s);
+
+  qos.transport().use_builtin_transports = false;
+  if (settings.udp) {
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->interfaceWhiteList = settings.interfaces;
+    // With an initial peer without port, Fast DDS opens this many participant ports per
+    // peer; a bridge computer may run all six shipauto processes.
+    udp->maxInitialPeersRange = 16;
+    qos.transport().user_transports.push_back(udp);
+  }
+  if (settings.shm) {
+    qos.transport().user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+  }
+  for (const auto& peer : settings.initial_peers) {
+    qos.wire_protocol().builtin.initialPeersList.push_back(make_locator(peer, false));
+  }
+  if (!settings.discovery_server.empty()) {
+    discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+    eprosima::fastdds::rtps::RemoteServerAttributes server;
+    // Server id 0: the prefix `fastdds discovery -i 0` uses.
+    eprosima::fastdds::rtps::get_server_client_default_guidPrefix(0, server.guidPrefix);
+    server.metatrafficUnicastLocatorList.push_back(make_locator(settings.discovery_server, true));
+    discovery.m_DiscoveryServers.push_back(server);
+  }
+  if (settings.security.enabled) {
+    const auto& s = settings.security;
+    const std::string auth = "dds.sec.auth.builtin.PKI-DH.";
+    const std::string access = "dds.sec.access.builtin.Access-Permissions.";
+    add_property(qos, "dds.sec.auth.plugin", "builtin.PKI-DH");
+    add_property(qos, auth + "identity_ca", "file://" + s.identity_ca);
+    add_property(qos, auth + "identity_certificate", "file://" + s.cert);
+    add_property(qos, auth + "private_key", "file://" + s.key);
+    add_property(qos, "dds.sec.access.plugin", "builtin.Access-Permissions");
+    add_property(qos, access + "permissions_ca", "file://" + s.permissions_ca);
+    add_property(qos, access + "governance", "file://" + s.governance);
+    add_property(qos, access + "permissions", "file://" + s.permissions);
+    add_property(qos, "dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+  }
+  return qos;
+}
+
+Participant::Participant(const config::DdsSettings& settings, const std::string& name)
+    : domain_id_(settings.domain_id) {
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  participant_ = factory->create_participant(settings.domain_id, participant_qos(settings, name));
+  if (participant_ == nullptr) {
+    throw std::runtime_error("dds: cannot create the participant on domain " + std::to_string(settings.domain_id) +
+                             (settings.security.enabled ? " (check the security files and their CA)" : ""));
+  }
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    factory->delete_participant(participant_);
+    throw std::runtime_error("dds: cannot create publisher/subscriber");
+  }
+  std::string transports = std::string(settings.udp ? "UDPv4" : "") + (settings.udp && settings.shm ? "+" : "") +
+                           (settings.shm ? "SHM" : "");
+  spdlog::info("DDS participant '{}' on domain {} ({}{}{}{})", name, settings.domain_id, transports,
+               settings.initial_peers.empty() ? "" : ", initial peers set",
+               settings.discovery_server.empty() ? "" : ", discovery server " + settings.discovery_server,
+               settings.security.enabled ? ", DDS Security on" : "");
+}
+
+Participant::~Participant() {
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::Topic* Participant::topic(const std::string& topic_name, fdds::TypeSupport type) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = topics_.find(topic_name);
+  if (it != topics_.end()) {
+    if (it->second->get_type_name() != type.get_type_name()) {
+      throw std::runtime_error("dds: topic '" + topic_name + "' is used with two types: " +
+                               it->second->get_type_name() + " and " + type.get_type_name());
+    }
+    return it->second;
+  }
+  const std::string type_name = type.get_type_name();
+  if (participant_->find_type(type_name).empty()) {
+    if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("dds: cannot register type " + type_name);
+    }
+  }
+  fdds::Topic* topic = participant_->create_topic(topic_name, type_name, fdds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) throw std::runtime_error("dds: cannot create topic " + topic_name);
+  topics_.emplace(topic_name, topic);
+  return topic;
+}
+
+}  // namespace shipauto::dds

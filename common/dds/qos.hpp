@@ -1,0 +1,20 @@
+#pragma once
+
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+#include "common/config/common_sections.hpp"
+
+namespace shipauto::dds {
+
+// QoS of a topic's writer and readers from its settings (ARCHITECTURE.md "QoS"):
+// reliability, durability, KEEP_LAST depth, DEADLINE (offered = requested), LIVELINESS
+// AUTOMATIC with the lease, bounded instances. The same settings on both sides keep a
+// writer's offer compatible with our own readers' requests.
+eprosima::fastdds::dds::DataWriterQos writer_qos(const config::TopicSettings& topic);
+eprosima::fastdds::dds::DataReaderQos reader_qos(const config::TopicSettings& topic);
+
+// "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1, deadline 1000 ms" for logs and READMEs.
+std::string describe(const config::TopicSettings& topic);
+
+}  // namespace shipauto::dds

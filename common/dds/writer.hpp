@@ -1,0 +1,54 @@
+#pragma once
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+
+#include <stdexcept>
+
+#include "common/dds/endpoint_status.hpp"
+#include "common/dds/participant.hpp"
+#include "common/dds/qos.hpp"
+
+namespace shipauto::dds {
+
+// RAII DataWriter of a generated type with the topic's QoS from YAML.
+template <typename PubSubType>
+class Writer {
+ public:
+  using Sample = typename PubSubType::type;
+
+  Writer(Participant& participant, const config::TopicSettings& settings)
+      : participant_(participant), name_(settings.name), listener_(settings.name) {
+    fdds::Topic* topic = participant.topic(settings.name, fdds::TypeSupport(new PubSubType()));
+    writer_ = participant.publisher()->create_datawriter(topic, writer_qos(settings), &listener_,
+                                                         fdds::StatusMask::all());
+    if (writer_ == nullptr) throw std::runtime_error("dds: cannot create a writer on " + settings.name);
+  }
+
+  ~Writer() {
+    if (writer_ != nullptr) participant_.publisher()->delete_datawriter(writer_);
+  }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  // False when the sample could not be written (history full, entity gone).
+  bool write(const Sample& sample) {
+    const bool ok = writer_->write(const_cast<Sample*>(&sample));
+    ok ? ++written_ : ++failed_;
+    return ok;
+  }
+
+  std::uint64_t written() const { return written_; }
+  std::uint64_t failed() const { return failed_; }
+  const WriterCounters& counters() const { return listener_.counters(); }
+  const std::string& topic_name() const { return name_; }
+
+ private:
+  Participant& participant_;
+  std::string name_;
+  WriterListener listener_;
+  fdds::DataWriter* writer_ = nullptr;
+  std::uint64_t written_ = 0;
+  std::uint64_t failed_ = 0;
+};
+
+}  // namespace shipauto::dds

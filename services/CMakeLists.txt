@@ -1,0 +1,6 @@
+add_subdirectory(simulator)
+add_subdirectory(wave_estimator)
+add_subdirectory(stability_monitor)
+add_subdirectory(return_planner)
+add_subdirectory(recorder)
+add_subdirectory(cli)

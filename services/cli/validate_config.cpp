@@ -1,0 +1,85 @@
+#include "services/cli/validate_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <iostream>
+#include <map>
+
+#include "common/config/document.hpp"
+#include "common/runtime/exit_codes.hpp"
+#include "services/cli/launch.hpp"
+#include "services/recorder/config.hpp"
+#include "services/return_planner/config.hpp"
+#include "services/simulator/config.hpp"
+#include "services/stability_monitor/config.hpp"
+#include "services/wave_estimator/config.hpp"
+
+namespace shipauto::cli {
+
+namespace {
+
+using Loader = void (*)(const std::string&);
+
+struct Kind {
+  const char* section;
+  const char* service;
+  Loader load;
+};
+
+const Kind kKinds[] = {
+    {"simulation", "shipauto-simulator", [](const std::string& f) { simulator::load_simulator_config(f); }},
+    {"estimator", "shipauto-wave-estimator", [](const std::string& f) { wave_estimator::load_wave_estimator_config(f); }},
+    {"monitor", "shipauto-stability-monitor",
+     [](const std::string& f) { stability_monitor::load_stability_monitor_config(f); }},
+    {"planner", "shipauto-return-planner", [](const std::string& f) { return_planner::load_return_planner_config(f); }},
+    {"recorder", "shipauto-recorder", [](const std::string& f) { recorder::load_recorder_config(f); }},
+};
+
+}  // namespace
+
+int validate_config_command(const std::string& file, const std::vector<std::string>& search_dirs) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const std::exception&) {
+    root = YAML::Node();  // the Document below reports what is wrong, with its position
+  }
+  if (root.IsMap() && root["launch"]) {
+    LaunchOptions options;
+    options.file = file;
+    options.validate_only = true;
+    options.search_dirs = search_dirs;
+    return run_launch(options);
+  }
+  std::vector<const Kind*> matches;
+  if (root.IsMap()) {
+    for (const auto& kind : kKinds) {
+      if (root[kind.section]) matches.push_back(&kind);
+    }
+  }
+  if (matches.size() != 1) {
+    try {
+      auto doc = config::Document::load(file);
+      doc.finish();  // a syntax or file error is reported here
+    } catch (const config::ConfigError& e) {
+      std::cerr << "shipauto validate-config: " << e.what() << std::endl;
+      return runtime::kExitBadConfig;
+    }
+    std::cerr << "shipauto validate-config: " << file
+              << (matches.empty() ? ": cannot tell which service this file configures: expected one of the sections "
+                                    "simulation, estimator, monitor, planner, recorder, launch"
+                                  : ": more than one service section in one file")
+              << std::endl;
+    return runtime::kExitBadConfig;
+  }
+  try {
+    matches.front()->load(file);
+  } catch (const config::ConfigError& e) {
+    std::cerr << "shipauto validate-config: " << e.what() << std::endl;
+    return runtime::kExitBadConfig;
+  }
+  std::cout << file << ": configuration OK (" << matches.front()->service << ")" << std::endl;
+  return runtime::kExitOk;
+}
+
+}  // namespace shipauto::cli

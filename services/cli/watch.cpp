@@ -1,0 +1,188 @@
+#include "services/cli/watch.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <array>
+#include <fstream>
+#include <iostream>
+#include <optional>
+
+#include "common/core/time.hpp"
+#include "common/dds/participant.hpp"
+#include "common/dds/reader.hpp"
+#include "common/runtime/exit_codes.hpp"
+#include "common/runtime/run_loop.hpp"
+#include "common/runtime/signal_watcher.hpp"
+#include "common/runtime/systemd_notifier.hpp"
+#include "shipauto_idl/ReturnPlanPubSubTypes.h"
+#include "shipauto_idl/StabilityStatusPubSubTypes.h"
+#include "shipauto_idl/WaveEstimatePubSubTypes.h"
+
+namespace shipauto::cli {
+
+namespace {
+
+const char* level_name(int level) {
+  static const char* names[] = {"NORMAL", "CAUTION", "WARNING", "ALARM"};
+  return level >= 0 && level < 4 ? names[level] : "?";
+}
+
+const char* wave_status_name(int status) {
+  static const char* names[] = {"INITIALIZING", "TRACKING", "AMBIGUOUS", "LOST"};
+  return status >= 0 && status < 4 ? names[status] : "?";
+}
+
+config::TopicSettings latest(const std::string& name) {
+  config::TopicSettings t;
+  t.name = name;
+  t.durability = config::Durability::kTransientLocal;  // a late joiner gets the latest
+  return t;
+}
+
+class Watcher {
+ public:
+  Watcher(const WatchOptions& options, runtime::RunLoop& loop)
+      : options_(options),
+        participant_(settings(options), "shipauto-watch"),
+        status_reader_(participant_, latest("StabilityStatus"), [&loop] { loop.wake(); }),
+        wave_reader_(participant_, latest("WaveEstimate"), [&loop] { loop.wake(); }),
+        plan_reader_(participant_, latest("ReturnPlan"), [&loop] { loop.wake(); }),
+        start_(std::chrono::steady_clock::now()) {}
+
+  void take() {
+    status_reader_.take([this](const shipauto::StabilityStatus& s, const auto&) {
+      status_ = s;
+      ++status_count_;
+      const int level = static_cast<int>(s.level());
+      if (level >= 0 && level < 4) ++levels_[level];
+      if (!min_moment_ || s.restoring_moment_Nm() < *min_moment_) min_moment_ = s.restoring_moment_Nm();
+      if (!max_moment_ || s.restoring_moment_Nm() > *max_moment_) max_moment_ = s.restoring_moment_Nm();
+      if (!s.inputs_fresh()) ++stale_count_;
+    });
+    wave_reader_.take([this](const shipauto::WaveEstimate& s, const auto&) {
+      wave_ = s;
+      ++wave_count_;
+    });
+    plan_reader_.take([this](const shipauto::ReturnPlan& s, const auto&) {
+      plan_ = s;
+      ++plan_count_;
+    });
+  }
+
+  std::string line() const {
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    std::string out = fmt::format("t+{:>4.0f} s | ", t);
+    if (status_) {
+      out += fmt::format("stability {:<7} heel {:5.1f} deg  M_x {:.3e} N·m (min {:.3e}, calm {:.3e}, -{:.1f} %){}",
+                         level_name(status_->level()), status_->heel_deg(), status_->restoring_moment_Nm(),
+                         status_->restoring_moment_min_Nm(), status_->restoring_moment_calm_Nm(),
+                         status_->reduction_pct(), status_->inputs_fresh() ? "" : " STALE");
+    } else {
+      out += "stability: waiting";
+    }
+    if (wave_) {
+      out += fmt::format(" | wave {} A {:.2f} m lambda {:.1f} m q {:.0f} deg", wave_status_name(wave_->status()),
+                         wave_->amplitude_m(), wave_->wavelength_m(), wave_->relative_heading_deg());
+    } else {
+      out += " | wave: waiting";
+    }
+    if (plan_) {
+      out += plan_->admissible()
+                 ? fmt::format(" | plan type {} K_b {:.0f} deg, on track in {:.0f} s, min L {:.0f} m",
+                               plan_->trajectory_type(), plan_->return_course_deg(), plan_->t_kk_s(),
+                               plan_->min_distance_m())
+                 : fmt::format(" | plan: none admissible ({})", plan_->reason().substr(0, 60));
+    } else {
+      out += " | plan: waiting";
+    }
+    return out;
+  }
+
+  std::string summary() const {
+    std::string out = fmt::format("shipauto watch summary (domain {})\n", options_.domain_id);
+    out += fmt::format("StabilityStatus samples: {} (NORMAL {}, CAUTION {}, WARNING {}, ALARM {}; not fresh {})\n",
+                       status_count_, levels_[0], levels_[1], levels_[2], levels_[3], stale_count_);
+    if (min_moment_) {
+      out += fmt::format("restoring moment M_x seen: {:.4e} .. {:.4e} N·m\n", *min_moment_, *max_moment_);
+    }
+    if (status_) out += fmt::format("last stability status: {} - {}\n", level_name(status_->level()), status_->reason());
+    out += fmt::format("WaveEstimate samples: {}\n", wave_count_);
+    if (wave_) {
+      out += fmt::format("last wave estimate: {} A={:.3f} m lambda={:.2f} m Te={:.3f} s q={:.1f} deg quality {:.2f}\n",
+                         wave_status_name(wave_->status()), wave_->amplitude_m(), wave_->wavelength_m(),
+                         wave_->encounter_period_s(), wave_->relative_heading_deg(), wave_->quality());
+    }
+    out += fmt::format("ReturnPlan samples: {}\n", plan_count_);
+    if (plan_) {
+      out += fmt::format("last plan: type {} {} K_b={:.1f} deg t_bn={:.0f} t_bk={:.0f} t_kn={:.0f} t_kk={:.0f} s, "
+                         "min distance {:.0f} m (L_d {:.0f} m), cross-track {:.0f} m\n",
+                         plan_->trajectory_type(), plan_->admissible() ? "admissible" : "NOT admissible",
+                         plan_->return_course_deg(), plan_->t_bn_s(), plan_->t_bk_s(), plan_->t_kn_s(),
+                         plan_->t_kk_s(), plan_->min_distance_m(), plan_->safe_distance_m(), plan_->cross_track_m());
+    }
+    return out;
+  }
+
+ private:
+  static config::DdsSettings settings(const WatchOptions& options) {
+    config::DdsSettings s;
+    s.domain_id = options.domain_id;
+    return s;
+  }
+
+  WatchOptions options_;
+  dds::Participant participant_;
+  dds::Reader<shipauto::StabilityStatusPubSubType> status_reader_;
+  dds::Reader<shipauto::WaveEstimatePubSubType> wave_reader_;
+  dds::Reader<shipauto::ReturnPlanPubSubType> plan_reader_;
+  std::chrono::steady_clock::time_point start_;
+  std::optional<shipauto::StabilityStatus> status_;
+  std::optional<shipauto::WaveEstimate> wave_;
+  std::optional<shipauto::ReturnPlan> plan_;
+  std::uint64_t status_count_ = 0, wave_count_ = 0, plan_count_ = 0, stale_count_ = 0;
+  std::array<std::uint64_t, 4> levels_{};
+  std::optional<double> min_moment_, max_moment_;
+};
+
+}  // namespace
+
+int watch_command(const WatchOptions& options) {
+  spdlog::set_pattern("%Y-%m-%d %H:%M:%S.%e [watch] [%l] %v");
+  spdlog::set_level(spdlog::level::warn);  // the summary lines are the output
+  runtime::RunLoop loop;
+  runtime::SignalWatcher signals([&loop](const char* name) { loop.request_stop(name); });
+  runtime::SystemdNotifier notifier;
+  std::unique_ptr<Watcher> watcher;
+  try {
+    watcher = std::make_unique<Watcher>(options, loop);
+  } catch (const std::exception& e) {
+    std::cerr << "shipauto watch: " << e.what() << std::endl;
+    return runtime::kExitRuntimeFailure;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  runtime::RunLoop::Handlers handlers;
+  handlers.on_wake = [&] { watcher->take(); };
+  handlers.on_tick = [&] {
+    std::cout << watcher->line() << std::endl;
+    if (options.duration_s > 0 &&
+        std::chrono::steady_clock::now() - start >= std::chrono::duration<double>(options.duration_s)) {
+      loop.request_stop("duration reached");
+    }
+  };
+  handlers.tick_period = std::chrono::nanoseconds(static_cast<std::int64_t>(options.period_s * 1e9));
+  loop.run(handlers, notifier);
+  const std::string summary = watcher->summary();
+  std::cout << summary;
+  if (!options.summary_file.empty()) {
+    std::ofstream out(options.summary_file);
+    out << summary;
+    if (!out) {
+      std::cerr << "shipauto watch: cannot write the summary to " << options.summary_file << std::endl;
+      return runtime::kExitRuntimeFailure;
+    }
+  }
+  return runtime::kExitOk;
+}
+
+}  // namespace shipauto::cli

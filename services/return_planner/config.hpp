@@ -1,0 +1,25 @@
+#pragma once
+
+#include <string>
+
+#include "common/config/common_sections.hpp"
+#include "services/return_planner/core/planner.hpp"
+
+namespace shipauto::return_planner {
+
+struct ReturnPlannerConfig {
+  config::CommonSettings common;
+  config::TopicSettings own_ship_topic, target_topic, track_topic, plan_topic;
+  std::string vessel_id = "own";
+  double publish_rate_hz = 1;          // the latest plan is republished at this rate
+  double replan_period_s = 10;         // replan at least this often
+  double replan_course_change_deg = 5; // ... or when own ship's course changed by more
+  double replan_speed_change_mps = 0.5;
+  double max_target_age_s = 30;        // targets whose last track is older are dropped
+  planner::PlannerSettings planner;
+};
+
+// Reads and validates a planner file; throws config::ConfigError with every problem.
+ReturnPlannerConfig load_return_planner_config(const std::string& path);
+
+}  // namespace shipauto::return_planner

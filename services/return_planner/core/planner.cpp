@@ -1,0 +1,522 @@
+#include "services/return_planner/core/planner.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace shipauto::planner {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTwoPi = 2.0 * kPi;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+constexpr double kOnTrackM = 1e-3;        // |offset| at or below: on the track
+constexpr double kOnCourseRad = 1e-9;     // |K − K0| at or below: on the programmed course
+constexpr double kMinTurnRad = 1e-9;      // first turns smaller than this are skipped
+// A turn has settled after this many slow time constants: the heading overshoot has decayed
+// to e^-16 ≈ 1e-7 of itself, the remaining lateral drift is below ~1e-5 m.
+constexpr double kSettleTimeConstants = 16.0;
+constexpr double kCrossTrackToleranceM = 1e-3;  // t_kn correction stops below this offset
+constexpr int kMaxTknCorrections = 6;
+constexpr double kMaxSteps = 1e7;         // horizon_s / dt_s bound (run time)
+constexpr int kBisections = 60;
+
+double sign_of(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+
+bool finite_ship(const ShipState& s) {
+  return std::isfinite(s.x_m) && std::isfinite(s.y_m) && std::isfinite(s.course_rad) &&
+         std::isfinite(s.speed_mps) && std::isfinite(s.rate_of_turn_radps);
+}
+
+// Rudder schedule: normalised rudder u (−1, 0, +1) switched at event times, ascending.
+// The heading in closed form is the superposition of step responses (turn_model.hpp):
+// K(t) = K(0) + aω·Σ (u_i − u_{i−1})·h(t − t_i).
+struct Schedule {
+  double course0 = 0.0;  // heading at rest before the first event [rad, unwrapped]
+  std::array<double, 6> t{};
+  std::array<double, 6> u{};
+  int n = 0;
+
+  void add_turn(const TurnCommand& c) {
+    if (c.dk_rad == 0.0) return;
+    const double s = sign_of(c.dk_rad);
+    push(c.start_s, s);
+    push(c.start_s + c.tau1_s, -s);
+    push(c.start_s + c.tau1_s + c.tau2_s, 0.0);
+  }
+  void push(double time, double value) {
+    if (n < static_cast<int>(t.size())) {
+      t[n] = time;
+      u[n] = value;
+      ++n;
+    }
+  }
+  double heading(const YawDynamics& dyn, double time) const {
+    double k = 0.0;
+    double prev = 0.0;
+    for (int i = 0; i < n; ++i) {
+      k += (u[i] - prev) * dyn.step_heading(time - t[i]);
+      prev = u[i];
+    }
+    return course0 + dyn.a_omega() * k;
+  }
+};
+
+// Own ship: exact yaw propagation, positions by Simpson on each (sub)step from the heading
+// at the start, middle and end. Starts at rest (K' = K'' = 0) at time t0 ≤ first event.
+class OwnSim {
+ public:
+  OwnSim(const YawDynamics& dyn, const Schedule& sch, double x, double y, double t0,
+         double speed, double dt)
+      : dyn_(dyn), sch_(sch), half_(dyn.step(0.5 * dt)), dt_(dt), speed_(speed), t_(t0), x_(x),
+        y_(y) {
+    s_.heading_rad = sch.course0;
+    sin_ = std::sin(s_.heading_rad);
+    cos_ = std::cos(s_.heading_rad);
+    while (next_ < sch_.n && sch_.t[next_] <= t0) u_ = sch_.u[next_++];
+  }
+
+  // Advances by h (= dt except possibly the last step), splitting at rudder events.
+  void advance(double h) {
+    const double t_end = t_ + h;
+    if (next_ >= sch_.n || sch_.t[next_] > t_end) {
+      sub_step(h, h == dt_ ? &half_ : nullptr);
+    } else {
+      while (next_ < sch_.n && sch_.t[next_] <= t_end) {
+        sub_step(sch_.t[next_] - t_, nullptr);
+        u_ = sch_.u[next_++];
+      }
+      sub_step(t_end - t_, nullptr);
+    }
+    t_ = t_end;
+  }
+
+  double t() const { return t_; }
+  double x() const { return x_; }
+  double y() const { return y_; }
+  const YawState& yaw() const { return s_; }
+
+ private:
+  void sub_step(double hs, const YawDynamics::Step* cached) {
+    if (!(hs > 0.0)) return;
+    const YawDynamics::Step st = cached ? *cached : dyn_.step(0.5 * hs);
+    const YawState mid = dyn_.propagate(s_, u_, st);
+    const YawState end = dyn_.propagate(mid, u_, st);
+    const double sm = std::sin(mid.heading_rad);
+    const double cm = std::cos(mid.heading_rad);
+    const double se = std::sin(end.heading_rad);
+    const double ce = std::cos(end.heading_rad);
+    x_ += speed_ * hs / 6.0 * (sin_ + 4.0 * sm + se);
+    y_ += speed_ * hs / 6.0 * (cos_ + 4.0 * cm + ce);
+    t_ += hs;
+    s_ = end;
+    sin_ = se;
+    cos_ = ce;
+  }
+
+  const YawDynamics& dyn_;
+  const Schedule& sch_;
+  YawDynamics::Step half_;
+  double dt_;
+  double speed_;
+  double t_;
+  double x_;
+  double y_;
+  YawState s_{};
+  double sin_ = 0.0;
+  double cos_ = 1.0;
+  double u_ = 0.0;
+  int next_ = 0;
+};
+
+// Runs own ship alone from (x, y) at t0 to t1; returns the end position.
+void run_own(const YawDynamics& dyn, const Schedule& sch, double x, double y, double t0,
+             double t1, double speed, double dt, double& xe, double& ye) {
+  OwnSim sim(dyn, sch, x, y, t0, speed, dt);
+  while (sim.t() < t1) sim.advance(std::min(dt, t1 - sim.t()));
+  xe = sim.x();
+  ye = sim.y();
+}
+
+// First t in [t_from, t_to] with side·(K(t) − target) ≥ 0: scan at dt, then bisect on the
+// closed-form heading. NaN if it is never reached.
+double first_crossing(const YawDynamics& dyn, const Schedule& sch, double target, double side,
+                      double t_from, double t_to, double dt) {
+  auto reached = [&](double t) { return side * (sch.heading(dyn, t) - target) >= 0.0; };
+  if (reached(t_from)) return t_from;
+  double lo = t_from;
+  while (lo < t_to) {
+    const double hi = std::min(t_to, lo + dt);
+    if (reached(hi)) {
+      double a = lo;
+      double b = hi;
+      for (int i = 0; i < kBisections; ++i) {
+        const double m = 0.5 * (a + b);
+        (reached(m) ? b : a) = m;
+      }
+      return b;
+    }
+    lo = hi;
+  }
+  return kNaN;
+}
+
+struct Exposure {
+  double min_distance = kInf;
+  double min_time = kNaN;
+};
+
+// Minimum distance over [0, horizon] between own ship (schedule from t = 0) and every
+// target; relative positions linear between samples.
+Exposure simulate_exposure(const YawDynamics& dyn, const Schedule& sch, const ShipState& own,
+                           const std::vector<ShipState>& targets, double horizon, double dt,
+                           std::vector<TraceSample>* trace, const Track* track) {
+  Exposure ex;
+  OwnSim sim(dyn, sch, own.x_m, own.y_m, 0.0, own.speed_mps, dt);
+  const std::size_t nt = targets.size();
+  std::vector<double> prev(2 * nt);
+  double prev_time = 0.0;
+  auto sample = [&](double t, bool first) {
+    double nearest = kInf;
+    TraceSample* ts = nullptr;
+    if (trace) {
+      trace->push_back(TraceSample{t, sim.x(), sim.y(), wrap_course(sim.yaw().heading_rad),
+                                   sim.yaw().yaw_rate_radps,
+                                   cross_track_offset(*track, sim.x(), sim.y()), kNaN, {}});
+      ts = &trace->back();
+      ts->targets.reserve(nt);
+    }
+    for (std::size_t i = 0; i < nt; ++i) {
+      const ShipState tg = advance_ship(targets[i], t);
+      if (ts) ts->targets.push_back(tg);
+      const double rx = tg.x_m - sim.x();
+      const double ry = tg.y_m - sim.y();
+      if (first) {
+        const double d = std::hypot(rx, ry);
+        if (d < ex.min_distance) {
+          ex.min_distance = d;
+          ex.min_time = t;
+        }
+        nearest = std::min(nearest, d);
+      } else {
+        // Closest point of the segment prev → now.
+        const double px = prev[2 * i];
+        const double py = prev[2 * i + 1];
+        const double dx = rx - px;
+        const double dy = ry - py;
+        const double len2 = dx * dx + dy * dy;
+        double s = len2 > 0.0 ? -(px * dx + py * dy) / len2 : 0.0;
+        s = std::clamp(s, 0.0, 1.0);
+        const double d = std::hypot(px + s * dx, py + s * dy);
+        if (d < ex.min_distance) {
+          ex.min_distance = d;
+          ex.min_time = prev_time + s * (t - prev_time);
+        }
+        nearest = std::min(nearest, std::hypot(rx, ry));
+      }
+      prev[2 * i] = rx;
+      prev[2 * i + 1] = ry;
+    }
+    if (ts && nt > 0) ts->min_target_distance_m = nearest;
+    prev_time = t;
+  };
+  sample(0.0, true);
+  while (sim.t() < horizon) {
+    sim.advance(std::min(dt, horizon - sim.t()));
+    sample(sim.t(), false);
+  }
+  return ex;
+}
+
+
+struct Context {
+  const ShipState& own;
+  const Track& track;
+  const std::vector<ShipState>& targets;
+  const PlannerSettings& settings;
+  YawDynamics dyn;
+  double settle_s;
+};
+
+struct Candidate {
+  bool feasible = false;
+  bool beyond_horizon = false;
+  std::string note;
+  int q = 0;
+  double k_b = 0.0;  // unwrapped, K0 + q·α
+  TurnCommand first;
+  TurnCommand final;
+  double t_bn = 0.0;
+  double t_bk = 0.0;
+  double t_kn = 0.0;
+  double t_kk = 0.0;
+  double final_offset = kNaN;
+  Exposure exposure;
+  Schedule schedule;  // the whole manoeuvre, own ship at rest on its course at t = 0
+};
+
+// Side to turn to the track from (x, y) on course k: q = −sign(offset) (seed 001); on the
+// track, the side the ship is drifting away to; 0 if on the track and on K0.
+int side_to_track(const Track& track, double x, double y, double k) {
+  const double d = cross_track_offset(track, x, y);
+  if (std::fabs(d) > kOnTrackM) return d > 0.0 ? -1 : 1;
+  const double rel = wrap_signed(k - track.course_rad);
+  if (std::fabs(rel) <= kOnCourseRad) return 0;
+  const double drift = std::sin(rel);  // d' / V, + drifting to starboard
+  if (drift != 0.0) return drift > 0.0 ? -1 : 1;
+  return 1;  // on the track on the reciprocal course: come round to starboard
+}
+
+// One return of the given type after holding the present course for `hold` seconds:
+// first approximation, simulated refinement of the times, then min L over the horizon.
+Candidate build_candidate(const Context& cx, int type, double hold) {
+  Candidate c;
+  const ShipState& own = cx.own;
+  const PlannerSettings& st = cx.settings;
+  const double v = own.speed_mps;
+  const double dt = st.dt_s;
+  const double k0 = cx.track.course_rad;
+  const double kv = own.course_rad;
+  c.t_bn = hold;
+  const double xb = own.x_m + v * hold * std::sin(kv);
+  const double yb = own.y_m + v * hold * std::cos(kv);
+  c.q = side_to_track(cx.track, xb, yb, kv);
+  if (c.q == 0) {
+    c.note = "on the programmed track and course at the start of the return";
+    return c;
+  }
+  const double alpha = st.intercept_angle_rad;
+  c.k_b = k0 + c.q * alpha;
+  double dk1 = wrap_signed(c.k_b - kv);  // the short way (type 1, 3)
+  if (type == 2) {
+    dk1 = dk1 > 0.0 ? dk1 - kTwoPi : (dk1 < 0.0 ? dk1 + kTwoPi : -c.q * kTwoPi);
+  } else if (std::fabs(dk1) < kMinTurnRad) {
+    dk1 = 0.0;
+  }
+  const double dk2 = -c.q * alpha;  // K_b → K0
+  const TurnSolution s1 = solve_settled_turn(st.turn, dk1, v);
+  const TurnSolution s2 = solve_settled_turn(st.turn, dk2, v);
+  if (!s1.ok || !s2.ok) {
+    c.note = "turn solver failed: " + (s1.ok ? s2.reason : s1.reason);
+    return c;
+  }
+  c.first = TurnCommand{hold, dk1, s1.tau1_s, s1.tau2_s};
+  const double t_b = s1.tau1_s + s1.tau2_s;
+  const double t_k = s2.tau1_s + s2.tau2_s;
+  const double v_n = v * std::sin(c.k_b - k0);  // d' on the leg, towards the track
+
+  // First turn alone (from p_bn): t_bk, and the settled leg line.
+  Schedule sch1;
+  sch1.course0 = kv;
+  sch1.add_turn(TurnCommand{0.0, dk1, s1.tau1_s, s1.tau2_s});
+  const double t1_end = t_b + cx.settle_s;
+  const double t_bk_rel =
+      dk1 == 0.0 ? 0.0 : first_crossing(cx.dyn, sch1, kv + dk1, sign_of(dk1), 0.0, t1_end, dt);
+  if (!std::isfinite(t_bk_rel)) {
+    c.note = "simulated heading never reached the return course";
+    return c;
+  }
+  double xs = 0.0;
+  double ys = 0.0;
+  run_own(cx.dyn, sch1, xb, yb, 0.0, t1_end, v, dt, xs, ys);
+  c.t_bk = hold + t_bk_rel;
+  // Signed offset at t_bk of the straight leg (settled line extrapolated back).
+  const double l_b = cross_track_offset(cx.track, xs, ys) + v_n * (t_bk_rel - t1_end);
+
+  // Final turn alone (from the origin on K_b): τ_k and L_k.
+  Schedule sch2;
+  sch2.course0 = c.k_b;
+  sch2.add_turn(TurnCommand{0.0, dk2, s2.tau1_s, s2.tau2_s});
+  const double t2_end = t_k + cx.settle_s;
+  double xk = 0.0;
+  double yk = 0.0;
+  run_own(cx.dyn, sch2, 0.0, 0.0, 0.0, t2_end, v, dt, xk, yk);
+  const double d_k = xk * std::cos(k0) - yk * std::sin(k0);  // signed, towards the track
+
+  // Seed 001: t_kn = t_bk + (L_b − L_k)/(Vv·sin(K0 − K_b)), here with signed offsets.
+  c.t_kn = c.t_bk + (-d_k - l_b) / v_n;
+  const double earliest_kn = hold + t_b;
+  const char* too_close =
+      "too close to the programmed track to return at the intercept angle from here";
+  if (!(c.t_kn >= earliest_kn)) {
+    c.note = too_close;
+    return c;
+  }
+  // Correct t_kn so that the settled track after the final turn has no offset. Needed only
+  // when the final turn starts before the first one has settled; otherwise the two turns
+  // superpose exactly and the formula above already gives a zero offset.
+  for (int i = 0;; ++i) {
+    c.final = TurnCommand{c.t_kn, dk2, s2.tau1_s, s2.tau2_s};
+    c.schedule = Schedule{};
+    c.schedule.course0 = kv;
+    c.schedule.add_turn(c.first);
+    c.schedule.add_turn(c.final);
+    if (c.t_kn >= hold + t1_end) {
+      c.final_offset = l_b + v_n * (c.t_kn - c.t_bk) + d_k;
+      break;
+    }
+    double xe = 0.0;
+    double ye = 0.0;
+    run_own(cx.dyn, c.schedule, xb, yb, hold, c.t_kn + t2_end, v, dt, xe, ye);
+    c.final_offset = cross_track_offset(cx.track, xe, ye);
+    if (std::fabs(c.final_offset) <= kCrossTrackToleranceM || i >= kMaxTknCorrections) break;
+    c.t_kn -= c.final_offset / v_n;
+    if (!(c.t_kn >= earliest_kn)) {
+      c.note = too_close;
+      return c;
+    }
+  }
+  c.t_kk = first_crossing(cx.dyn, c.schedule, kv + dk1 + dk2, sign_of(dk2), c.t_kn,
+                          c.t_kn + t2_end, dt);
+  if (!std::isfinite(c.t_kk)) {
+    c.note = "simulated heading never reached the programmed course";
+    return c;
+  }
+  if (c.t_kk > st.horizon_s) {
+    c.beyond_horizon = true;
+    c.note = "return does not complete within the horizon";
+    return c;
+  }
+  c.feasible = true;
+  c.exposure = simulate_exposure(cx.dyn, c.schedule, own, cx.targets, st.horizon_s, dt, nullptr,
+                                 nullptr);
+  return c;
+}
+
+std::string validate_inputs(const ShipState& own, const Track& track,
+                            const std::vector<ShipState>& targets,
+                            const PlannerSettings& settings) {
+  if (!finite_ship(own)) return "own ship state is not finite";
+  if (!(own.speed_mps > 0.0)) return "own ship speed must be > 0";
+  if (!std::isfinite(track.x_m) || !std::isfinite(track.y_m) ||
+      !std::isfinite(track.course_rad)) {
+    return "programmed track is not finite";
+  }
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    if (!finite_ship(targets[i])) return "target " + std::to_string(i) + " state is not finite";
+    if (targets[i].speed_mps < 0.0) return "target " + std::to_string(i) + " speed must be >= 0";
+  }
+  return validate_settings(settings);
+}
+
+}  // namespace
+
+double cross_track_offset(const Track& track, double x_m, double y_m) {
+  // Starboard normal of the track direction (sin K0, cos K0) is (cos K0, −sin K0).
+  return (x_m - track.x_m) * std::cos(track.course_rad) -
+         (y_m - track.y_m) * std::sin(track.course_rad);
+}
+
+std::string validate_settings(const PlannerSettings& s) {
+  std::string bad = validate_turn_params(s.turn);
+  if (!bad.empty()) return bad;
+  if (!std::isfinite(s.intercept_angle_rad) || !(s.intercept_angle_rad > 0.0) ||
+      s.intercept_angle_rad > 0.5 * kPi) {
+    return "intercept_angle_rad must be in (0, pi/2]";
+  }
+  if (!std::isfinite(s.safe_distance_m) || s.safe_distance_m < 0.0) {
+    return "safe_distance_m must be finite and >= 0";
+  }
+  if (!std::isfinite(s.dt_s) || !(s.dt_s > 0.0)) return "dt_s must be finite and > 0";
+  if (!std::isfinite(s.horizon_s) || !(s.horizon_s > 0.0)) {
+    return "horizon_s must be finite and > 0";
+  }
+  if (s.horizon_s / s.dt_s > kMaxSteps) return "horizon_s / dt_s must be <= 1e7";
+  if (s.max_type3_iterations < 0) return "max_type3_iterations must be >= 0";
+  if (!std::isfinite(s.type3_step_s) || !(s.type3_step_s > 0.0)) {
+    return "type3_step_s must be finite and > 0";
+  }
+  return {};
+}
+
+Plan plan_return(const ShipState& own, const Track& programmed,
+                 const std::vector<ShipState>& targets, const PlannerSettings& settings) {
+  Plan plan;
+  plan.safe_distance_m = settings.safe_distance_m;
+  plan.reason = validate_inputs(own, programmed, targets, settings);
+  if (!plan.reason.empty()) return plan;
+  plan.cross_track_m = cross_track_offset(programmed, own.x_m, own.y_m);
+  if (side_to_track(programmed, own.x_m, own.y_m, own.course_rad) == 0) {
+    plan.reason = "own ship is already on the programmed track and course";
+    return plan;
+  }
+  const YawDynamics dyn(settings.turn);
+  const Context cx{own, programmed, targets, settings, dyn,
+                   kSettleTimeConstants * dyn.slow_time_constant_s()};
+  const double ld = settings.safe_distance_m;
+
+  double best_min = -kInf;
+  auto try_candidate = [&](int type, double hold, Candidate& out) {
+    out = build_candidate(cx, type, hold);
+    TypeTrial trial;
+    trial.trajectory_type = type;
+    trial.hold_s = hold;
+    trial.min_distance_m = out.feasible ? out.exposure.min_distance : kNaN;
+    trial.admissible = out.feasible && out.exposure.min_distance >= ld;
+    if (out.feasible && !trial.admissible) trial.note = "min L below the safe distance";
+    if (!out.feasible) trial.note = out.note;
+    if (out.feasible) best_min = std::max(best_min, out.exposure.min_distance);
+    plan.trials.push_back(trial);
+    return trial.admissible;
+  };
+  auto accept = [&](int type, int iterations, const Candidate& c) {
+    plan.ok = true;
+    plan.reason.clear();
+    plan.trajectory_type = type;
+    plan.return_course_rad = wrap_course(c.k_b);
+    plan.t_bn_s = c.t_bn;
+    plan.t_bk_s = c.t_bk;
+    plan.t_kn_s = c.t_kn;
+    plan.t_kk_s = c.t_kk;
+    plan.min_distance_m = c.exposure.min_distance;
+    plan.min_distance_time_s = c.exposure.min_time;
+    plan.admissible = true;
+    plan.iterations = iterations;
+    plan.turn_side = c.q;
+    plan.first_turn = c.first;
+    plan.final_turn = c.final;
+    plan.final_cross_track_m = c.final_offset;
+    return plan;
+  };
+
+  Candidate c;
+  if (try_candidate(1, 0.0, c)) return accept(1, 0, c);
+  if (try_candidate(2, 0.0, c)) return accept(2, 0, c);
+  // Type 3: lengthen the evasion leg until admissible (seed 001: "трохи більше трьох
+  // ітерацій"), bounded by max_type3_iterations and the horizon.
+  for (int n = 1; n <= settings.max_type3_iterations; ++n) {
+    const double hold = n * settings.type3_step_s;
+    if (hold >= settings.horizon_s) break;
+    if (try_candidate(3, hold, c)) return accept(3, n, c);
+    if (c.beyond_horizon) break;  // a longer hold ends later still
+  }
+  plan.ok = false;
+  plan.reason = "no admissible return within the horizon";
+  plan.admissible = false;
+  plan.min_distance_m = best_min == -kInf ? kNaN : best_min;
+  plan.min_distance_time_s = kNaN;
+  plan.iterations = 0;
+  return plan;
+}
+
+std::vector<TraceSample> trace_plan(const ShipState& own, const Track& programmed,
+                                    const std::vector<ShipState>& targets,
+                                    const PlannerSettings& settings, const Plan& plan) {
+  std::vector<TraceSample> trace;
+  if (!plan.ok || !validate_inputs(own, programmed, targets, settings).empty()) return trace;
+  const YawDynamics dyn(settings.turn);
+  Schedule sch;
+  sch.course0 = own.course_rad;
+  sch.add_turn(plan.first_turn);
+  sch.add_turn(plan.final_turn);
+  trace.reserve(static_cast<std::size_t>(std::ceil(settings.horizon_s / settings.dt_s)) + 1);
+  simulate_exposure(dyn, sch, own, targets, settings.horizon_s, settings.dt_s, &trace,
+                    &programmed);
+  return trace;
+}
+
+}  // namespace shipauto::planner

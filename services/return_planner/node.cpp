@@ -1,0 +1,172 @@
+#include "services/return_planner/node.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "common/core/angles.hpp"
+#include "common/core/finite.hpp"
+
+namespace shipauto::return_planner {
+
+ReturnPlannerNode::ReturnPlannerNode(const ReturnPlannerConfig& config, runtime::RunLoop& loop)
+    : config_(config),
+      participant_(config.common.dds, config.common.service.name),
+      own_reader_(participant_, config.own_ship_topic, [&loop] { loop.wake(); }),
+      target_reader_(participant_, config.target_topic, [&loop] { loop.wake(); }),
+      track_reader_(participant_, config.track_topic, [&loop] { loop.wake(); }),
+      plan_writer_(participant_, config.plan_topic) {
+  spdlog::info("planning returns for '{}' (safe distance {:.0f} m, intercept {:.0f} deg, horizon {:.0f} s); "
+               "reading {} ({}), {} ({}), {} ({}); publishing {} ({})",
+               config.vessel_id, config.planner.safe_distance_m, rad_to_deg(config.planner.intercept_angle_rad),
+               config.planner.horizon_s, config.own_ship_topic.name, dds::describe(config.own_ship_topic),
+               config.target_topic.name, dds::describe(config.target_topic), config.track_topic.name,
+               dds::describe(config.track_topic), config.plan_topic.name, dds::describe(config.plan_topic));
+}
+
+std::chrono::nanoseconds ReturnPlannerNode::tick_period() const {
+  return std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / config_.publish_rate_hz));
+}
+
+void ReturnPlannerNode::drop(const std::string& what) {
+  if (dropped_.count()) {
+    spdlog::warn("dropped sample: {} ({} dropped in all, {} not logged since the last line)", what,
+                 dropped_.total(), dropped_.suppressed());
+  }
+}
+
+void ReturnPlannerNode::on_wake() {
+  own_reader_.take([this](const shipauto::OwnShipState& s, const auto&) { on_own_ship(s); });
+  target_reader_.take([this](const shipauto::TargetTrack& s, const auto&) { on_target(s); });
+  track_reader_.take([this](const shipauto::ProgrammedTrack& s, const auto&) { on_track(s); });
+  if (own_ && track_ && replan_due(utc_now_ns())) replan(utc_now_ns());
+}
+
+void ReturnPlannerNode::on_own_ship(const shipauto::OwnShipState& s) {
+  if (s.vessel_id() != config_.vessel_id) return;
+  if (!all_finite({s.x_m(), s.y_m(), s.course_deg(), s.speed_mps(), s.rate_of_turn_dps()}) ||
+      s.speed_mps() < 0 || s.speed_mps() > 50) {
+    return drop(fmt::format("OwnShipState with a non-finite or impossible field (speed {} m/s)", s.speed_mps()));
+  }
+  own_ = s;
+}
+
+void ReturnPlannerNode::on_target(const shipauto::TargetTrack& s) {
+  if (s.target_id().empty()) return drop("TargetTrack without target_id");
+  if (!all_finite({s.x_m(), s.y_m(), s.course_deg(), s.speed_mps(), s.rate_of_turn_dps()}) ||
+      s.speed_mps() < 0 || s.speed_mps() > 50 || std::abs(s.rate_of_turn_dps()) > 30) {
+    return drop(fmt::format("TargetTrack '{}' with a non-finite or impossible field", s.target_id()));
+  }
+  if (targets_.count(s.target_id()) == 0) {
+    spdlog::info("new target '{}' at ({:.0f}, {:.0f}) m", s.target_id(), s.x_m(), s.y_m());
+    inputs_changed_ = true;
+  }
+  targets_[s.target_id()] = TargetEntry{
+      planner::ShipState{s.x_m(), s.y_m(), deg_to_rad(s.course_deg()), s.speed_mps(), deg_to_rad(s.rate_of_turn_dps())},
+      s.stamp_ns()};
+}
+
+void ReturnPlannerNode::on_track(const shipauto::ProgrammedTrack& s) {
+  if (s.vessel_id() != config_.vessel_id) return;
+  if (!all_finite({s.x_m(), s.y_m(), s.course_deg()})) return drop("ProgrammedTrack with a non-finite field");
+  planner::Track t{s.x_m(), s.y_m(), deg_to_rad(s.course_deg())};
+  if (!track_ || track_->x_m != t.x_m || track_->y_m != t.y_m || track_->course_rad != t.course_rad) {
+    spdlog::info("programmed track: through ({:.0f}, {:.0f}) m on {:.1f} deg", t.x_m, t.y_m, s.course_deg());
+    inputs_changed_ = true;
+  }
+  track_ = t;
+}
+
+bool ReturnPlannerNode::replan_due(StampNs now) const {
+  if (!plan_ || inputs_changed_) return true;
+  if (ns_to_s(now - planned_at_ns_) >= config_.replan_period_s) return true;
+  const double dcourse = std::abs(rad_to_deg(wrap_pi(deg_to_rad(own_->course_deg() - planned_course_deg_))));
+  return dcourse > config_.replan_course_change_deg ||
+         std::abs(own_->speed_mps() - planned_speed_mps_) > config_.replan_speed_change_mps;
+}
+
+void ReturnPlannerNode::replan(StampNs now) {
+  // Targets are extrapolated to own ship's stamp; stale ones are dropped.
+  std::vector<planner::ShipState> targets;
+  for (auto it = targets_.begin(); it != targets_.end();) {
+    const double age_s = ns_to_s(own_->stamp_ns() - it->second.stamp_ns);
+    if (age_s > config_.max_target_age_s) {
+      spdlog::info("target '{}' dropped: last track {:.0f} s old (max_target_age_s {:.0f})", it->first, age_s,
+                   config_.max_target_age_s);
+      it = targets_.erase(it);
+      continue;
+    }
+    planner::ShipState t = it->second.state;
+    t.x_m += t.speed_mps * std::sin(t.course_rad) * age_s;
+    t.y_m += t.speed_mps * std::cos(t.course_rad) * age_s;
+    targets.push_back(t);
+    ++it;
+  }
+  const planner::ShipState own{own_->x_m(), own_->y_m(), deg_to_rad(own_->course_deg()), own_->speed_mps(),
+                               deg_to_rad(own_->rate_of_turn_dps())};
+  const planner::Plan p = planner::plan_return(own, *track_, targets, config_.planner);
+
+  shipauto::ReturnPlan out;
+  out.vessel_id(config_.vessel_id);
+  out.stamp_ns(own_->stamp_ns());
+  out.source_stamp_ns(own_->stamp_ns());
+  out.trajectory_type(p.ok ? p.trajectory_type : 0);
+  out.return_course_deg(rad_to_deg(p.return_course_rad));
+  out.t_bn_s(p.t_bn_s);
+  out.t_bk_s(p.t_bk_s);
+  out.t_kn_s(p.t_kn_s);
+  out.t_kk_s(p.t_kk_s);
+  out.min_distance_m(std::isfinite(p.min_distance_m) ? p.min_distance_m : -1.0);
+  out.safe_distance_m(p.safe_distance_m);
+  out.admissible(p.ok && p.admissible);
+  out.iterations(p.iterations);
+  out.cross_track_m(p.cross_track_m);
+  out.situation(p.situation);
+  out.paired_maneuver(p.paired_maneuver);
+  std::string reason = p.reason;
+  for (const auto& trial : p.trials) {
+    reason += fmt::format("{}type {}{}: min L {:.0f} m{}{}", reason.empty() ? "" : "; ", trial.trajectory_type,
+                          trial.trajectory_type == 3 ? fmt::format(" (hold {:.0f} s)", trial.hold_s) : "",
+                          trial.min_distance_m, trial.admissible ? " admissible" : "",
+                          trial.note.empty() ? "" : " (" + trial.note + ")");
+  }
+  out.reason(reason);
+
+  const bool changed = !plan_ || plan_->trajectory_type() != out.trajectory_type() ||
+                       plan_->admissible() != out.admissible();
+  if (changed) {
+    if (out.admissible()) {
+      spdlog::info("plan: type {} onto K_b={:.1f} deg, turn at t={:.0f} s, on K_b at {:.0f} s, final turn {:.0f} s, "
+                   "on track at {:.0f} s; min distance {:.0f} m (L_d {:.0f} m), {} target(s)",
+                   out.trajectory_type(), out.return_course_deg(), out.t_bn_s(), out.t_bk_s(), out.t_kn_s(),
+                   out.t_kk_s(), out.min_distance_m(), out.safe_distance_m(), targets.size());
+    } else {
+      spdlog::warn("no admissible return: {}", reason);
+    }
+  }
+  plan_ = out;
+  planned_at_ns_ = now;
+  planned_course_deg_ = own_->course_deg();
+  planned_speed_mps_ = own_->speed_mps();
+  planned_targets_ = targets.size();
+  inputs_changed_ = false;
+  ++plans_made_;
+}
+
+void ReturnPlannerNode::on_tick() {
+  if (own_ && track_ && replan_due(utc_now_ns())) replan(utc_now_ns());
+  if (plan_) plan_writer_.write(*plan_);
+}
+
+std::string ReturnPlannerNode::status() const {
+  if (!plan_) {
+    return fmt::format("waiting for {}{}; {} target(s); {} samples dropped", own_ ? "" : "OwnShipState ",
+                       track_ ? "" : "ProgrammedTrack", targets_.size(), dropped_.total());
+  }
+  return fmt::format("plan type {} {} K_b {:.1f} deg, on track at +{:.0f} s, min distance {:.0f} m; cross-track "
+                     "{:.0f} m; {} target(s); {} plans made, {} written, {} samples dropped",
+                     plan_->trajectory_type(), plan_->admissible() ? "admissible" : "NOT admissible",
+                     plan_->return_course_deg(), plan_->t_kk_s(), plan_->min_distance_m(), plan_->cross_track_m(),
+                     planned_targets_, plans_made_, plan_writer_.written(), dropped_.total());
+}
+
+}  // namespace shipauto::return_planner

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <map>
+#include <optional>
+
+#include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
+#include "shipauto_idl/ReturnPlanPubSubTypes.h"
+#include "shipauto_idl/TargetTrackPubSubTypes.h"
+#include "common/core/time.hpp"
+#include "common/dds/participant.hpp"
+#include "common/dds/reader.hpp"
+#include "common/dds/writer.hpp"
+#include "common/runtime/logging.hpp"
+#include "common/runtime/run_loop.hpp"
+#include "common/runtime/service_node.hpp"
+#include "services/return_planner/config.hpp"
+
+namespace shipauto::return_planner {
+
+// Plans the return to the programmed track from own ship, the targets and the track,
+// and publishes the latest ReturnPlan.
+class ReturnPlannerNode : public runtime::ServiceNode {
+ public:
+  ReturnPlannerNode(const ReturnPlannerConfig& config, runtime::RunLoop& loop);
+
+  void on_wake() override;
+  void on_tick() override;
+  std::chrono::nanoseconds tick_period() const override;
+  std::string status() const override;
+
+ private:
+  struct TargetEntry {
+    planner::ShipState state;
+    StampNs stamp_ns;
+  };
+  void on_own_ship(const shipauto::OwnShipState& s);
+  void on_target(const shipauto::TargetTrack& s);
+  void on_track(const shipauto::ProgrammedTrack& s);
+  void drop(const std::string& what);
+  bool replan_due(StampNs now) const;
+  void replan(StampNs now);
+
+  ReturnPlannerConfig config_;
+  dds::Participant participant_;
+  dds::Reader<shipauto::OwnShipStatePubSubType> own_reader_;
+  dds::Reader<shipauto::TargetTrackPubSubType> target_reader_;
+  dds::Reader<shipauto::ProgrammedTrackPubSubType> track_reader_;
+  dds::Writer<shipauto::ReturnPlanPubSubType> plan_writer_;
+
+  std::optional<shipauto::OwnShipState> own_;
+  std::optional<planner::Track> track_;
+  std::map<std::string, TargetEntry> targets_;
+  runtime::RateLimiter dropped_;
+
+  // What the last plan was made from, to decide when to replan.
+  std::optional<shipauto::ReturnPlan> plan_;
+  StampNs planned_at_ns_ = 0;
+  double planned_course_deg_ = 0, planned_speed_mps_ = 0;
+  std::size_t planned_targets_ = 0;
+  bool inputs_changed_ = false;
+  std::uint64_t plans_made_ = 0;
+};
+
+}  // namespace shipauto::return_planner

@@ -1,0 +1,6 @@
+shipauto_core_library(simulator_core core/wave_field.cpp core/ship_motion.cpp)
+
+add_library(simulator_lib STATIC config.cpp node.cpp)
+target_link_libraries(simulator_lib PUBLIC simulator_core shipauto_config shipauto_dds shipauto_runtime shipauto_idl
+                      PRIVATE shipauto_warnings)
+shipauto_service(shipauto-simulator simulator_lib)

@@ -1,0 +1,503 @@
+#include "services/stability_monitor/core/restoring_moment.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <sstream>
+
+#include "common/core/angles.hpp"
+
+// How the closed form is organised (seed 000, eqs. 5, 10, 16, 23; MODELS.md section 1).
+//
+// Write w = T + A s (s = sin φ, φ = k x + Δ) for the waterline height at the centreline and
+// t = tanθ > 0. The clipped immersion splits exactly as clip(z, 0, H) = z − (z − H)₊ + (−z)₊,
+// which makes the section moment a sum of one term per edge:
+//
+//   m / (ρ g t) = Φ(u_deck) + Φ(u_bottom) − B³/12,
+//   u_deck   = (H − w)/t + B/2 = y1 + B/2   (where the waterline meets deck level, eq. 7),
+//   u_bottom =  w/t + B/2      = B/2 − y2   (where it meets keel level, eq. 8),
+//   Φ(u) = 0 for u ≤ 0,  u²(3B − 2u)/12 for 0 < u < B,  B³/12 for u ≥ B.
+//
+// This reproduces the paper's four cases: both sides wet (eq. 5: both u ≥ B), side + deck
+// (eq. 10), side + bottom (eq. 16), deck + bottom (eq. 23), and gives 0 for a dry or fully
+// submerged section. Φ is C¹, so m(x) is continuous with a continuous slope.
+//
+// Each u is linear in s, so on a piece of the hull where the case does not change m is a
+// cubic in s. The pieces are bounded by the phases where s crosses the four constants
+// c = (w_c − T)/A, w_c ∈ {−tB/2, tB/2, H − tB/2, H + tB/2} (arcsin branches, every
+// period), and, for conditioning, by the extrema of sin φ, so that s is monotone on each
+// piece. On a piece [φa, φa + h] the cubic is re-expanded about s_a = sin φa,
+//   Σ q_n (s − s_a)^n,   s − s_a = cos φa · sin ψ − s_a (1 − cos ψ),  ψ = φ − φa,
+// and the moments J_n = ∫₀ʰ (s − s_a)^n dψ are closed forms in sin ψ and 1 − cos ψ (the
+// paper's table integrals (14) of sin, sin², sin³, rearranged). Every term is then of the
+// size of its contribution, so there is no cancellation even at small heel where the
+// coefficients of the plain expansion in s grow like (A/tB)³; the only short-interval
+// differences (h − sin h and the like) are evaluated by their power series for h ≤ 1.
+// Whole wave periods along the hull are integrated once and multiplied.
+
+namespace shipauto::stability {
+namespace {
+
+using shipauto::kPi;
+using shipauto::kTwoPi;
+
+constexpr double kHalfPi = 0.5 * kPi;
+constexpr int kSeriesTerms = 16;  // enough for 1e-18 relative at h = 1 (9^i / (2i+1)! decay)
+
+// Power-series coefficients in h² of
+//   K1(h) = ∫₀ʰ (1 − cos ψ)  dψ = h − sin h
+//   K2(h) = ∫₀ʰ (1 − cos ψ)² dψ = 3h/2 − 2 sin h + sin 2h / 4
+//   K3(h) = ∫₀ʰ (1 − cos ψ)³ dψ = 5h/2 − 15 sin h / 4 + 3 sin 2h / 4 − sin 3h / 12
+//   C1(h) = 1 − cos h
+// as K_m = h^(2m+1) Σ_j a_j h^(2j); the numerators below are exact integers in double.
+struct SeriesTables {
+  std::array<double, kSeriesTerms> k1{};
+  std::array<double, kSeriesTerms> k2{};
+  std::array<double, kSeriesTerms> k3{};
+  std::array<double, kSeriesTerms> c1{};
+};
+
+constexpr double factorial(int n) {
+  double f = 1.0;
+  for (int i = 2; i <= n; ++i) f *= i;
+  return f;
+}
+
+constexpr double ipow(double b, int e) {
+  double r = 1.0;
+  for (int i = 0; i < e; ++i) r *= b;
+  return r;
+}
+
+constexpr SeriesTables make_series_tables() {
+  SeriesTables t{};
+  for (int j = 0; j < kSeriesTerms; ++j) {
+    {  // K1: coefficient of h^(2i+1), i = j + 1: (−1)^(i+1) / (2i+1)!
+      const int i = j + 1;
+      t.k1[j] = ((i % 2 == 1) ? 1.0 : -1.0) / factorial(2 * i + 1);
+    }
+    {  // K2: i = j + 2: (−1)^i (2^(2i−1) − 2) / (2i+1)!
+      const int i = j + 2;
+      t.k2[j] = ((i % 2 == 0) ? 1.0 : -1.0) * (ipow(2.0, 2 * i - 1) - 2.0) / factorial(2 * i + 1);
+    }
+    {  // K3: i = j + 3: (−1)^i (6·4^i − 9^i − 15) / (4 (2i+1)!)
+      const int i = j + 3;
+      t.k3[j] = ((i % 2 == 0) ? 1.0 : -1.0) * (6.0 * ipow(4.0, i) - ipow(9.0, i) - 15.0) /
+                (4.0 * factorial(2 * i + 1));
+    }
+    {  // 1 − cos h: i = j + 1: (−1)^(i+1) h^(2i) / (2i)!
+      const int i = j + 1;
+      t.c1[j] = ((i % 2 == 1) ? 1.0 : -1.0) / factorial(2 * i);
+    }
+  }
+  return t;
+}
+
+constexpr SeriesTables kSeries = make_series_tables();
+
+inline double horner(const std::array<double, kSeriesTerms>& a, double x) {
+  double r = 0.0;
+  for (int j = kSeriesTerms - 1; j >= 0; --j) r = r * x + a[j];
+  return r;
+}
+
+// J_n = ∫₀ʰ (sin(φa + ψ) − sin φa)^n dψ for n = 1, 2, 3, with D = ca·S − sa·C,
+// S = sin ψ, C = 1 − cos ψ, using S² = C (2 − C) and S dψ = dC:
+//   ∫S = C_h, ∫S·C = C_h²/2, ∫S·C² = C_h³/3, ∫S³ = C_h² − C_h³/3,
+//   ∫S² = 2K1 − K2, ∫S²·C = 2K2 − K3, ∫C^m = K_m.
+// Precondition: 0 < h ≤ π (pieces are monotone in s).
+struct Moments {
+  double j1, j2, j3;
+};
+
+inline Moments moments(double sa, double ca, double h) {
+  double k1, k2, k3, ch;
+  if (h <= 1.0) {
+    const double h2 = h * h;
+    const double h3 = h2 * h;
+    const double h5 = h3 * h2;
+    k1 = h3 * horner(kSeries.k1, h2);
+    k2 = h5 * horner(kSeries.k2, h2);
+    k3 = h5 * h2 * horner(kSeries.k3, h2);
+    ch = h2 * horner(kSeries.c1, h2);
+  } else {
+    const double sh = std::sin(h);
+    const double co = std::cos(h);
+    const double s2 = 2.0 * sh * co;
+    const double s3 = sh * (3.0 - 4.0 * sh * sh);
+    k1 = h - sh;
+    k2 = 1.5 * h - 2.0 * sh + 0.25 * s2;
+    k3 = 2.5 * h - 3.75 * sh + 0.75 * s2 - s3 / 12.0;
+    ch = 1.0 - co;
+  }
+  const double ch2 = ch * ch;
+  const double ch3 = ch2 * ch;
+  const double int_s2 = 2.0 * k1 - k2;
+  const double int_s2c = 2.0 * k2 - k3;
+  const double int_s3 = ch2 - ch3 / 3.0;
+  Moments m;
+  m.j1 = ca * ch - sa * k1;
+  m.j2 = ca * ca * int_s2 - ca * sa * ch2 + sa * sa * k2;
+  m.j3 = ca * ca * ca * int_s3 - 3.0 * ca * ca * sa * int_s2c + ca * sa * sa * ch3 -
+         sa * sa * sa * k3;
+  return m;
+}
+
+// Everything fixed for one evaluation (t = tanθ > 0, A > 0).
+struct Model {
+  double b;           // B
+  double b3_12;       // B³/12
+  double amp;         // A > 0
+  double inv_t;       // 1/t
+  double deck_num;    // H − T + tB/2: u_deck(s)   = (deck_num − A s)/t
+  double bottom_num;  // T + tB/2:     u_bottom(s) = (bottom_num + A s)/t
+  // Values of s where the section case changes (u_deck = 0, B; u_bottom = 0, B).
+  std::array<double, 4> crossings;
+};
+
+// Φ(u) = u²(3B − 2u)/12 on 0 < u < B.
+inline double phi_poly(double u, double b) { return u * u * (3.0 * b - 2.0 * u) / 12.0; }
+
+// Φ(u) / (B³/12) split as an integer count of whole-beam terms and a polynomial part.
+inline double section_moment_over_t(double u_deck, double u_bottom, double b) {
+  const int n_whole = (u_deck >= b ? 1 : 0) + (u_bottom >= b ? 1 : 0) - 1;
+  double m = n_whole * (b * b * b / 12.0);
+  if (u_deck > 0.0 && u_deck < b) m += phi_poly(u_deck, b);
+  if (u_bottom > 0.0 && u_bottom < b) m += phi_poly(u_bottom, b);
+  return m;
+}
+
+struct Point {
+  double phase;  // φ [rad]
+  double s;      // sin φ
+  double c;      // cos φ
+};
+
+// ∫ m/(ρ g t) dφ over one piece [a.phase, b.phase] on which the section case is fixed and
+// sin φ is monotone.
+inline double piece_integral(const Model& md, const Point& a, const Point& b) {
+  const double h = b.phase - a.phase;
+  if (!(h > 0.0)) return 0.0;
+  // Classify at an interior value of s (s is monotone on the piece, so the mean of the end
+  // values lies in its range). Near a case boundary a misclassified sliver costs nothing:
+  // m is C¹ there and the polynomial of the neighbouring case is continued smoothly.
+  const double sm = 0.5 * (a.s + b.s);
+  const double ud_m = (md.deck_num - md.amp * sm) * md.inv_t;
+  const double ub_m = (md.bottom_num + md.amp * sm) * md.inv_t;
+  const bool deck_poly = ud_m > 0.0 && ud_m < md.b;
+  const bool bottom_poly = ub_m > 0.0 && ub_m < md.b;
+  // u_deck + u_bottom = B + H/t > B, so u_deck ≤ 0 (submerged) forces u_bottom ≥ B and
+  // u_bottom ≤ 0 (dry) forces u_deck ≥ B: n_whole = 0 and m = 0 in both.
+  const int n_whole = (ud_m >= md.b ? 1 : 0) + (ub_m >= md.b ? 1 : 0) - 1;
+  double q0 = n_whole * md.b3_12;
+  if (!deck_poly && !bottom_poly) return q0 * h;
+  // Taylor coefficients in (s − s_a) of Φ(u0 + β (s − s_a)):
+  //   Φ' = u(B − u)/2, Φ'' = (B − 2u)/2, Φ''' = −1.
+  double q1 = 0.0, q2 = 0.0, q3 = 0.0;
+  const double beta_abs = md.amp * md.inv_t;
+  const auto add = [&](double u0, double beta) {
+    const double beta2 = beta * beta;
+    q0 += phi_poly(u0, md.b);
+    q1 += 0.5 * beta * u0 * (md.b - u0);
+    q2 += 0.25 * beta2 * (md.b - 2.0 * u0);
+    q3 -= beta2 * beta / 6.0;
+  };
+  if (deck_poly) add((md.deck_num - md.amp * a.s) * md.inv_t, -beta_abs);
+  if (bottom_poly) add((md.bottom_num + md.amp * a.s) * md.inv_t, beta_abs);
+  const Moments j = moments(a.s, a.c, h);
+  return q0 * h + q1 * j.j1 + q2 * j.j2 + q3 * j.j3;
+}
+
+// Phases in [0, 2π] where the section case may change or sin φ has an extremum, sorted.
+struct Breakpoints {
+  std::array<Point, 12> p;
+  int n = 0;
+};
+
+Breakpoints make_breakpoints(const Model& md) {
+  Breakpoints bp;
+  bp.p[bp.n++] = {0.0, 0.0, 1.0};
+  bp.p[bp.n++] = {kHalfPi, 1.0, 0.0};
+  bp.p[bp.n++] = {1.5 * kPi, -1.0, 0.0};
+  bp.p[bp.n++] = {kTwoPi, 0.0, 1.0};
+  for (const double c : md.crossings) {
+    if (!(c > -1.0 && c < 1.0)) continue;
+    const double a = std::asin(c);                        // (−π/2, π/2)
+    const double cos_a = std::sqrt((1.0 - c) * (1.0 + c));  // no cancellation near |c| = 1
+    // The crossing values of s are used exactly (they are the constants themselves).
+    bp.p[bp.n++] = {a >= 0.0 ? a : a + kTwoPi, c, cos_a};
+    bp.p[bp.n++] = {kPi - a, c, -cos_a};
+  }
+  for (int i = 1; i < bp.n; ++i) {  // insertion sort, at most 12 entries
+    const Point x = bp.p[i];
+    int j = i - 1;
+    while (j >= 0 && bp.p[j].phase > x.phase) {
+      bp.p[j + 1] = bp.p[j];
+      --j;
+    }
+    bp.p[j + 1] = x;
+  }
+  return bp;
+}
+
+// ∫ m/(ρ g t) dφ from start to end. Precondition: start.phase ∈ [0, 2π] and
+// start.phase ≤ end.phase ≤ start.phase + 2π (so two copies of the period's breakpoints
+// cover the range).
+double integrate_phase(const Model& md, const Breakpoints& bp, const Point& start,
+                       const Point& end) {
+  double sum = 0.0;
+  Point cur = start;
+  for (int period = 0; period < 2; ++period) {
+    const double offset = period * kTwoPi;
+    for (int i = 0; i < bp.n; ++i) {
+      Point q = bp.p[i];
+      q.phase += offset;
+      if (q.phase <= cur.phase) continue;
+      if (q.phase >= end.phase) return sum + piece_integral(md, cur, end);
+      sum += piece_integral(md, cur, q);
+      cur = q;
+    }
+  }
+  return sum + piece_integral(md, cur, end);
+}
+
+bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+bool hull_ok(const Hull& h) {
+  return finite_positive(h.length_m) && finite_positive(h.beam_m) && finite_positive(h.depth_m) &&
+         finite_positive(h.draft_m) && h.draft_m < h.depth_m;
+}
+bool wave_ok(const WaveProfile& w) {
+  return std::isfinite(w.amplitude_m) && std::isfinite(w.phase_rad) &&
+         finite_positive(w.wavelength_m);
+}
+bool water_ok(const Water& w) {
+  return finite_positive(w.density_kgpm3) && finite_positive(w.gravity_mps2);
+}
+bool heel_ok(double heel_rad) { return std::isfinite(heel_rad) && std::fabs(heel_rad) < kHalfPi; }
+
+std::string describe(const char* field, double value, const char* range) {
+  std::ostringstream os;
+  os.precision(17);
+  os << field << " = " << value << " is out of range: " << range;
+  return os.str();
+}
+
+// Still-water section moment / (ρ g t) with waterline w = T (all sections alike).
+double calm_section_over_t(const Hull& hull, double t) {
+  const double b = hull.beam_m;
+  const double u_deck = (hull.depth_m - hull.draft_m) / t + 0.5 * b;
+  const double u_bottom = hull.draft_m / t + 0.5 * b;
+  return section_moment_over_t(u_deck, u_bottom, b);
+}
+
+// Brent's minimisation (Brent 1973, ch. 5) of f on [a, b] from an interior x, f(x) = fx.
+template <class F>
+PhaseMinimum brent_minimise(const F& f, double a, double b, double x, double fx) {
+  constexpr double kGolden = 0.3819660112501051;  // (3 − √5)/2
+  constexpr double kRelTol = 1.5e-8;              // ≈ √ε: the value is then exact to ~ε
+  constexpr double kAbsTol = 1e-10;
+  double w = x, v = x, fw = fx, fv = fx;
+  double d = 0.0, e = 0.0;
+  for (int iter = 0; iter < 100; ++iter) {
+    const double xm = 0.5 * (a + b);
+    const double tol1 = kRelTol * std::fabs(x) + kAbsTol;
+    const double tol2 = 2.0 * tol1;
+    if (std::fabs(x - xm) <= tol2 - 0.5 * (b - a)) break;
+    bool golden = true;
+    if (std::fabs(e) > tol1) {  // try a parabola through x, w, v
+      double r = (x - w) * (fx - fv);
+      double q = (x - v) * (fx - fw);
+      double p = (x - v) * q - (x - w) * r;
+      q = 2.0 * (q - r);
+      if (q > 0.0) p = -p;
+      q = std::fabs(q);
+      const double e_prev = e;
+      e = d;
+      if (std::fabs(p) < std::fabs(0.5 * q * e_prev) && p > q * (a - x) && p < q * (b - x)) {
+        d = p / q;
+        const double u = x + d;
+        if (u - a < tol2 || b - u < tol2) d = std::copysign(tol1, xm - x);
+        golden = false;
+      }
+    }
+    if (golden) {
+      e = (x >= xm) ? a - x : b - x;
+      d = kGolden * e;
+    }
+    const double u = std::fabs(d) >= tol1 ? x + d : x + std::copysign(tol1, d);
+    const double fu = f(u);
+    if (fu <= fx) {
+      (u >= x ? a : b) = x;
+      v = w;
+      fv = fw;
+      w = x;
+      fw = fx;
+      x = u;
+      fx = fu;
+    } else {
+      (u < x ? a : b) = u;
+      if (fu <= fw || w == x) {
+        v = w;
+        fv = fw;
+        w = u;
+        fw = fu;
+      } else if (fu <= fv || v == x || v == w) {
+        v = u;
+        fv = fu;
+      }
+    }
+  }
+  return {fx, x};
+}
+
+}  // namespace
+
+std::optional<std::string> validate(const Hull& hull) {
+  if (!finite_positive(hull.length_m)) return describe("hull.length_m", hull.length_m, "(0, inf)");
+  if (!finite_positive(hull.beam_m)) return describe("hull.beam_m", hull.beam_m, "(0, inf)");
+  if (!finite_positive(hull.depth_m)) return describe("hull.depth_m", hull.depth_m, "(0, inf)");
+  if (!(std::isfinite(hull.draft_m) && hull.draft_m > 0.0 && hull.draft_m < hull.depth_m)) {
+    std::ostringstream range;
+    range.precision(17);
+    range << "(0, depth_m = " << hull.depth_m << ")";
+    return describe("hull.draft_m", hull.draft_m, range.str().c_str());
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> validate(const WaveProfile& wave) {
+  if (!std::isfinite(wave.amplitude_m))
+    return describe("wave.amplitude_m", wave.amplitude_m, "finite");
+  if (!finite_positive(wave.wavelength_m))
+    return describe("wave.wavelength_m", wave.wavelength_m, "(0, inf)");
+  if (!std::isfinite(wave.phase_rad)) return describe("wave.phase_rad", wave.phase_rad, "finite");
+  return std::nullopt;
+}
+
+std::optional<std::string> validate(const Water& water) {
+  if (!finite_positive(water.density_kgpm3))
+    return describe("water.density_kgpm3", water.density_kgpm3, "(0, inf)");
+  if (!finite_positive(water.gravity_mps2))
+    return describe("water.gravity_mps2", water.gravity_mps2, "(0, inf)");
+  return std::nullopt;
+}
+
+std::optional<std::string> validate_heel(double heel_rad) {
+  if (!heel_ok(heel_rad)) return describe("heel_rad", heel_rad, "(-pi/2, pi/2)");
+  return std::nullopt;
+}
+
+double calm_water_moment(const Hull& hull, double heel_rad, const Water& water) {
+  if (!hull_ok(hull) || !heel_ok(heel_rad) || !water_ok(water))
+    return std::numeric_limits<double>::quiet_NaN();
+  const double abs_heel = std::fabs(heel_rad);
+  if (abs_heel < kUprightHeelRad) return 0.0;
+  const double t = std::tan(abs_heel);
+  const double m = water.density_kgpm3 * water.gravity_mps2 * t * hull.length_m *
+                   calm_section_over_t(hull, t);
+  return heel_rad < 0.0 ? -m : m;
+}
+
+double restoring_moment(const Hull& hull, double heel_rad, const WaveProfile& wave,
+                        const Water& water) {
+  if (!hull_ok(hull) || !heel_ok(heel_rad) || !wave_ok(wave) || !water_ok(water))
+    return std::numeric_limits<double>::quiet_NaN();
+  const double abs_heel = std::fabs(heel_rad);
+  if (abs_heel < kUprightHeelRad) return 0.0;  // the θ → 0 limit
+  // The wave does not depend on y, so mirroring y gives M_x(−θ) = −M_x(θ).
+  const double sign = heel_rad < 0.0 ? -1.0 : 1.0;
+  double amp = wave.amplitude_m;
+  double delta = wave.phase_rad;
+  if (amp < 0.0) {  // A sin(φ) = |A| sin(φ + π)
+    amp = -amp;
+    delta += kPi;
+  }
+  if (amp == 0.0) return sign * calm_water_moment(hull, abs_heel, water);
+
+  const double t = std::tan(abs_heel);
+  const double b = hull.beam_m;
+  const double half_tb = 0.5 * t * b;
+  const double h = hull.depth_m;
+  const double d = hull.draft_m;
+  Model md;
+  md.b = b;
+  md.b3_12 = b * b * b / 12.0;
+  md.amp = amp;
+  md.inv_t = 1.0 / t;
+  md.deck_num = h - d + half_tb;
+  md.bottom_num = d + half_tb;
+  md.crossings = {(h - d + half_tb) / amp,    // u_deck = 0: section fully submerged beyond
+                  (h - d - half_tb) / amp,    // u_deck = B: deck edge reaches the water
+                  (half_tb - d) / amp,        // u_bottom = B: bilge leaves the water
+                  (-half_tb - d) / amp};      // u_bottom = 0: section dry beyond
+  const Breakpoints bp = make_breakpoints(md);
+
+  // x = 0..L is φ = Δ..Δ + kL: whole periods (identical integrals) plus a remainder.
+  const double lambda = wave.wavelength_m;
+  const double k = kTwoPi / lambda;
+  const double rem_len = std::fmod(hull.length_m, lambda);  // exact
+  const double n_periods = std::round((hull.length_m - rem_len) / lambda);
+  double sum = 0.0;
+  if (n_periods > 0.0) {
+    sum += n_periods * integrate_phase(md, bp, {0.0, 0.0, 1.0}, {kTwoPi, 0.0, 1.0});
+  }
+  if (rem_len > 0.0) {
+    const double p0 = shipauto::wrap_two_pi(delta);
+    const double p1 = p0 + k * rem_len;
+    sum += integrate_phase(md, bp, {p0, std::sin(p0), std::cos(p0)},
+                           {p1, std::sin(p1), std::cos(p1)});
+  }
+  return sign * water.density_kgpm3 * water.gravity_mps2 * t / k * sum;
+}
+
+PhaseMinimum minimum_over_phase(const Hull& hull, double heel_rad, double amplitude_m,
+                                double wavelength_m, const Water& water) {
+  const WaveProfile probe{amplitude_m, wavelength_m, 0.0};
+  if (!hull_ok(hull) || !heel_ok(heel_rad) || !wave_ok(probe) || !water_ok(water))
+    return {std::numeric_limits<double>::quiet_NaN(), 0.0};
+  const auto f = [&](double phase) {
+    return restoring_moment(hull, heel_rad, {amplitude_m, wavelength_m, phase}, water);
+  };
+  constexpr int kSweep = 72;
+  constexpr double kStep = kTwoPi / kSweep;
+  std::array<double, kSweep> v{};
+  double v_min = std::numeric_limits<double>::infinity();
+  double v_max = -v_min;
+  for (int i = 0; i < kSweep; ++i) {
+    v[i] = f(i * kStep);
+    v_min = std::fmin(v_min, v[i]);
+    v_max = std::fmax(v_max, v[i]);
+  }
+  // Flat in Δ (A = 0, λ = L/n, θ ≈ 0): the spread is rounding noise; report Δ = 0.
+  if (v_max - v_min <= 1e-12 * std::fmax(std::fabs(v_max), std::fabs(v_min))) return {v[0], 0.0};
+
+  // The best few local minima of the cyclic sweep; each brackets a true local minimum
+  // within ±one step because M_x is smooth in Δ.
+  constexpr int kCandidates = 3;
+  std::array<int, kCandidates> cand{};
+  int n_cand = 0;
+  for (int i = 0; i < kSweep; ++i) {
+    const double prev = v[(i + kSweep - 1) % kSweep];
+    const double next = v[(i + 1) % kSweep];
+    if (!(v[i] <= prev && v[i] <= next)) continue;
+    // Keep the kCandidates smallest, sorted ascending.
+    int pos = n_cand < kCandidates ? n_cand++ : kCandidates;
+    while (pos > 0 && v[cand[pos - 1]] > v[i]) {
+      if (pos < kCandidates) cand[pos] = cand[pos - 1];
+      --pos;
+    }
+    if (pos < kCandidates) cand[pos] = i;
+  }
+  PhaseMinimum best{v[cand[0]], cand[0] * kStep};
+  for (int c = 0; c < n_cand; ++c) {
+    const double x0 = cand[c] * kStep;
+    const PhaseMinimum r = brent_minimise(f, x0 - kStep, x0 + kStep, x0, v[cand[c]]);
+    if (r.moment_Nm < best.moment_Nm) best = r;
+  }
+  best.phase_rad = shipauto::wrap_two_pi(best.phase_rad);
+  return best;
+}
+
+}  // namespace shipauto::stability

@@ -1,0 +1,125 @@
+#include "services/wave_estimator/node.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "common/core/angles.hpp"
+#include "common/core/finite.hpp"
+
+namespace shipauto::wave_estimator {
+
+namespace {
+shipauto::WaveEstimateStatus to_idl(wave::Status s) {
+  switch (s) {
+    case wave::Status::kInitializing: return shipauto::WAVE_INITIALIZING;
+    case wave::Status::kTracking: return shipauto::WAVE_TRACKING;
+    case wave::Status::kAmbiguous: return shipauto::WAVE_AMBIGUOUS;
+    case wave::Status::kLost: return shipauto::WAVE_LOST;
+  }
+  return shipauto::WAVE_LOST;
+}
+double or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
+}  // namespace
+
+WaveEstimatorNode::WaveEstimatorNode(const WaveEstimatorConfig& config, runtime::RunLoop& loop)
+    : config_(config),
+      estimator_(config.estimator, config.sensors),
+      participant_(config.common.dds, config.common.service.name),
+      elevation_reader_(participant_, config.elevation_topic, [&loop] { loop.wake(); }),
+      own_reader_(participant_, config.own_ship_topic, [&loop] { loop.wake(); }),
+      estimate_writer_(participant_, config.estimate_topic) {
+  for (std::size_t i = 0; i < config.sensors.size(); ++i) sensor_index_[config.sensors[i].id] = i;
+  spdlog::info("estimating the wave of '{}' from {} sensor(s), window {:.0f} s; reading {} ({}), {} ({}); "
+               "publishing {} ({}) at {:.1f} Hz",
+               config.vessel_id, config.sensors.size(), config.estimator.window_s, config.elevation_topic.name,
+               dds::describe(config.elevation_topic), config.own_ship_topic.name,
+               dds::describe(config.own_ship_topic), config.estimate_topic.name,
+               dds::describe(config.estimate_topic), config.publish_rate_hz);
+}
+
+std::chrono::nanoseconds WaveEstimatorNode::tick_period() const {
+  return std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / config_.publish_rate_hz));
+}
+
+void WaveEstimatorNode::drop(const std::string& what) {
+  if (dropped_.count()) {
+    spdlog::warn("dropped sample: {} ({} dropped in all, {} not logged since the last line)", what,
+                 dropped_.total(), dropped_.suppressed());
+  }
+}
+
+void WaveEstimatorNode::on_wake() {
+  elevation_reader_.take([this](const shipauto::WaveElevation& s, const auto&) { on_elevation(s); });
+  own_reader_.take([this](const shipauto::OwnShipState& s, const auto&) { on_own_ship(s); });
+}
+
+void WaveEstimatorNode::on_elevation(const shipauto::WaveElevation& s) {
+  if (!s.vessel_id().empty() && s.vessel_id() != config_.vessel_id) return;  // another ship's sensor
+  auto it = sensor_index_.find(s.sensor_id());
+  if (it == sensor_index_.end()) return drop(fmt::format("WaveElevation from unknown sensor '{}'", s.sensor_id()));
+  if (!all_finite({s.elevation_m(), s.sensor_x_m(), s.sensor_y_m()}) || std::abs(s.elevation_m()) > 100.0) {
+    return drop(fmt::format("WaveElevation of '{}' with elevation {} m", s.sensor_id(), s.elevation_m()));
+  }
+  if (!have_epoch_) {
+    epoch_ns_ = s.stamp_ns();
+    have_epoch_ = true;
+  }
+  if (!estimator_.add_sample(it->second, to_model_time(s.stamp_ns()), s.elevation_m())) {
+    return drop(fmt::format("WaveElevation of '{}' rejected (time going backwards?)", s.sensor_id()));
+  }
+  newest_sample_ns_ = std::max(newest_sample_ns_, s.stamp_ns());
+  ++accepted_;
+}
+
+void WaveEstimatorNode::on_own_ship(const shipauto::OwnShipState& s) {
+  if (s.vessel_id() != config_.vessel_id) return;
+  if (!std::isfinite(s.speed_mps()) || s.speed_mps() < 0 || s.speed_mps() > 50) {
+    return drop(fmt::format("OwnShipState with speed {} m/s", s.speed_mps()));
+  }
+  speed_mps_ = s.speed_mps();
+}
+
+void WaveEstimatorNode::on_tick() {
+  const StampNs now = utc_now_ns();
+  wave::Estimate e;
+  if (have_epoch_) {
+    e = estimator_.estimate(to_model_time(now), speed_mps_.value_or(0.0));
+  } else {
+    e.status = wave::Status::kLost;
+    e.reason = "no WaveElevation sample yet";
+  }
+  if (e.status != last_status_) {
+    spdlog::info("wave estimate {} -> {}: {}", wave::to_string(last_status_), wave::to_string(e.status), e.reason);
+    if (e.status == wave::Status::kAmbiguous) {
+      spdlog::warn("ambiguous wavelength, candidates: {} m", fmt::join(e.candidate_wavelengths_m, ", "));
+    }
+    last_status_ = e.status;
+  }
+  last_ = e;
+  shipauto::WaveEstimate out;
+  out.vessel_id(config_.vessel_id);
+  out.stamp_ns(now);
+  out.source_stamp_ns(newest_sample_ns_);
+  out.amplitude_m(or_zero(e.amplitude_m));
+  out.wavelength_m(or_zero(e.wavelength_m));
+  out.wave_period_s(or_zero(e.wave_period_s));
+  out.encounter_period_s(or_zero(e.encounter_period_s));
+  out.encounter_frequency_radps(or_zero(e.encounter_frequency_radps));
+  out.celerity_mps(or_zero(e.celerity_mps));
+  out.relative_heading_deg(wrap_360(rad_to_deg(or_zero(e.relative_heading_rad))));
+  out.phase_rad(or_zero(e.phase_rad));
+  out.quality(or_zero(e.quality));
+  out.status(to_idl(e.status));
+  out.reason(e.reason);
+  estimate_writer_.write(out);
+}
+
+std::string WaveEstimatorNode::status() const {
+  return fmt::format("{}: A={:.2f} m lambda={:.1f} m Te={:.2f} s q={:.1f} deg quality {:.2f}; samples {} "
+                     "accepted, {} dropped; {} estimates written",
+                     wave::to_string(last_.status), or_zero(last_.amplitude_m), or_zero(last_.wavelength_m),
+                     or_zero(last_.encounter_period_s), rad_to_deg(or_zero(last_.relative_heading_rad)),
+                     or_zero(last_.quality), accepted_, dropped_.total(), estimate_writer_.written());
+}
+
+}  // namespace shipauto::wave_estimator

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <map>
+#include <optional>
+
+#include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/WaveElevationPubSubTypes.h"
+#include "shipauto_idl/WaveEstimatePubSubTypes.h"
+#include "common/core/time.hpp"
+#include "common/dds/participant.hpp"
+#include "common/dds/reader.hpp"
+#include "common/dds/writer.hpp"
+#include "common/runtime/logging.hpp"
+#include "common/runtime/run_loop.hpp"
+#include "common/runtime/service_node.hpp"
+#include "services/wave_estimator/config.hpp"
+#include "services/wave_estimator/core/wave_estimator.hpp"
+
+namespace shipauto::wave_estimator {
+
+// Feeds WaveElevation samples of the configured sensors (and own ship's speed) to the
+// estimator and publishes WaveEstimate at the configured rate.
+class WaveEstimatorNode : public runtime::ServiceNode {
+ public:
+  WaveEstimatorNode(const WaveEstimatorConfig& config, runtime::RunLoop& loop);
+
+  void on_wake() override;
+  void on_tick() override;
+  std::chrono::nanoseconds tick_period() const override;
+  std::string status() const override;
+
+ private:
+  void on_elevation(const shipauto::WaveElevation& sample);
+  void on_own_ship(const shipauto::OwnShipState& sample);
+  void drop(const std::string& what);
+  double to_model_time(StampNs stamp) const { return ns_to_s(stamp - epoch_ns_); }
+
+  WaveEstimatorConfig config_;
+  wave::WaveEstimator estimator_;
+  std::map<std::string, std::size_t> sensor_index_;
+  dds::Participant participant_;
+  dds::Reader<shipauto::WaveElevationPubSubType> elevation_reader_;
+  dds::Reader<shipauto::OwnShipStatePubSubType> own_reader_;
+  dds::Writer<shipauto::WaveEstimatePubSubType> estimate_writer_;
+
+  StampNs epoch_ns_ = 0;  // model time 0 (the first sample), so doubles keep their precision
+  bool have_epoch_ = false;
+  StampNs newest_sample_ns_ = 0;
+  std::optional<double> speed_mps_;
+  std::uint64_t accepted_ = 0;
+  runtime::RateLimiter dropped_;
+  wave::Status last_status_ = wave::Status::kLost;
+  wave::Estimate last_;
+};
+
+}  // namespace shipauto::wave_estimator

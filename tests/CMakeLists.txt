@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# A GoogleTest program registered with ctest, one ctest entry per test case.
+function(shipauto_test name label)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main shipauto_warnings)
+  target_compile_definitions(${name} PRIVATE SHIPAUTO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                             SHIPAUTO_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT ${T_TIMEOUT} DISCOVERY_TIMEOUT 30)
+endfunction()
+
+shipauto_test(config_test unit SOURCES unit/common/config_test.cpp LIBS stability_monitor_lib)
+shipauto_test(stability_core_test unit SOURCES unit/stability_monitor/restoring_moment_test.cpp
+              LIBS stability_monitor_core)
+shipauto_test(wave_core_test unit SOURCES unit/wave_estimator/wave_estimator_test.cpp
+              unit/simulator/wave_field_test.cpp LIBS wave_estimator_core simulator_core)
+shipauto_test(planner_core_test unit SOURCES unit/return_planner/planner_test.cpp
+              unit/return_planner/relative_motion_test.cpp unit/return_planner/turn_model_test.cpp
+              LIBS return_planner_core)
+shipauto_test(recorder_storage_test unit SOURCES unit/recorder/storage_test.cpp LIBS recorder_storage cli_lib)
+shipauto_test(launch_test unit SOURCES unit/cli/launch_test.cpp LIBS cli_lib)
+shipauto_test(pipeline_test integration SOURCES integration/pipeline_test.cpp integration/process.cpp
+              LIBS cli_lib TIMEOUT 300)

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace shipauto::test {
+
+// A child process of a test, its stdout and stderr going to a log file.
+class Process {
+ public:
+  Process(std::vector<std::string> argv, const std::string& log_file);
+  ~Process();  // SIGKILLs the child if it still runs
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+
+  pid_t pid() const { return pid_; }
+  bool running();
+  // SIGTERM, then wait up to `timeout`; the exit code (128+signal if killed), nullopt on timeout.
+  std::optional<int> terminate(std::chrono::milliseconds timeout, std::chrono::milliseconds* took = nullptr);
+  void kill_hard();  // SIGKILL and reap
+  std::optional<int> wait(std::chrono::milliseconds timeout);
+  std::string log() const;
+
+ private:
+  pid_t pid_ = -1;
+  std::string log_file_;
+  std::optional<int> status_;
+};
+
+// Reads a whole file ("" if missing).
+std::string read_file(const std::string& path);
+void write_file(const std::string& path, const std::string& text);
+// Replaces every occurrence; fails the calling test (returns false) if there is none.
+bool replace_all(std::string& text, const std::string& from, const std::string& to);
+// A fresh directory under the build tree's testing area.
+std::string make_temp_dir(const std::string& name);
+
+}  // namespace shipauto::test

@@ -1,0 +1,123 @@
+// Configuration errors: one fixture per failure mode; each message names file:line:col and
+// the dotted key, and every problem of a file is reported in one run.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "common/config/common_sections.hpp"
+#include "common/config/document.hpp"
+#include "services/stability_monitor/config.hpp"
+
+namespace {
+
+using shipauto::config::ConfigError;
+
+std::string fixture(const std::string& name) { return std::string(SHIPAUTO_TEST_DATA_DIR) + "/config/" + name; }
+
+// The full text of the error the monitor prints for a file (empty when it loads).
+std::string monitor_error(const std::string& file) {
+  try {
+    shipauto::stability_monitor::load_stability_monitor_config(file);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ConfigErrors, UnknownKeyNamesFileLineColumnAndKey) {
+  const std::string f = fixture("unknown_key.yaml");
+  const std::string error = monitor_error(f);
+  EXPECT_NE(error.find(f + ":8:3: ship.bream_m: unknown key"), std::string::npos) << error;
+  EXPECT_NE(error.find("beam_m"), std::string::npos) << "lists the known keys: " << error;
+}
+
+TEST(ConfigErrors, WrongTypeNamesTheKeyAndTheValue) {
+  const std::string f = fixture("wrong_type.yaml");
+  const std::string error = monitor_error(f);
+  EXPECT_NE(error.find(f + ":3:13: ship.length_m: expected a number"), std::string::npos) << error;
+  EXPECT_NE(error.find("'one hundred'"), std::string::npos) << error;
+}
+
+TEST(ConfigErrors, OutOfRangeNamesTheRangeAndUnit) {
+  const std::string f = fixture("out_of_range.yaml");
+  const std::string error = monitor_error(f);
+  EXPECT_NE(error.find(f + ":4:11: ship.beam_m: must be > 0 m, got -13"), std::string::npos) << error;
+}
+
+TEST(ConfigErrors, MissingFile) {
+  const std::string f = fixture("does_not_exist.yaml");
+  const std::string error = monitor_error(f);
+  EXPECT_NE(error.find(f + ": file not found"), std::string::npos) << error;
+}
+
+TEST(ConfigErrors, BadYamlSyntaxGivesThePosition) {
+  const std::string f = fixture("bad_syntax.yaml");
+  const std::string error = monitor_error(f);
+  EXPECT_NE(error.find(f + ":"), std::string::npos) << error;
+  EXPECT_NE(error.find("YAML syntax error"), std::string::npos) << error;
+}
+
+TEST(ConfigErrors, BinaryGarbageIsRejected) {
+  const std::string error = monitor_error(fixture("binary_garbage.yaml"));
+  EXPECT_NE(error.find("not a text file"), std::string::npos) << error;
+}
+
+TEST(ConfigErrors, EveryProblemReportedAtOnce) {
+  const std::string f = fixture("several_errors.yaml");
+  const std::string error = monitor_error(f);
+  for (const char* expected : {":1:", "service.log_level", ":3:", "dds.domain_id", ":5:", "ship.beam_m", ":6:",
+                               "ship.draft_m", ":9:", "monitor.reference_heels_deg[1]", ":10:", "monitor.colour"}) {
+    EXPECT_NE(error.find(expected), std::string::npos) << expected << " missing in: " << error;
+  }
+  EXPECT_NE(error.find("6 configuration problem(s)"), std::string::npos) << error;
+}
+
+TEST(ConfigErrors, ShippedConfigurationsLoad) {
+  EXPECT_EQ(monitor_error(std::string(SHIPAUTO_SOURCE_DIR) + "/config/stability_monitor.yaml"), "");
+}
+
+TEST(ConfigReader, DefaultsWhenKeysAreMissing) {
+  auto doc = shipauto::config::Document::parse("service: {name: x}\n", "inline.yaml");
+  auto common = shipauto::config::parse_common(doc.root(), "fallback");
+  doc.finish();
+  EXPECT_EQ(common.service.name, "x");
+  EXPECT_EQ(common.service.log_level, "info");
+  EXPECT_EQ(common.dds.domain_id, 0);
+  EXPECT_TRUE(common.dds.udp);
+  EXPECT_TRUE(common.dds.shm);
+}
+
+TEST(ConfigReader, TopicOverridesAndBadValues) {
+  auto doc = shipauto::config::Document::parse(
+      "topics:\n  wave: {name: W2, reliability: best_effort, depth: 3, deadline_ms: 250}\n"
+      "  status: {reliability: sometimes, depth: 0}\n",
+      "inline.yaml");
+  auto topics = doc.root().section("topics");
+  shipauto::config::TopicSettings defaults;
+  defaults.name = "Wave";
+  auto wave = shipauto::config::parse_topic(topics, "wave", defaults);
+  EXPECT_EQ(wave.name, "W2");
+  EXPECT_EQ(wave.reliability, shipauto::config::Reliability::kBestEffort);
+  EXPECT_EQ(wave.depth, 3);
+  EXPECT_DOUBLE_EQ(wave.deadline_ms, 250);
+  shipauto::config::parse_topic(topics, "status", defaults);
+  try {
+    doc.finish();
+    FAIL() << "expected errors";
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.issues().size(), 2u) << e.what();
+    EXPECT_EQ(e.issues()[0].key, "topics.status.reliability");
+    EXPECT_EQ(e.issues()[0].line, 3);
+    EXPECT_EQ(e.issues()[1].key, "topics.status.depth");
+  }
+}
+
+TEST(ConfigReader, SecurityNeedsItsFilesWhenEnabled) {
+  auto doc = shipauto::config::Document::parse("dds:\n  security: {enabled: true, cert: c.pem}\n", "/etc/x/s.yaml");
+  auto common = shipauto::config::parse_common(doc.root(), "x");
+  EXPECT_EQ(common.dds.security.cert, "/etc/x/c.pem");
+  EXPECT_THROW(doc.finish(), ConfigError);
+  EXPECT_EQ(doc.issues().size(), 5u);  // identity_ca, key, permissions_ca, governance, permissions
+}
+
+}  // namespace

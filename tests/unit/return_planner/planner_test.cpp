@@ -1,0 +1,447 @@
+// Unit tests of the collision-return planner (seed 001 operational method; MODELS.md
+// section 2). Every chosen plan is re-simulated here independently (RK4 on the turn ODE and
+// on the positions of own ship and targets, 0.05 s steps).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+#include "services/return_planner/core/planner.hpp"
+
+namespace shipauto::planner {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+double deg(double d) { return d * kPi / 180.0; }
+
+struct Resim {
+  double min_distance = std::numeric_limits<double>::infinity();
+  double final_offset = 0;      // after everything has settled
+  double final_course = 0;      // settled heading (unwrapped)
+  double heading_at_tbk = 0;
+  double heading_at_tkk = 0;
+  double offset_at_tkk = 0;
+};
+
+// Independent simulation of a plan: own ship (K, K', K'', x, y) by RK4 through the rudder
+// schedule of plan.first_turn / plan.final_turn; targets (K, x, y) by RK4 with K' = rate
+// of turn; distances at every step over [0, horizon].
+Resim resimulate(const ShipState& own, const Track& track, const std::vector<ShipState>& targets,
+                 const PlannerSettings& st, const Plan& plan, double h = 0.05) {
+  const TurnParams& p = st.turn;
+  const double aw = p.k_omega_per_s * p.rudder_rad;
+  std::vector<std::pair<double, double>> events;  // (time, rudder u)
+  for (const TurnCommand& c : {plan.first_turn, plan.final_turn}) {
+    if (c.dk_rad == 0) continue;
+    const double s = c.dk_rad > 0 ? 1.0 : -1.0;
+    events.push_back({c.start_s, s});
+    events.push_back({c.start_s + c.tau1_s, -s});
+    events.push_back({c.start_s + c.tau1_s + c.tau2_s, 0.0});
+  }
+  std::vector<double> stops;  // times to land on exactly
+  for (auto& e : events) stops.push_back(e.first);
+  stops.push_back(plan.t_bk_s);
+  stops.push_back(plan.t_kk_s);
+  const double t_end = std::max(st.horizon_s, plan.final_turn.start_s + 20.0 * p.t1_s + 400.0);
+  stops.push_back(st.horizon_s);
+  stops.push_back(t_end);
+  std::sort(stops.begin(), stops.end());
+
+  struct S5 {
+    double k, r, a, x, y;
+  };
+  auto own_d = [&](const S5& s, double u) {
+    return S5{s.r, s.a, (aw * u - s.r - (p.t1_s + p.t2_s) * s.a) / (p.t1_s * p.t2_s),
+              own.speed_mps * std::sin(s.k), own.speed_mps * std::cos(s.k)};
+  };
+  auto add = [](const S5& s, const S5& d, double f) {
+    return S5{s.k + f * d.k, s.r + f * d.r, s.a + f * d.a, s.x + f * d.x, s.y + f * d.y};
+  };
+  S5 o{own.course_rad, 0, 0, own.x_m, own.y_m};
+  std::vector<S5> tg;  // k, r(=rot), unused, x, y
+  for (const ShipState& t : targets) tg.push_back({t.course_rad, t.rate_of_turn_radps, 0, t.x_m, t.y_m});
+  auto tgt_d = [](const S5& s, double v) { return S5{s.r, 0, 0, v * std::sin(s.k), v * std::cos(s.k)}; };
+
+  Resim out;
+  auto measure = [&](double t) {
+    if (t > st.horizon_s + 1e-9) return;
+    for (const S5& s : tg) out.min_distance = std::min(out.min_distance, std::hypot(s.x - o.x, s.y - o.y));
+  };
+  double t = 0;
+  double u = 0;
+  std::size_t next_event = 0;
+  std::size_t next_stop = 0;
+  measure(0);
+  while (t < t_end) {
+    while (next_event < events.size() && events[next_event].first <= t + 1e-12) u = events[next_event++].second;
+    while (next_stop < stops.size() && stops[next_stop] <= t + 1e-12) ++next_stop;
+    double step = std::min(h, t_end - t);
+    if (next_stop < stops.size()) step = std::min(step, stops[next_stop] - t);
+    const S5 k1 = own_d(o, u), k2 = own_d(add(o, k1, step / 2), u), k3 = own_d(add(o, k2, step / 2), u),
+             k4 = own_d(add(o, k3, step), u);
+    o = S5{o.k + step / 6 * (k1.k + 2 * k2.k + 2 * k3.k + k4.k), o.r + step / 6 * (k1.r + 2 * k2.r + 2 * k3.r + k4.r),
+           o.a + step / 6 * (k1.a + 2 * k2.a + 2 * k3.a + k4.a), o.x + step / 6 * (k1.x + 2 * k2.x + 2 * k3.x + k4.x),
+           o.y + step / 6 * (k1.y + 2 * k2.y + 2 * k3.y + k4.y)};
+    for (std::size_t i = 0; i < tg.size(); ++i) {
+      const double v = targets[i].speed_mps;
+      S5& s = tg[i];
+      const S5 a1 = tgt_d(s, v), a2 = tgt_d(add(s, a1, step / 2), v), a3 = tgt_d(add(s, a2, step / 2), v),
+               a4 = tgt_d(add(s, a3, step), v);
+      s.k += step / 6 * (a1.k + 2 * a2.k + 2 * a3.k + a4.k);
+      s.x += step / 6 * (a1.x + 2 * a2.x + 2 * a3.x + a4.x);
+      s.y += step / 6 * (a1.y + 2 * a2.y + 2 * a3.y + a4.y);
+    }
+    t += step;
+    if (std::fabs(t - plan.t_bk_s) < 1e-9) out.heading_at_tbk = o.k;
+    if (std::fabs(t - plan.t_kk_s) < 1e-9) {
+      out.heading_at_tkk = o.k;
+      out.offset_at_tkk = cross_track_offset(track, o.x, o.y);
+    }
+    measure(t);
+  }
+  out.final_offset = cross_track_offset(track, o.x, o.y);
+  out.final_course = o.k;
+  return out;
+}
+
+// Checks every chosen plan must pass.
+void check_plan(const ShipState& own, const Track& track, const std::vector<ShipState>& targets,
+                const PlannerSettings& st, const Plan& plan) {
+  ASSERT_TRUE(plan.ok) << plan.reason;
+  EXPECT_TRUE(plan.reason.empty());
+  EXPECT_TRUE(plan.admissible);
+  EXPECT_GE(plan.min_distance_m, st.safe_distance_m);
+  EXPECT_DOUBLE_EQ(plan.safe_distance_m, st.safe_distance_m);
+  EXPECT_TRUE(plan.situation.empty());
+  EXPECT_TRUE(plan.paired_maneuver.empty());
+  ASSERT_FALSE(plan.trials.empty());
+  EXPECT_TRUE(plan.trials.back().admissible);
+  EXPECT_EQ(plan.trials.back().trajectory_type, plan.trajectory_type);
+  for (std::size_t i = 0; i + 1 < plan.trials.size(); ++i) EXPECT_FALSE(plan.trials[i].admissible);
+  // q = −sign(offset), K_b = K0 + q·α.
+  EXPECT_NEAR(plan.cross_track_m, cross_track_offset(track, own.x_m, own.y_m), 1e-9);
+  EXPECT_NEAR(wrap_signed(plan.return_course_rad - (track.course_rad + plan.turn_side * st.intercept_angle_rad)),
+              0.0, 1e-12);
+  // Times in order.
+  EXPECT_LE(plan.t_bn_s, plan.t_bk_s);
+  EXPECT_LE(plan.t_bk_s, plan.t_kn_s);
+  EXPECT_LT(plan.t_kn_s, plan.t_kk_s);
+  EXPECT_LE(plan.t_kk_s, st.horizon_s);
+  EXPECT_DOUBLE_EQ(plan.first_turn.start_s, plan.t_bn_s);
+  EXPECT_DOUBLE_EQ(plan.final_turn.start_s, plan.t_kn_s);
+  EXPECT_GE(plan.t_kn_s, plan.t_bn_s + plan.first_turn.tau1_s + plan.first_turn.tau2_s);
+  EXPECT_NEAR(std::fabs(plan.final_turn.dk_rad), st.intercept_angle_rad, 1e-12);
+  if (plan.trajectory_type == 2) {
+    EXPECT_GT(std::fabs(plan.first_turn.dk_rad), kPi);
+  } else {
+    EXPECT_LE(std::fabs(plan.first_turn.dk_rad), kPi);
+  }
+  if (plan.trajectory_type == 3) {
+    EXPECT_GE(plan.iterations, 1);
+    EXPECT_NEAR(plan.t_bn_s, plan.iterations * st.type3_step_s, 1e-9);
+  } else {
+    EXPECT_EQ(plan.iterations, 0);
+    EXPECT_EQ(plan.t_bn_s, 0.0);
+  }
+  EXPECT_LT(std::fabs(plan.final_cross_track_m), 1e-2);
+
+  const Resim r = resimulate(own, track, targets, st, plan);
+  if (!targets.empty()) {
+    EXPECT_GE(r.min_distance, st.safe_distance_m - 0.1);
+    EXPECT_NEAR(r.min_distance, plan.min_distance_m, 0.1);
+  }
+  const double kb_unwrapped = own.course_rad + plan.first_turn.dk_rad;
+  EXPECT_NEAR(r.heading_at_tbk, kb_unwrapped, 1e-6);
+  EXPECT_NEAR(r.heading_at_tkk, kb_unwrapped + plan.final_turn.dk_rad, 1e-6);
+  EXPECT_NEAR(wrap_signed(r.final_course - track.course_rad), 0.0, 1e-7);
+  EXPECT_NEAR(r.final_offset, 0.0, 0.05);
+  // At t_kk the heading first reaches K0; the overshoot after it keeps the ship close.
+  EXPECT_LT(std::fabs(r.offset_at_tkk), 50.0);
+}
+
+const Track kTrackNorth{0, 0, 0};
+
+TEST(Planner, FarTargetGivesType1) {
+  const ShipState own{2000, 0, deg(20), 7.5};
+  const std::vector<ShipState> targets{{50000, 50000, deg(200), 6}};
+  const PlannerSettings st;
+  const Plan plan = plan_return(own, kTrackNorth, targets, st);
+  check_plan(own, kTrackNorth, targets, st, plan);
+  EXPECT_EQ(plan.trajectory_type, 1);
+  EXPECT_EQ(plan.trials.size(), 1u);
+  EXPECT_EQ(plan.turn_side, -1);  // starboard of the track → turn to port
+  EXPECT_NEAR(plan.return_course_rad, deg(330), 1e-12);
+  EXPECT_LT(plan.first_turn.dk_rad, 0.0);
+  EXPECT_GT(plan.final_turn.dk_rad, 0.0);
+}
+
+TEST(Planner, NoTargetsGivesType1WithInfiniteDistance) {
+  const ShipState own{-1500, 300, deg(-15), 6};
+  const PlannerSettings st;
+  const Plan plan = plan_return(own, kTrackNorth, {}, st);
+  check_plan(own, kTrackNorth, {}, st, plan);
+  EXPECT_EQ(plan.trajectory_type, 1);
+  EXPECT_EQ(plan.turn_side, 1);
+  EXPECT_TRUE(std::isinf(plan.min_distance_m));
+}
+
+TEST(Planner, PortOffsetMirrorsStarboard) {
+  const PlannerSettings st;
+  const Plan a = plan_return({2000, 0, deg(20), 7.5}, kTrackNorth, {}, st);
+  const Plan b = plan_return({-2000, 0, deg(-20), 7.5}, kTrackNorth, {}, st);
+  ASSERT_TRUE(a.ok && b.ok);
+  EXPECT_EQ(b.turn_side, 1);
+  EXPECT_NEAR(b.return_course_rad, deg(30), 1e-12);
+  EXPECT_NEAR(a.t_bk_s, b.t_bk_s, 1e-9);
+  EXPECT_NEAR(a.t_kn_s, b.t_kn_s, 1e-6);
+  EXPECT_NEAR(a.t_kk_s, b.t_kk_s, 1e-6);
+  EXPECT_NEAR(a.first_turn.dk_rad, -b.first_turn.dk_rad, 1e-12);
+}
+
+TEST(Planner, HeadOnOnTrackGivesType2WhenType1PassesTooClose) {
+  const ShipState own{3600, 0, 0, 7.5};
+  const std::vector<ShipState> targets{{0, 8000, deg(180), 7.5}};
+  const PlannerSettings st;
+  const Plan plan = plan_return(own, kTrackNorth, targets, st);
+  check_plan(own, kTrackNorth, targets, st, plan);
+  EXPECT_EQ(plan.trajectory_type, 2);
+  ASSERT_EQ(plan.trials.size(), 2u);
+  EXPECT_LT(plan.trials[0].min_distance_m, st.safe_distance_m);
+}
+
+TEST(Planner, HeadOnOnTrackForcesType3WithIterations) {
+  const ShipState own{2500, 0, 0, 7.5};
+  const std::vector<ShipState> targets{{0, 8000, deg(180), 7.5}};
+  const PlannerSettings st;
+  const Plan plan = plan_return(own, kTrackNorth, targets, st);
+  check_plan(own, kTrackNorth, targets, st, plan);
+  EXPECT_EQ(plan.trajectory_type, 3);
+  EXPECT_GT(plan.iterations, 1);
+  ASSERT_EQ(plan.trials.size(), 2u + plan.iterations);
+  EXPECT_EQ(plan.trials[0].trajectory_type, 1);
+  EXPECT_EQ(plan.trials[1].trajectory_type, 2);
+  EXPECT_LT(plan.trials[0].min_distance_m, st.safe_distance_m);
+  EXPECT_LT(plan.trials[1].min_distance_m, st.safe_distance_m);
+  // Lengthening the evasion leg opens the distance (seed 001).
+  for (int i = 3; i < static_cast<int>(plan.trials.size()); ++i) {
+    EXPECT_GT(plan.trials[i].min_distance_m, plan.trials[i - 1].min_distance_m - 1e-6);
+  }
+}
+
+TEST(Planner, NoAdmissibleReturnWithinTheHorizon) {
+  // 1000 m off the track: even holding the course the head-on target passes inside L_d.
+  const ShipState own{1000, 0, 0, 7.5};
+  const std::vector<ShipState> targets{{0, 8000, deg(180), 7.5}};
+  const PlannerSettings st;
+  const Plan plan = plan_return(own, kTrackNorth, targets, st);
+  EXPECT_FALSE(plan.ok);
+  EXPECT_EQ(plan.reason, "no admissible return within the horizon");
+  EXPECT_FALSE(plan.admissible);
+  EXPECT_LT(plan.min_distance_m, st.safe_distance_m);
+  EXPECT_GT(plan.trials.size(), 2u);
+  EXPECT_LE(plan.trials.size(), 2u + st.max_type3_iterations);
+  for (const TypeTrial& t : plan.trials) EXPECT_FALSE(t.admissible);
+  EXPECT_TRUE(trace_plan(own, kTrackNorth, targets, st, plan).empty());
+}
+
+TEST(Planner, CrossingFromStarboard) {
+  const ShipState own{2000, 0, deg(10), 7.5};
+  const std::vector<ShipState> targets{{9000, 5000, deg(270), 6}};
+  const PlannerSettings st;
+  const Plan plan = plan_return(own, kTrackNorth, targets, st);
+  check_plan(own, kTrackNorth, targets, st, plan);
+}
+
+TEST(Planner, CrossingFromPort) {
+  const ShipState own{-2000, 0, deg(-10), 7.5};
+  const std::vector<ShipState> targets{{-8000, 3500, deg(90), 6}};
+  const PlannerSettings st;
+  const Plan plan = plan_return(own, kTrackNorth, targets, st);
+  check_plan(own, kTrackNorth, targets, st, plan);
+}
+
+TEST(Planner, CrossingTargetThatType1WouldMeet) {
+  // A target crossing the track from port where type 1 would bring own ship.
+  const ShipState own{2000, 0, deg(0), 7.5};
+  const std::vector<ShipState> targets{{-4000, 4400, deg(90), 6}};
+  const PlannerSettings st;
+  const Plan plan = plan_return(own, kTrackNorth, targets, st);
+  check_plan(own, kTrackNorth, targets, st, plan);
+  EXPECT_FALSE(plan.trials[0].admissible);
+  EXPECT_GT(plan.trajectory_type, 1);
+}
+
+TEST(Planner, OvertakingASlowerTargetOnAParallelLine) {
+  const ShipState own{2000, 0, 0, 7.5};
+  const std::vector<ShipState> targets{{-2500, 1000, 0, 4}};
+  const PlannerSettings st;
+  const Plan plan = plan_return(own, kTrackNorth, targets, st);
+  check_plan(own, kTrackNorth, targets, st, plan);
+  EXPECT_EQ(plan.trajectory_type, 1);
+}
+
+TEST(Planner, BeingOvertakenAlongTheTrack) {
+  // A faster target coming up the track from astern: returning at once puts own ship in
+  // its way; the round turn of type 2 delays the return enough for it to pass first.
+  const ShipState own{2000, 0, 0, 6};
+  const std::vector<ShipState> targets{{0, -3000, 0, 12}};
+  const PlannerSettings st;
+  const Plan plan = plan_return(own, kTrackNorth, targets, st);
+  check_plan(own, kTrackNorth, targets, st, plan);
+  EXPECT_FALSE(plan.trials[0].admissible);
+  EXPECT_EQ(plan.trajectory_type, 2);
+}
+
+TEST(Planner, SeveralTargetsIncludingATurningOne) {
+  const ShipState own{2500, -500, deg(15), 7.5};
+  const std::vector<ShipState> targets{{12000, 6000, deg(260), 6},
+                                       {0, -6000, 0, 5},
+                                       {-9000, 2000, deg(30), 4, deg(0.3)}};
+  const PlannerSettings st;
+  const Plan plan = plan_return(own, kTrackNorth, targets, st);
+  check_plan(own, kTrackNorth, targets, st, plan);
+  // min L is over all targets: the minimum of the per-target minima of the same manoeuvre.
+  double min_each = std::numeric_limits<double>::infinity();
+  for (const ShipState& t : targets) {
+    min_each = std::min(min_each, resimulate(own, kTrackNorth, {t}, st, plan).min_distance);
+  }
+  EXPECT_NEAR(plan.min_distance_m, min_each, 0.1);
+}
+
+TEST(Planner, TurningTargetThatCirclesNearTheTrack) {
+  const ShipState own{3000, 0, deg(5), 7.5};
+  // Circles with radius 5/0.005 ≈ 1 km around (~-1000, 6000).
+  const std::vector<ShipState> targets{{0, 6000, deg(180), 5, 0.005}};
+  PlannerSettings st;
+  st.safe_distance_m = 1000;
+  const Plan plan = plan_return(own, kTrackNorth, targets, st);
+  check_plan(own, kTrackNorth, targets, st, plan);
+  EXPECT_EQ(plan.trajectory_type, 3);
+}
+
+TEST(Planner, SkewedTrackAndSteepApproach) {
+  // Track on 75° through (1000, −500); own ship 4 m to starboard, heading steeply across
+  // it: type 1/2 returns cross the track inside the first turn, the planner must still end
+  // on the track on K0.
+  const Track track{1000, -500, deg(75)};
+  const double d = 4.0;
+  const ShipState own{1000 + d * std::cos(deg(75)), -500 - d * std::sin(deg(75)), deg(75 - 80), 7.5};
+  const PlannerSettings st;
+  const Plan plan = plan_return(own, track, {}, st);
+  check_plan(own, track, {}, st, plan);
+  EXPECT_EQ(plan.trajectory_type, 3);
+  EXPECT_NE(plan.trials[0].note.find("too close"), std::string::npos);
+  EXPECT_TRUE(std::isnan(plan.trials[0].min_distance_m));
+  EXPECT_EQ(plan.turn_side, 1);  // after holding, the ship has crossed to port of the track
+}
+
+TEST(Planner, OnTrackButOffCourse) {
+  const ShipState own{0, 100, deg(40), 7.5};
+  const PlannerSettings st;
+  const Plan plan = plan_return(own, kTrackNorth, {}, st);
+  check_plan(own, kTrackNorth, {}, st, plan);
+  EXPECT_EQ(plan.turn_side, -1);  // drifting to starboard → the track is to port
+}
+
+TEST(Planner, AlreadyOnTrackAndCourse) {
+  const Plan plan = plan_return({0, 100, 0, 7.5}, kTrackNorth, {}, PlannerSettings{});
+  EXPECT_FALSE(plan.ok);
+  EXPECT_EQ(plan.reason, "own ship is already on the programmed track and course");
+}
+
+TEST(Planner, InvalidInputsGiveReasons) {
+  const double nan = std::nan("");
+  const ShipState own{2000, 0, 0, 7.5};
+  const std::vector<ShipState> tg{{0, 8000, deg(180), 7.5}};
+  const PlannerSettings ok;
+  auto expect_bad = [&](const ShipState& o, const Track& tr, const std::vector<ShipState>& t,
+                        const PlannerSettings& s) {
+    const Plan p = plan_return(o, tr, t, s);
+    EXPECT_FALSE(p.ok);
+    EXPECT_FALSE(p.reason.empty());
+    EXPECT_TRUE(p.trials.empty());
+  };
+  expect_bad({2000, 0, 0, 0}, kTrackNorth, tg, ok);  // zero own speed
+  expect_bad({2000, 0, 0, -3}, kTrackNorth, tg, ok);
+  expect_bad({nan, 0, 0, 7.5}, kTrackNorth, tg, ok);
+  expect_bad({2000, 0, nan, 7.5}, kTrackNorth, tg, ok);
+  expect_bad(own, Track{0, nan, 0}, tg, ok);
+  expect_bad(own, kTrackNorth, {{0, 8000, nan, 7.5}}, ok);
+  expect_bad(own, kTrackNorth, {{0, 8000, 0, -1}}, ok);
+  expect_bad(own, kTrackNorth, {{0, 8000, 0, 5, nan}}, ok);
+  PlannerSettings s = ok;
+  s.dt_s = 0;
+  expect_bad(own, kTrackNorth, tg, s);
+  s = ok;
+  s.horizon_s = nan;
+  expect_bad(own, kTrackNorth, tg, s);
+  s = ok;
+  s.intercept_angle_rad = 0;
+  expect_bad(own, kTrackNorth, tg, s);
+  s = ok;
+  s.intercept_angle_rad = deg(100);
+  expect_bad(own, kTrackNorth, tg, s);
+  s = ok;
+  s.safe_distance_m = -1;
+  expect_bad(own, kTrackNorth, tg, s);
+  s = ok;
+  s.turn.t1_s = 0;
+  expect_bad(own, kTrackNorth, tg, s);
+  s = ok;
+  s.turn.rudder_rad = nan;
+  expect_bad(own, kTrackNorth, tg, s);
+  s = ok;
+  s.max_type3_iterations = -1;
+  expect_bad(own, kTrackNorth, tg, s);
+  s = ok;
+  s.type3_step_s = 0;
+  expect_bad(own, kTrackNorth, tg, s);
+  s = ok;
+  s.dt_s = 1e-6;  // 1.8e9 steps
+  expect_bad(own, kTrackNorth, tg, s);
+  EXPECT_TRUE(validate_settings(ok).empty());
+}
+
+TEST(Planner, TraceFollowsThePlan) {
+  const ShipState own{2000, 0, deg(10), 7.5};
+  const std::vector<ShipState> targets{{9000, 5000, deg(270), 6}};
+  const PlannerSettings st;
+  const Plan plan = plan_return(own, kTrackNorth, targets, st);
+  ASSERT_TRUE(plan.ok);
+  const std::vector<TraceSample> tr = trace_plan(own, kTrackNorth, targets, st, plan);
+  ASSERT_EQ(tr.size(), 1801u);
+  EXPECT_EQ(tr.front().t_s, 0.0);
+  EXPECT_DOUBLE_EQ(tr.front().x_m, own.x_m);
+  EXPECT_NEAR(tr.back().t_s, st.horizon_s, 1e-9);
+  double min_d = std::numeric_limits<double>::infinity();
+  for (const TraceSample& s : tr) {
+    ASSERT_EQ(s.targets.size(), 1u);
+    min_d = std::min(min_d, s.min_target_distance_m);
+  }
+  EXPECT_GE(min_d, plan.min_distance_m - 1e-9);
+  EXPECT_NEAR(min_d, plan.min_distance_m, 1.0);
+  EXPECT_NEAR(tr.back().cross_track_m, 0.0, 1e-2);
+  EXPECT_NEAR(wrap_signed(tr.back().course_rad), 0.0, 1e-7);
+}
+
+TEST(Planner, OneTargetPlanCostsWellUnderAMillisecond) {
+  const ShipState own{2000, 0, deg(10), 7.5};
+  const std::vector<ShipState> targets{{9000, 5000, deg(270), 6}};
+  const PlannerSettings st;  // dt 1 s, horizon 1800 s
+  Plan plan = plan_return(own, kTrackNorth, targets, st);
+  ASSERT_TRUE(plan.ok);
+  const int n = 200;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < n; ++i) plan = plan_return(own, kTrackNorth, targets, st);
+  const auto t1 = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count() / n;
+  std::printf("one full plan (type %d, 1 target, dt 1 s, 1800 s): %.3f ms\n", plan.trajectory_type, ms);
+  EXPECT_LT(ms, 1.0);
+}
+
+}  // namespace
+}  // namespace shipauto::planner
