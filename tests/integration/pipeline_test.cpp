@@ -98,7 +98,7 @@ struct Observer {
   // A status computed on a tracked wave: non-zero moments, fresh inputs.
   bool assessed() const {
     return last_status.inputs_fresh() && last_status.restoring_moment_calm_Nm() > 0 &&
-           last_status.reason().find("calm water") == std::string::npos;
+           last_status.reason().find("assessed in calm water") == std::string::npos;
   }
 
   dds::Participant participant;

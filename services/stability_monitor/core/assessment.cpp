@@ -229,8 +229,9 @@ Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
     out.reason = "normal: upright and no reference heels configured, nothing to judge";
   }
   if (!out.current_heel_judged && driver != nullptr) {
-    out.reason += "; current heel " + deg(abs_heel) + " is below " +
-                  deg(settings.min_current_heel_rad) + ": only the reference heels decide";
+    out.reason += "; current heel " + format("%.3g deg", shipauto::rad_to_deg(abs_heel)) +
+                  " is below " + format("%.3g deg", shipauto::rad_to_deg(settings.min_current_heel_rad)) +
+                  ": only the reference heels decide";
   }
   if (out.heading_capped) {
     out.reason += "; near beam seas (|cos q| = " + format("%.3f", abs_cos) + " < " +

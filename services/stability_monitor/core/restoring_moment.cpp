@@ -43,7 +43,7 @@ using shipauto::kPi;
 using shipauto::kTwoPi;
 
 constexpr double kHalfPi = 0.5 * kPi;
-constexpr int kSeriesTerms = 16;  // enough for 1e-18 relative at h = 1 (9^i / (2i+1)! decay)
+constexpr int kSeriesTerms = 13;  // longest series needed (K3) for h ≤ 1
 
 // Power-series coefficients in h² of
 //   K1(h) = ∫₀ʰ (1 − cos ψ)  dψ = h − sin h
@@ -96,9 +96,13 @@ constexpr SeriesTables make_series_tables() {
 
 constexpr SeriesTables kSeries = make_series_tables();
 
+// Σ_{j<n} a_j x^j; n is the number of terms needed for full double precision at h = 1
+// (the first omitted term is below 1e-18 of the sum).
+template <int n>
 inline double horner(const std::array<double, kSeriesTerms>& a, double x) {
-  double r = 0.0;
-  for (int j = kSeriesTerms - 1; j >= 0; --j) r = r * x + a[j];
+  static_assert(n <= kSeriesTerms, "series table too short");
+  double r = a[n - 1];
+  for (int j = n - 2; j >= 0; --j) r = r * x + a[j];
   return r;
 }
 
@@ -117,10 +121,10 @@ inline Moments moments(double sa, double ca, double h) {
     const double h2 = h * h;
     const double h3 = h2 * h;
     const double h5 = h3 * h2;
-    k1 = h3 * horner(kSeries.k1, h2);
-    k2 = h5 * horner(kSeries.k2, h2);
-    k3 = h5 * h2 * horner(kSeries.k3, h2);
-    ch = h2 * horner(kSeries.c1, h2);
+    k1 = h3 * horner<10>(kSeries.k1, h2);
+    k2 = h5 * horner<12>(kSeries.k2, h2);
+    k3 = h5 * h2 * horner<13>(kSeries.k3, h2);
+    ch = h2 * horner<10>(kSeries.c1, h2);
   } else {
     const double sh = std::sin(h);
     const double co = std::cos(h);

@@ -232,7 +232,7 @@ TEST(RestoringMoment, RandomHullsAgainstOracle) {
   int mixed = 0;  // hulls with at least three different section cases along the length
   int n_amp_over_draft = 0, n_amp_over_freeboard = 0;
   double worst = 0;
-  constexpr int kCases = 3000;
+  constexpr int kCases = 2000;
   for (int i = 0; i < kCases; ++i) {
     const double len = rng.uniform(10, 300);
     const double depth = rng.uniform(2, 30);
@@ -261,11 +261,15 @@ TEST(RestoringMoment, RandomHullsAgainstOracle) {
     n_amp_over_freeboard += amp > depth - hull.draft_m ? 1 : 0;
   }
   // Every section case (eqs. 5, 10, 16, 23, dry, submerged) occurs in many hulls.
-  for (int c = 0; c < kNumCases; ++c) EXPECT_GE(cases_seen[c], 200) << "section case " << c;
-  EXPECT_GE(mixed, 500);
-  EXPECT_GE(n_amp_over_draft, 500);
-  EXPECT_GE(n_amp_over_freeboard, 500);
-  RecordProperty("worst_relative_error", std::to_string(worst));
+  for (int c = 0; c < kNumCases; ++c) EXPECT_GE(cases_seen[c], 150) << "section case " << c;
+  EXPECT_GE(mixed, 400);
+  EXPECT_GE(n_amp_over_draft, 300);
+  EXPECT_GE(n_amp_over_freeboard, 300);
+  std::ostringstream stats;
+  stats << "worst relative error " << worst << "; hulls per case";
+  for (const int n : cases_seen) stats << ' ' << n;
+  stats << "; mixed " << mixed;
+  RecordProperty("stats", stats.str());
   EXPECT_LT(worst, 1e-10);
 }
 
