@@ -56,9 +56,12 @@ class Watcher {
       ++status_count_;
       const int level = static_cast<int>(s.level());
       if (level >= 0 && level < 4) ++levels_[level];
+      if (!s.inputs_fresh()) {
+        ++stale_count_;
+        return;  // the range below is of assessed moments only
+      }
       if (!min_moment_ || s.restoring_moment_Nm() < *min_moment_) min_moment_ = s.restoring_moment_Nm();
       if (!max_moment_ || s.restoring_moment_Nm() > *max_moment_) max_moment_ = s.restoring_moment_Nm();
-      if (!s.inputs_fresh()) ++stale_count_;
     });
     wave_reader_.take([this](const shipauto::WaveEstimate& s, const auto&) {
       wave_ = s;
@@ -104,7 +107,7 @@ class Watcher {
     out += fmt::format("StabilityStatus samples: {} (NORMAL {}, CAUTION {}, WARNING {}, ALARM {}; not fresh {})\n",
                        status_count_, levels_[0], levels_[1], levels_[2], levels_[3], stale_count_);
     if (min_moment_) {
-      out += fmt::format("restoring moment M_x seen: {:.4e} .. {:.4e} N·m\n", *min_moment_, *max_moment_);
+      out += fmt::format("restoring moment M_x seen with fresh inputs: {:.4e} .. {:.4e} N·m\n", *min_moment_, *max_moment_);
     }
     if (status_) out += fmt::format("last stability status: {} - {}\n", level_name(status_->level()), status_->reason());
     out += fmt::format("WaveEstimate samples: {}\n", wave_count_);

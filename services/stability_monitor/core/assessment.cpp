@@ -44,20 +44,28 @@ struct Judged {
 
 const char* threshold_name(Level level) {
   switch (level) {
-    case Level::kCaution: return "caution";
-    case Level::kWarning: return "warning";
-    case Level::kAlarm: return "alarm";
-    case Level::kNormal: break;
+    case Level::kCaution:
+      return "caution";
+    case Level::kWarning:
+      return "warning";
+    case Level::kAlarm:
+      return "alarm";
+    case Level::kNormal:
+      break;
   }
   return "normal";
 }
 
 double threshold_of(Level level, const AssessmentSettings& s) {
   switch (level) {
-    case Level::kCaution: return s.caution_reduction_pct;
-    case Level::kWarning: return s.warning_reduction_pct;
-    case Level::kAlarm: return s.alarm_reduction_pct;
-    case Level::kNormal: break;
+    case Level::kCaution:
+      return s.caution_reduction_pct;
+    case Level::kWarning:
+      return s.warning_reduction_pct;
+    case Level::kAlarm:
+      return s.alarm_reduction_pct;
+    case Level::kNormal:
+      break;
   }
   return kNaN;
 }
@@ -70,8 +78,7 @@ std::string explain(const Judged& j, const AssessmentSettings& s) {
   if (std::isfinite(j.reduction_pct)) r += ", reduction " + pct(j.reduction_pct);
   if (j.level == Level::kNormal) {
     r += " (below the caution threshold " + pct(s.caution_reduction_pct) + ")";
-  } else if (j.min_Nm <= s.alarm_min_moment_Nm &&
-             !(j.reduction_pct >= s.alarm_reduction_pct)) {
+  } else if (j.min_Nm <= s.alarm_min_moment_Nm && !(j.reduction_pct >= s.alarm_reduction_pct)) {
     r += " (minimum at or below the alarm limit " + nm(s.alarm_min_moment_Nm) + ")";
   } else {
     r += " (" + std::string(threshold_name(j.level)) + " threshold " +
@@ -94,10 +101,14 @@ Assessment invalid_assessment(const std::string& why) {
 
 const char* to_string(Level level) {
   switch (level) {
-    case Level::kNormal: return "normal";
-    case Level::kCaution: return "caution";
-    case Level::kWarning: return "warning";
-    case Level::kAlarm: return "alarm";
+    case Level::kNormal:
+      return "normal";
+    case Level::kCaution:
+      return "caution";
+    case Level::kWarning:
+      return "warning";
+    case Level::kAlarm:
+      return "alarm";
   }
   return "unknown";
 }
@@ -163,8 +174,8 @@ Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
 
   Assessment out{};
   // 1. Phase now (seed 000, eqs. 3–4).
-  out.phase_now_rad = shipauto::wrap_two_pi(
-      wave.phase_rad + wave.encounter_frequency_radps * seconds_since_wave_stamp);
+  out.phase_now_rad = shipauto::wrap_two_pi(wave.phase_rad + wave.encounter_frequency_radps *
+                                                                 seconds_since_wave_stamp);
 
   // 2. Profile along the hull: length λ/|cos q| (capped), mirrored in following seas.
   const double cos_q = std::cos(wave.relative_heading_rad);
@@ -182,8 +193,7 @@ Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
   const double abs_heel = std::fabs(heel_rad);
   const double amp = wave.amplitude_m;
   const double lam = out.effective_wavelength_m;
-  out.moment_now_Nm =
-      restoring_moment(hull, abs_heel, {amp, lam, out.effective_phase_rad}, water);
+  out.moment_now_Nm = restoring_moment(hull, abs_heel, {amp, lam, out.effective_phase_rad}, water);
   out.moment_calm_Nm = calm_water_moment(hull, abs_heel, water);
   out.moment_min_Nm = minimum_over_phase(hull, abs_heel, amp, lam, water).moment_Nm;
   out.current_heel_judged = abs_heel >= settings.min_current_heel_rad && out.moment_calm_Nm > 0.0;
@@ -230,7 +240,8 @@ Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
   }
   if (!out.current_heel_judged && driver != nullptr) {
     out.reason += "; current heel " + format("%.3g deg", shipauto::rad_to_deg(abs_heel)) +
-                  " is below " + format("%.3g deg", shipauto::rad_to_deg(settings.min_current_heel_rad)) +
+                  " is below " +
+                  format("%.3g deg", shipauto::rad_to_deg(settings.min_current_heel_rad)) +
                   ": only the reference heels decide";
   }
   if (out.heading_capped) {

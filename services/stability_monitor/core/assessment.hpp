@@ -54,7 +54,7 @@ enum class Level { kNormal, kCaution, kWarning, kAlarm };  // ordered: worse is 
 // "normal", "caution", "warning", "alarm".
 const char* to_string(Level level);
 
-struct WaveState {  // from the wave estimator
+struct WaveState {      // from the wave estimator
   double amplitude_m;   // A ≥ 0
   double wavelength_m;  // λ > 0 (true wavelength, not projected)
   // q: direction the wave comes FROM relative to the bow, clockwise; 0 head seas,
@@ -94,13 +94,13 @@ struct HeelAssessment {
 
 struct Assessment {
   // At the current heel (restoring sense, |θ|):
-  double moment_now_Nm;   // M_x at the propagated phase
-  double moment_min_Nm;   // min over one encounter period
-  double moment_calm_Nm;  // calm water
-  double reduction_pct;   // NaN when |θ| < min_current_heel_rad
+  double moment_now_Nm;                   // M_x at the propagated phase
+  double moment_min_Nm;                   // min over one encounter period
+  double moment_calm_Nm;                  // calm water
+  double reduction_pct;                   // NaN when |θ| < min_current_heel_rad
   std::vector<HeelAssessment> reference;  // one per reference heel, in settings order
   Level level;
-  std::string reason;  // what drove the level (heel, reduction, threshold) plus notes
+  std::string reason;             // what drove the level (heel, reduction, threshold) plus notes
   double phase_now_rad;           // Δ(now) at x = 0 in the wave's own frame, [0, 2π)
   double effective_wavelength_m;  // λ_eff = λ / max(|cos q|, min_abs_cos_heading)
   // Added detail:

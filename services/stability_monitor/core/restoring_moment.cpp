@@ -143,8 +143,8 @@ inline Moments moments(double sa, double ca, double h) {
   Moments m;
   m.j1 = ca * ch - sa * k1;
   m.j2 = ca * ca * int_s2 - ca * sa * ch2 + sa * sa * k2;
-  m.j3 = ca * ca * ca * int_s3 - 3.0 * ca * ca * sa * int_s2c + ca * sa * sa * ch3 -
-         sa * sa * sa * k3;
+  m.j3 =
+      ca * ca * ca * int_s3 - 3.0 * ca * ca * sa * int_s2c + ca * sa * sa * ch3 - sa * sa * sa * k3;
   return m;
 }
 
@@ -227,7 +227,7 @@ Breakpoints make_breakpoints(const Model& md) {
   bp.p[bp.n++] = {kTwoPi, 0.0, 1.0};
   for (const double c : md.crossings) {
     if (!(c > -1.0 && c < 1.0)) continue;
-    const double a = std::asin(c);                        // (−π/2, π/2)
+    const double a = std::asin(c);                          // (−π/2, π/2)
     const double cos_a = std::sqrt((1.0 - c) * (1.0 + c));  // no cancellation near |c| = 1
     // The crossing values of s are used exactly (they are the constants themselves).
     bp.p[bp.n++] = {a >= 0.0 ? a : a + kTwoPi, c, cos_a};
@@ -399,8 +399,8 @@ double calm_water_moment(const Hull& hull, double heel_rad, const Water& water) 
   const double abs_heel = std::fabs(heel_rad);
   if (abs_heel < kUprightHeelRad) return 0.0;
   const double t = std::tan(abs_heel);
-  const double m = water.density_kgpm3 * water.gravity_mps2 * t * hull.length_m *
-                   calm_section_over_t(hull, t);
+  const double m =
+      water.density_kgpm3 * water.gravity_mps2 * t * hull.length_m * calm_section_over_t(hull, t);
   return heel_rad < 0.0 ? -m : m;
 }
 
@@ -432,10 +432,10 @@ double restoring_moment(const Hull& hull, double heel_rad, const WaveProfile& wa
   md.inv_t = 1.0 / t;
   md.deck_num = h - d + half_tb;
   md.bottom_num = d + half_tb;
-  md.crossings = {(h - d + half_tb) / amp,    // u_deck = 0: section fully submerged beyond
-                  (h - d - half_tb) / amp,    // u_deck = B: deck edge reaches the water
-                  (half_tb - d) / amp,        // u_bottom = B: bilge leaves the water
-                  (-half_tb - d) / amp};      // u_bottom = 0: section dry beyond
+  md.crossings = {(h - d + half_tb) / amp,  // u_deck = 0: section fully submerged beyond
+                  (h - d - half_tb) / amp,  // u_deck = B: deck edge reaches the water
+                  (half_tb - d) / amp,      // u_bottom = B: bilge leaves the water
+                  (-half_tb - d) / amp};    // u_bottom = 0: section dry beyond
   const Breakpoints bp = make_breakpoints(md);
 
   // x = 0..L is φ = Δ..Δ + kL: whole periods (identical integrals) plus a remainder.
@@ -450,8 +450,8 @@ double restoring_moment(const Hull& hull, double heel_rad, const WaveProfile& wa
   if (rem_len > 0.0) {
     const double p0 = shipauto::wrap_two_pi(delta);
     const double p1 = p0 + k * rem_len;
-    sum += integrate_phase(md, bp, {p0, std::sin(p0), std::cos(p0)},
-                           {p1, std::sin(p1), std::cos(p1)});
+    sum +=
+        integrate_phase(md, bp, {p0, std::sin(p0), std::cos(p0)}, {p1, std::sin(p1), std::cos(p1)});
   }
   return sign * water.density_kgpm3 * water.gravity_mps2 * t / k * sum;
 }

@@ -33,8 +33,8 @@ double brute_force_moment(const Hull& hull, double heel, double amp, double kx, 
     const auto wet = [&](double y) { return w * y * y / 2 + t * y * y * y / 3; };
     return wet(yh) - wet(y0) + h * (hi * hi - yh * yh) / 2;
   };
-  static const double xg[5] = {-0.9061798459386640, -0.5384693101056831, 0.0,
-                               0.5384693101056831, 0.9061798459386640};
+  static const double xg[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                               0.9061798459386640};
   static const double wg[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
                                0.4786286704993665, 0.2369268850561891};
   constexpr int kPanels = 20000;
@@ -72,7 +72,7 @@ TEST(Assessment, LevelForThresholds) {
   EXPECT_EQ(level_for(20, 1e6, s), Level::kWarning);
   EXPECT_EQ(level_for(30, 1e6, s), Level::kAlarm);
   EXPECT_EQ(level_for(-5, 1e6, s), Level::kNormal);  // the wave can also add moment
-  EXPECT_EQ(level_for(5, 0.0, s), Level::kAlarm);     // no restoring at some phase
+  EXPECT_EQ(level_for(5, 0.0, s), Level::kAlarm);    // no restoring at some phase
   EXPECT_EQ(level_for(NAN, 1e6, s), Level::kNormal);
   EXPECT_EQ(level_for(NAN, -1.0, s), Level::kAlarm);
 }
@@ -88,10 +88,9 @@ TEST(Assessment, LevelsFromReferenceHeelThresholds) {
     double caution, warning, alarm;
     Level expected;
   };
-  for (const Row row : {Row{r + 1, r + 2, r + 3, Level::kNormal},
-                        Row{r - 1, r + 1, r + 2, Level::kCaution},
-                        Row{r - 2, r - 1, r + 1, Level::kWarning},
-                        Row{r - 3, r - 2, r - 1, Level::kAlarm}}) {
+  for (const Row row :
+       {Row{r + 1, r + 2, r + 3, Level::kNormal}, Row{r - 1, r + 1, r + 2, Level::kCaution},
+        Row{r - 2, r - 1, r + 1, Level::kWarning}, Row{r - 3, r - 2, r - 1, Level::kAlarm}}) {
     AssessmentSettings s = only_reference(ref);
     s.caution_reduction_pct = row.caution;
     s.warning_reduction_pct = row.warning;
@@ -123,8 +122,7 @@ TEST(Assessment, WorstHeelDrivesTheLevel) {
   EXPECT_EQ(a.level, worst);
   EXPECT_TRUE(contains(a.reason, std::string(to_string(a.level)) + ": at ")) << a.reason;
   EXPECT_NEAR(a.moment_calm_Nm, calm_water_moment(kShip, deg(25)), 1e-6);
-  EXPECT_NEAR(a.reduction_pct, (a.moment_calm_Nm - a.moment_min_Nm) / a.moment_calm_Nm * 100,
-              1e-9);
+  EXPECT_NEAR(a.reduction_pct, (a.moment_calm_Nm - a.moment_min_Nm) / a.moment_calm_Nm * 100, 1e-9);
   EXPECT_LE(a.moment_min_Nm, a.moment_now_Nm + 1e-6);
 }
 
@@ -200,7 +198,8 @@ TEST(Assessment, BeamSeasCapTheProjectedWavelength) {
   EXPECT_TRUE(a.heading_capped);
   EXPECT_NEAR(a.effective_wavelength_m, 320, 1e-9);
   // Just outside the cap the projection is used as is.
-  const Assessment b = assess(kShip, deg(10), {3, 80, deg(80), 0.0, 0.6}, 0.0, AssessmentSettings{});
+  const Assessment b =
+      assess(kShip, deg(10), {3, 80, deg(80), 0.0, 0.6}, 0.0, AssessmentSettings{});
   EXPECT_FALSE(b.heading_capped);
   EXPECT_NEAR(b.effective_wavelength_m, 80 / std::cos(deg(80)), 1e-9);
   EXPECT_FALSE(contains(b.reason, "capped"));

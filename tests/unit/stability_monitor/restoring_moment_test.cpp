@@ -52,7 +52,7 @@ SectionCase classify(long double w, long double t, long double b, long double h)
   const long double y1 = (h - w) / t, y2 = -w / t;
   if (y2 >= b / 2) return kDry;
   if (y1 <= -b / 2) return kSubmerged;
-  const bool deck = y1 < b / 2, bottom = y2 > -b / 2;
+  const bool deck = y1<b / 2, bottom = y2> - b / 2;
   if (deck && bottom) return kDeckBottom;
   if (deck) return kSideDeck;
   if (bottom) return kSideBottom;
@@ -237,8 +237,8 @@ TEST(RestoringMoment, RandomHullsAgainstOracle) {
     const double len = rng.uniform(10, 300);
     const double depth = rng.uniform(2, 30);
     const Hull hull{len, rng.uniform(3, 50), depth, depth * rng.uniform(0.03, 0.97)};
-    const double heel = rng.uniform(0, 1) < 0.1 ? std::pow(10.0, rng.uniform(-4, -2))
-                                                : deg(rng.uniform(0.5, 88));
+    const double heel =
+        rng.uniform(0, 1) < 0.1 ? std::pow(10.0, rng.uniform(-4, -2)) : deg(rng.uniform(0.5, 88));
     const double amp = rng.uniform(0, 1) < 0.05 ? 0.0 : rng.uniform(0, 1.3) * depth;
     const double lambda = len * std::pow(10.0, rng.uniform(-1.3, 1.3));
     const double phase = rng.uniform(-10, 10);
@@ -250,7 +250,8 @@ TEST(RestoringMoment, RandomHullsAgainstOracle) {
         << "case " << i << ": L=" << hull.length_m << " B=" << hull.beam_m << " H=" << depth
         << " T=" << hull.draft_m << " heel=" << heel << " A=" << amp << " lambda=" << lambda
         << " phase=" << phase;
-    if (std::fabs(expected) > 1.0) worst = std::max(worst, std::fabs(m - expected) / std::fabs(expected));
+    if (std::fabs(expected) > 1.0)
+      worst = std::max(worst, std::fabs(m - expected) / std::fabs(expected));
     int distinct = 0;
     for (int c = 0; c < kNumCases; ++c) {
       cases_seen[c] += o.seen[c] ? 1 : 0;
@@ -306,8 +307,7 @@ TEST(RestoringMoment, StillWaterBothSidesWetIsEquationSix) {
   Rng rng;
   for (int i = 0; i < 500; ++i) {
     const double depth = rng.uniform(3, 25);
-    const Hull hull{rng.uniform(10, 300), rng.uniform(3, 40), depth,
-                    depth * rng.uniform(0.1, 0.9)};
+    const Hull hull{rng.uniform(10, 300), rng.uniform(3, 40), depth, depth * rng.uniform(0.1, 0.9)};
     const double limit = std::min(std::atan(2 * hull.draft_m / hull.beam_m),
                                   std::atan(2 * (depth - hull.draft_m) / hull.beam_m));
     const double heel = limit * rng.uniform(0.001, 0.999);
@@ -390,10 +390,10 @@ TEST(RestoringMoment, ContinuousWhereSectionCasesAppear) {
   const Hull hull{100, 13, 10, 4};
   const double heel = deg(10);
   const double tb2 = std::tan(heel) * hull.beam_m / 2;
-  const std::array<double, 4> touch{hull.depth_m - tb2 - hull.draft_m,   // crest at deck edge
-                                    hull.depth_m + tb2 - hull.draft_m,   // crest submerges
-                                    hull.draft_m - tb2,                  // trough at bilge
-                                    hull.draft_m + tb2};                 // trough dries
+  const std::array<double, 4> touch{hull.depth_m - tb2 - hull.draft_m,  // crest at deck edge
+                                    hull.depth_m + tb2 - hull.draft_m,  // crest submerges
+                                    hull.draft_m - tb2,                 // trough at bilge
+                                    hull.draft_m + tb2};                // trough dries
   for (const double a0 : touch) {
     for (const double lambda : {60.0, 100.0, 230.0}) {
       for (const double phase : {0.0, 1.0, 4.0}) {
@@ -405,8 +405,7 @@ TEST(RestoringMoment, ContinuousWhereSectionCasesAppear) {
         // Slopes on both sides agree (m is C¹ in the waterline).
         const double d = 1e-4 * a0;
         const double left = (m(a0) - m(a0 - d)) / d, right = (m(a0 + d) - m(a0)) / d;
-        EXPECT_NEAR(left, right, 1e-2 * std::fabs(mid) / a0 + 0.05 * std::fabs(left))
-            << "A=" << a0;
+        EXPECT_NEAR(left, right, 1e-2 * std::fabs(mid) / a0 + 0.05 * std::fabs(left)) << "A=" << a0;
       }
     }
   }
@@ -467,8 +466,7 @@ TEST(MinimumOverPhase, AgreesWithDenseSweep) {
   Rng rng;
   for (int i = 0; i < 150; ++i) {
     const double depth = rng.uniform(3, 25);
-    const Hull hull{rng.uniform(20, 250), rng.uniform(4, 40), depth,
-                    depth * rng.uniform(0.1, 0.9)};
+    const Hull hull{rng.uniform(20, 250), rng.uniform(4, 40), depth, depth * rng.uniform(0.1, 0.9)};
     const double heel = deg(rng.uniform(1, 80));
     const double amp = rng.uniform(0.1, 1.2) * depth;
     const double lambda = hull.length_m * std::pow(10.0, rng.uniform(-1, 1));
