@@ -26,3 +26,5 @@ shipauto_test(recorder_storage_test unit SOURCES unit/recorder/storage_test.cpp 
 shipauto_test(launch_test unit SOURCES unit/cli/launch_test.cpp LIBS cli_lib)
 shipauto_test(pipeline_test integration SOURCES integration/pipeline_test.cpp integration/process.cpp
               LIBS cli_lib TIMEOUT 300)
+shipauto_test(transport_test integration SOURCES integration/transport_test.cpp integration/process.cpp
+              LIBS shipauto_dds shipauto_idl TIMEOUT 120)
