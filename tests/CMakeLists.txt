@@ -16,6 +16,7 @@ endfunction()
 
 shipauto_test(config_test unit SOURCES unit/common/config_test.cpp LIBS stability_monitor_lib)
 shipauto_test(stability_core_test unit SOURCES unit/stability_monitor/restoring_moment_test.cpp
+              unit/stability_monitor/assessment_test.cpp
               LIBS stability_monitor_core)
 shipauto_test(wave_core_test unit SOURCES unit/wave_estimator/wave_estimator_test.cpp
               unit/simulator/wave_field_test.cpp LIBS wave_estimator_core simulator_core)
