@@ -164,6 +164,7 @@ void StabilityMonitorNode::on_tick() {
 }
 
 std::string StabilityMonitorNode::status() const {
+  if (status_writer_.written() == 0) return "starting: no status published yet";
   return fmt::format("{} heel {:.1f} deg: M_x {:.4g} N·m, min {:.4g}, calm {:.4g} ({:.1f} % reduction), inputs {}; "
                      "{} statuses written, {} samples dropped",
                      level_name(last_.level()), last_.heel_deg(), last_.restoring_moment_Nm(),

@@ -53,8 +53,7 @@ TEST(ConfigErrors, MissingFile) {
 TEST(ConfigErrors, BadYamlSyntaxGivesThePosition) {
   const std::string f = fixture("bad_syntax.yaml");
   const std::string error = monitor_error(f);
-  EXPECT_NE(error.find(f + ":"), std::string::npos) << error;
-  EXPECT_NE(error.find("YAML syntax error"), std::string::npos) << error;
+  EXPECT_NE(error.find(f + ":2:5: YAML syntax error"), std::string::npos) << error;
 }
 
 TEST(ConfigErrors, BinaryGarbageIsRejected) {
