@@ -95,10 +95,7 @@ void ReturnPlannerNode::replan(StampNs now) {
       it = targets_.erase(it);
       continue;
     }
-    planner::ShipState t = it->second.state;
-    t.x_m += t.speed_mps * std::sin(t.course_rad) * age_s;
-    t.y_m += t.speed_mps * std::cos(t.course_rad) * age_s;
-    targets.push_back(t);
+    targets.push_back(planner::advance_ship(it->second.state, age_s));
     ++it;
   }
   const planner::ShipState own{own_->x_m(), own_->y_m(), deg_to_rad(own_->course_deg()), own_->speed_mps(),

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <limits>
 
+#include "common/core/angles.hpp"
+
 namespace shipauto::planner {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -184,7 +184,7 @@ Exposure simulate_exposure(const YawDynamics& dyn, const Schedule& sch, const Sh
     double nearest = kInf;
     TraceSample* ts = nullptr;
     if (trace) {
-      trace->push_back(TraceSample{t, sim.x(), sim.y(), wrap_course(sim.yaw().heading_rad),
+      trace->push_back(TraceSample{t, sim.x(), sim.y(), wrap_two_pi(sim.yaw().heading_rad),
                                    sim.yaw().yaw_rate_radps,
                                    cross_track_offset(*track, sim.x(), sim.y()), kNaN, {}});
       ts = &trace->back();
@@ -264,7 +264,7 @@ struct Candidate {
 int side_to_track(const Track& track, double x, double y, double k) {
   const double d = cross_track_offset(track, x, y);
   if (std::fabs(d) > kOnTrackM) return d > 0.0 ? -1 : 1;
-  const double rel = wrap_signed(k - track.course_rad);
+  const double rel = wrap_pi(k - track.course_rad);
   if (std::fabs(rel) <= kOnCourseRad) return 0;
   const double drift = std::sin(rel);  // d' / V, + drifting to starboard
   if (drift != 0.0) return drift > 0.0 ? -1 : 1;
@@ -291,7 +291,7 @@ Candidate build_candidate(const Context& cx, int type, double hold) {
   }
   const double alpha = st.intercept_angle_rad;
   c.k_b = k0 + c.q * alpha;
-  double dk1 = wrap_signed(c.k_b - kv);  // the short way (type 1, 3)
+  double dk1 = wrap_pi(c.k_b - kv);  // the short way (type 1, 3)
   if (type == 2) {
     dk1 = dk1 > 0.0 ? dk1 - kTwoPi : (dk1 < 0.0 ? dk1 + kTwoPi : -c.q * kTwoPi);
   } else if (std::fabs(dk1) < kMinTurnRad) {
@@ -467,7 +467,7 @@ Plan plan_return(const ShipState& own, const Track& programmed,
     plan.ok = true;
     plan.reason.clear();
     plan.trajectory_type = type;
-    plan.return_course_rad = wrap_course(c.k_b);
+    plan.return_course_rad = wrap_two_pi(c.k_b);
     plan.t_bn_s = c.t_bn;
     plan.t_bk_s = c.t_bk;
     plan.t_kn_s = c.t_kn;

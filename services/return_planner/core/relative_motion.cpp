@@ -3,12 +3,12 @@
 #include <cmath>
 #include <limits>
 
+#include "common/core/angles.hpp"
+
 namespace shipauto::planner {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
 // |ω·t| below this: straight-line motion (the circle formula would lose precision).
 constexpr double kStraightTurnAngleRad = 1e-9;
 
@@ -18,17 +18,6 @@ bool finite_state(const ShipState& s) {
 }
 
 }  // namespace
-
-double wrap_course(double rad) {
-  double r = std::fmod(rad, kTwoPi);
-  if (r < 0.0) r += kTwoPi;
-  return r >= kTwoPi ? 0.0 : r;
-}
-
-double wrap_signed(double rad) {
-  const double r = wrap_course(rad);
-  return r > kPi ? r - kTwoPi : r;
-}
 
 RelativeMotion relative_motion(const ShipState& own, const ShipState& target) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -59,7 +48,7 @@ RelativeMotion relative_motion(const ShipState& own, const ShipState& target) {
     return out;
   }
   out.defined = true;
-  out.relative_course_rad = wrap_course(std::atan2(vx, vy));
+  out.relative_course_rad = wrap_two_pi(std::atan2(vx, vy));
   const double dk = own.course_rad - target.course_rad;  // ΔK = Kv − Kc
   const double c = std::cos(dk);
   const double s = std::sin(dk);
@@ -99,7 +88,7 @@ ShipState advance_ship(const ShipState& ship, double t) {
   if (std::fabs(turn) < kStraightTurnAngleRad) {
     out.x_m += v * t * std::sin(ship.course_rad);
     out.y_m += v * t * std::cos(ship.course_rad);
-    out.course_rad = wrap_course(ship.course_rad + turn);
+    out.course_rad = wrap_two_pi(ship.course_rad + turn);
     return out;
   }
   // x' = V sin(K + ωt), y' = V cos(K + ωt) integrated exactly.
@@ -108,7 +97,7 @@ ShipState advance_ship(const ShipState& ship, double t) {
   const double k1 = k0 + turn;
   out.x_m += v / w * (std::cos(k0) - std::cos(k1));
   out.y_m += v / w * (std::sin(k1) - std::sin(k0));
-  out.course_rad = wrap_course(k1);
+  out.course_rad = wrap_two_pi(k1);
   return out;
 }
 

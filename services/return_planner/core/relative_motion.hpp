@@ -55,8 +55,4 @@ double relative_angular_velocity(const ShipState& own, const ShipState& target);
 // rate of turn, on a circle at constant speed (exact). Used for the targets.
 ShipState advance_ship(const ShipState& ship, double t_s);
 
-// Angles: course wrapped to [0, 2π) and a difference wrapped to (−π, π].
-double wrap_course(double rad);
-double wrap_signed(double rad);
-
 }  // namespace shipauto::planner

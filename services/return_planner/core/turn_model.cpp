@@ -4,11 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "common/core/angles.hpp"
+
 namespace shipauto::planner {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Below this relative separation of T1, T2 the critically damped limit is used (see header).
 constexpr double kCriticalRelSeparation = 1e-5;
 // The paper says nothing about when to stop; 200 sweeps is ~5x what the reference rows need

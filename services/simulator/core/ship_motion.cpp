@@ -2,10 +2,10 @@
 
 #include <cmath>
 
+#include "common/core/angles.hpp"
+
 namespace shipauto::sim {
 namespace {
-constexpr double kTwoPi = 6.283185307179586476925286766559;
-
 // sin(x)/x, with its Taylor series near 0 (relative error < 1e-17 for |x| < 1e-3).
 double sinc(double x) {
   if (std::abs(x) < 1e-3) {
@@ -15,13 +15,6 @@ double sinc(double x) {
   return std::sin(x) / x;
 }
 }  // namespace
-
-double wrap_two_pi(double angle_rad) {
-  double a = std::fmod(angle_rad, kTwoPi);
-  if (a < 0.0) a += kTwoPi;
-  if (a >= kTwoPi) a = 0.0;  // fmod of tiny negatives can round up to 2 pi
-  return a;
-}
 
 ShipMotion advance(const ShipMotion& state, double dt_s) {
   // Heading psi(t) = psi0 + r t, velocity V (sin psi, cos psi). Integrating exactly:

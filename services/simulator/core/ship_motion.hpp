@@ -32,7 +32,4 @@ struct RollMotion {
 
 double heel_at(const RollMotion& roll, double t_s);
 
-// Wraps an angle to [0, 2 pi).
-double wrap_two_pi(double angle_rad);
-
 }  // namespace shipauto::sim

@@ -3,9 +3,10 @@
 #include <cmath>
 #include <limits>
 
+#include "common/core/angles.hpp"
+
 namespace shipauto::sim {
 namespace {
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 

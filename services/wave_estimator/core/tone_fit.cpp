@@ -7,10 +7,10 @@
 #include <complex>
 #include <limits>
 
+#include "common/core/angles.hpp"
+
 namespace shipauto::wave {
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 // Centred copy of one sensor's data (tau = t - t_ref, y minus its mean) for conditioning.
 struct Prepared {

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "common/core/angles.hpp"
 #include "services/wave_estimator/core/dispersion.hpp"
 #include "services/wave_estimator/core/tone_fit.hpp"
 #include "services/wave_estimator/core/wave_vector.hpp"
@@ -14,20 +15,10 @@
 namespace shipauto::wave {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846264338327950;
-constexpr double kTwoPi = 2.0 * kPi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kRadToDeg = 180.0 / kPi;
 // Quality factors for failed checks (a multiplicative penalty keeps the ordering of fits).
 constexpr double kDispersionPenalty = 0.5;
 constexpr double kBandEdgePenalty = 0.5;
-
-double wrap_two_pi(double a) {
-  a = std::fmod(a, kTwoPi);
-  if (a < 0) a += kTwoPi;
-  if (a >= kTwoPi) a = 0;
-  return a;
-}
 
 std::string format(const char* fmt, ...) {
   char buf[256];
@@ -339,7 +330,7 @@ Estimate WaveEstimator::estimate(double t_now_s, double speed_mps) const {
       if (obs.size() > 1) quality *= std::abs(sum) / wsum;
       e.reason = format("%s: wavelength from the dispersion relation with the assumed relative "
                         "heading %.1f deg",
-                        src.c_str(), wrap_two_pi(q) * kRadToDeg);
+                        src.c_str(), rad_to_deg(wrap_two_pi(q)));
       if (w.omega_e < 0) append(e.reason, "the ship overtakes the waves (omega_e < 0)");
     } else {
       e.status = Status::kAmbiguous;
@@ -350,10 +341,10 @@ Estimate WaveEstimator::estimate(double t_now_s, double speed_mps) const {
                      ? format("%s: no wavelength in [%.0f, %.0f] m satisfies the dispersion relation "
                               "at the assumed relative heading %.1f deg",
                               src.c_str(), cfg.min_wavelength_m, cfg.max_wavelength_m,
-                              wrap_two_pi(q) * kRadToDeg)
+                              rad_to_deg(wrap_two_pi(q)))
                      : format("%s: %zu wavelengths satisfy the dispersion relation at the assumed "
                               "relative heading %.1f deg (following seas)",
-                              src.c_str(), roots.size(), wrap_two_pi(q) * kRadToDeg);
+                              src.c_str(), roots.size(), rad_to_deg(wrap_two_pi(q)));
     }
   }
   if (cycles < cfg.min_cycles) {

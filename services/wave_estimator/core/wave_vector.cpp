@@ -6,11 +6,11 @@
 #include <cmath>
 #include <complex>
 
+#include "common/core/angles.hpp"
+
 namespace shipauto::wave {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846264338327950;
-constexpr double kTwoPi = 2.0 * kPi;
 // A candidate is kept if its chi-square is within this of the best (about 5 sigma for the
 // 2-parameter difference); exact aliases have identical chi-square.
 constexpr double kChi2Margin = 25.0;
@@ -19,7 +19,12 @@ constexpr double kCellsPerLobe = 8.0;
 constexpr int kMaxHalfCells = 200;
 constexpr std::size_t kMaxPeaks = 24;
 
-double wrap_pi(double a) {  // to (-pi, pi]
+// Wraps to (-pi, pi] exactly (std::remainder is exact; the result is a - n * kTwoPi with no
+// rounding). Deliberately not shipauto::wrap_pi: that one goes through [0, 2 pi) and rounds
+// small negative residuals (error up to ~4e-16; negatives above about -4e-16 become 0), which
+// would perturb the least-squares residuals below; changing the common helper would in turn
+// change the return planner's course differences.
+double wrap_pi_exact(double a) {
   a = std::remainder(a, kTwoPi);
   if (a <= -kPi) a += kTwoPi;
   return a;
@@ -39,7 +44,7 @@ WaveVectorCandidate refine(const std::vector<Local>& s, double kx, double ky) {
     Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
     Eigen::Vector3d b = Eigen::Vector3d::Zero();
     for (const auto& p : s) {
-      const double r = wrap_pi(p.theta - theta0 - c.kx_radpm * p.x - c.ky_radpm * p.y);
+      const double r = wrap_pi_exact(p.theta - theta0 - c.kx_radpm * p.x - c.ky_radpm * p.y);
       const Eigen::Vector3d j(1.0, p.x, p.y);
       a.noalias() += p.w * j * j.transpose();
       b.noalias() += p.w * j * r;
@@ -53,12 +58,12 @@ WaveVectorCandidate refine(const std::vector<Local>& s, double kx, double ky) {
   std::complex<double> sum = 0;
   double wsum = 0, chi2 = 0;
   for (const auto& p : s) {
-    const double r = wrap_pi(p.theta - c.phase0_rad - c.kx_radpm * p.x - c.ky_radpm * p.y);
+    const double r = wrap_pi_exact(p.theta - c.phase0_rad - c.kx_radpm * p.x - c.ky_radpm * p.y);
     chi2 += p.w * r * r;
     sum += p.w * std::polar(1.0, r);
     wsum += p.w;
   }
-  c.phase0_rad = wrap_pi(c.phase0_rad);
+  c.phase0_rad = wrap_pi_exact(c.phase0_rad);
   c.chi2 = chi2;
   c.coherence = wsum > 0 ? std::abs(sum) / wsum : 0.0;
   return c;

@@ -10,6 +10,7 @@
 #include <limits>
 #include <vector>
 
+#include "common/core/angles.hpp"
 #include "services/return_planner/core/planner.hpp"
 
 namespace shipauto::planner {
@@ -124,7 +125,7 @@ void check_plan(const ShipState& own, const Track& track, const std::vector<Ship
   for (std::size_t i = 0; i + 1 < plan.trials.size(); ++i) EXPECT_FALSE(plan.trials[i].admissible);
   // q = −sign(offset), K_b = K0 + q·α.
   EXPECT_NEAR(plan.cross_track_m, cross_track_offset(track, own.x_m, own.y_m), 1e-9);
-  EXPECT_NEAR(wrap_signed(plan.return_course_rad - (track.course_rad + plan.turn_side * st.intercept_angle_rad)),
+  EXPECT_NEAR(wrap_pi(plan.return_course_rad - (track.course_rad + plan.turn_side * st.intercept_angle_rad)),
               0.0, 1e-12);
   // Times in order.
   EXPECT_LE(plan.t_bn_s, plan.t_bk_s);
@@ -157,7 +158,7 @@ void check_plan(const ShipState& own, const Track& track, const std::vector<Ship
   const double kb_unwrapped = own.course_rad + plan.first_turn.dk_rad;
   EXPECT_NEAR(r.heading_at_tbk, kb_unwrapped, 1e-6);
   EXPECT_NEAR(r.heading_at_tkk, kb_unwrapped + plan.final_turn.dk_rad, 1e-6);
-  EXPECT_NEAR(wrap_signed(r.final_course - track.course_rad), 0.0, 1e-7);
+  EXPECT_NEAR(wrap_pi(r.final_course - track.course_rad), 0.0, 1e-7);
   EXPECT_NEAR(r.final_offset, 0.0, 0.05);
   // At t_kk the heading first reaches K0; the overshoot after it keeps the ship close.
   EXPECT_LT(std::fabs(r.offset_at_tkk), 50.0);
@@ -425,7 +426,7 @@ TEST(Planner, TraceFollowsThePlan) {
   EXPECT_GE(min_d, plan.min_distance_m - 1e-9);
   EXPECT_NEAR(min_d, plan.min_distance_m, 1.0);
   EXPECT_NEAR(tr.back().cross_track_m, 0.0, 1e-2);
-  EXPECT_NEAR(wrap_signed(tr.back().course_rad), 0.0, 1e-7);
+  EXPECT_NEAR(wrap_pi(tr.back().course_rad), 0.0, 1e-7);
 }
 
 TEST(Planner, OneTargetPlanCostsWellUnderAMillisecond) {

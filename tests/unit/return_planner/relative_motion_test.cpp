@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/core/angles.hpp"
 #include "services/return_planner/core/relative_motion.hpp"
 
 namespace shipauto::planner {
@@ -82,7 +83,7 @@ TEST(RelativeMotion, EveryReferenceRow) {
 TEST(RelativeMotion, DerivativesMatchPaperFormsAndFiniteDifferences) {
   const double h = 1e-5;
   auto kot = [](ShipState o, ShipState t) { return relative_motion(o, t).relative_course_rad; };
-  auto diff = [](double a, double b) { return wrap_signed(a - b); };
+  auto diff = [](double a, double b) { return wrap_pi(a - b); };
   int checked = 0;
   for (double vv : {10.0, 6.0}) {
     for (double vc : {0.0, 3.0, 8.0, 14.0}) {
@@ -137,7 +138,7 @@ TEST(RelativeMotion, RelativeAngularVelocityEq5) {
         b.course_rad += t.rate_of_turn_radps * dt;
         return relative_motion(a, b).relative_course_rad;
       };
-      EXPECT_NEAR(w, wrap_signed(at(h) - at(-h)) / (2 * h), 1e-9);
+      EXPECT_NEAR(w, wrap_pi(at(h) - at(-h)) / (2 * h), 1e-9);
       // Paper's eq. 5 with the denominator read as Vy = Vv cosKv − Vc cosKc.
       const double vv = o.speed_mps, vc = t.speed_mps;
       const double kv = o.course_rad, kc = t.course_rad;
@@ -202,7 +203,7 @@ TEST(RelativeMotion, AdvanceShipStraightAndTurning) {
   const ShipState b = advance_ship(t, 200);
   EXPECT_NEAR(b.x_m, x, 1e-5);
   EXPECT_NEAR(b.y_m, y, 1e-5);
-  EXPECT_NEAR(b.course_rad, wrap_course(deg(350) + deg(300)), 1e-12);
+  EXPECT_NEAR(b.course_rad, wrap_two_pi(deg(350) + deg(300)), 1e-12);
   const ShipState c = advance_ship(t, 240);
   EXPECT_NEAR(c.x_m, 0.0, 1e-9);
   EXPECT_NEAR(c.y_m, 0.0, 1e-9);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "common/core/angles.hpp"
 #include "services/simulator/core/ship_motion.hpp"
 
 namespace shipauto::sim {
