@@ -829,4 +829,14 @@ int run_launch(const LaunchOptions& options) {
   }
 }
 
+void add_launch_command(CLI::App& app, Action& action) {
+  auto o = std::make_shared<LaunchOptions>();
+  auto* cmd = app.add_subcommand("launch", "start the processes of a launch file; stop them on Ctrl-C/SIGTERM");
+  cmd->add_option("file", o->file, "launch file (YAML)")->required();
+  cmd->add_option("--duration", o->duration_s, "stop everything after S seconds (0: on SIGINT/SIGTERM)")
+      ->check(CLI::Range(0.0, 1e9));
+  cmd->add_flag("--validate", o->validate_only, "check the launch file and every file it names, then exit");
+  cmd->callback([&action, o] { action = [o] { return run_launch(*o); }; });
+}
+
 }  // namespace shipauto::cli

@@ -20,8 +20,12 @@
 // Every child runs in the launch file's directory, in the launcher's process group, with
 // the launcher's environment.
 
+#include <CLI/CLI.hpp>
+
 #include <string>
 #include <vector>
+
+#include "services/cli/command.hpp"
 
 namespace shipauto::cli {
 
@@ -69,5 +73,8 @@ std::vector<std::string> check_launch_file(const std::string& file, const std::v
 // thread while it runs (and the previous mask restored afterwards): call it from the main
 // thread of a process whose other threads block them too.
 int run_launch(const LaunchOptions& options);
+
+// `shipauto launch FILE [--duration S] [--validate]`
+void add_launch_command(CLI::App& app, Action& action);
 
 }  // namespace shipauto::cli

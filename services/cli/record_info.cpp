@@ -89,4 +89,13 @@ int record_info_command(const std::string& file, bool json) {
   return runtime::kExitOk;
 }
 
+void add_record_info_command(CLI::App& app, Action& action) {
+  auto file = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  auto* cmd = app.add_subcommand("record-info", "topics, types, sample counts, rates and gaps of a recording");
+  cmd->add_option("file", *file, "recording (SQLite)")->required();
+  cmd->add_flag("--json", *json, "print JSON");
+  cmd->callback([&action, file, json] { action = [file, json] { return record_info_command(*file, *json); }; });
+}
+
 }  // namespace shipauto::cli

@@ -4,7 +4,10 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "common/core/result.hpp"
+#include "services/cli/command.hpp"
 
 namespace shipauto::cli {
 
@@ -29,5 +32,6 @@ Result<RecordingInfo> read_recording_info(const std::string& file);
 
 // `shipauto record-info FILE [--json]`
 int record_info_command(const std::string& file, bool json);
+void add_record_info_command(CLI::App& app, Action& action);
 
 }  // namespace shipauto::cli

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <iostream>
+#include <algorithm>
 #include <map>
 
 #include "common/config/document.hpp"
@@ -49,7 +50,17 @@ int validate_config_command(const std::string& file, const std::vector<std::stri
     options.file = file;
     options.validate_only = true;
     options.search_dirs = search_dirs;
-    return run_launch(options);
+    const int rc = run_launch(options);
+    if (rc != runtime::kExitOk) return rc;
+    // Every shipauto service file the launch names, with that service's own loader.
+    int worst = runtime::kExitOk;
+    for (const auto& process : load_launch_file(file, search_dirs).processes) {
+      const auto slash = process.executable.rfind('/');
+      const std::string program = process.executable.substr(slash == std::string::npos ? 0 : slash + 1);
+      if (process.config.empty() || program.rfind("shipauto-", 0) != 0) continue;
+      worst = std::max(worst, validate_config_command(process.config, search_dirs));
+    }
+    return worst;
   }
   std::vector<const Kind*> matches;
   if (root.IsMap()) {
@@ -80,6 +91,13 @@ int validate_config_command(const std::string& file, const std::vector<std::stri
   }
   std::cout << file << ": configuration OK (" << matches.front()->service << ")" << std::endl;
   return runtime::kExitOk;
+}
+
+void add_validate_config_command(CLI::App& app, Action& action) {
+  auto file = std::make_shared<std::string>();
+  auto* cmd = app.add_subcommand("validate-config", "check a service or launch file, print every problem");
+  cmd->add_option("file", *file, "YAML file")->required();
+  cmd->callback([&action, file] { action = [file] { return validate_config_command(*file, {}); }; });
 }
 
 }  // namespace shipauto::cli

@@ -1,6 +1,10 @@
 #pragma once
 
+#include <CLI/CLI.hpp>
+
 #include <string>
+
+#include "services/cli/command.hpp"
 
 namespace shipauto::cli {
 
@@ -14,5 +18,6 @@ struct WatchOptions {
 // `shipauto watch`: a live one-line summary of StabilityStatus, WaveEstimate and
 // ReturnPlan on a domain, and a short text summary at the end.
 int watch_command(const WatchOptions& options);
+void add_watch_command(CLI::App& app, Action& action);
 
 }  // namespace shipauto::cli

@@ -19,6 +19,7 @@ SimulatorConfig load_simulator_config(const std::string& path) {
   sensor.depth = 5;
   c.own_ship_topic = sensor;
   c.own_ship_topic.name = "OwnShipState";
+  c.own_ship_topic.deadline_ms = 200;  // offered; the stability monitor requests 500 ms
   c.own_ship_topic = config::parse_topic(topics, "own_ship_state", c.own_ship_topic);
   c.wave_topic = sensor;
   c.wave_topic.name = "WaveElevation";
@@ -37,6 +38,9 @@ SimulatorConfig load_simulator_config(const std::string& path) {
   c.target_rate_hz = sim.number("target_rate_hz", 1, Range::closed(0.01, 1000), "Hz");
   c.track_rate_hz = sim.number("track_rate_hz", 0.5, Range::closed(0.001, 100), "Hz");
   c.seed = static_cast<unsigned>(sim.integer("seed", 1, 0, 4294967295LL));
+  if (c.own_ship_topic.deadline_ms > 0 && 1000.0 / c.own_ship_rate_hz > c.own_ship_topic.deadline_ms) {
+    sim.error("own_ship_rate_hz", "publishing slower than the offered deadline topics.own_ship_state.deadline_ms");
+  }
 
   auto own = root.section("own_ship");
   c.vessel_id = own.string("vessel_id", "own");

@@ -144,10 +144,12 @@ void StabilityMonitorNode::on_tick() {
     level = std::max(level, shipauto::STABILITY_CAUTION);
   }
   std::string stale;
-  if (!wave_fresh) stale += config_.wave_topic.name;
-  if (!own_fresh) stale += (stale.empty() ? "" : " and ") + config_.own_ship_topic.name;
+  if (!wave_fresh) stale += config_.wave_topic.name + (wave_fresh_.received ? "" : " (never received)");
+  if (!own_fresh) {
+    stale += (stale.empty() ? "" : " and ") + config_.own_ship_topic.name + (own_fresh_.received ? "" : " (never received)");
+  }
   if (!stale.empty()) {
-    reason = "stale input: " + stale + (own_ ? "" : " (never received)") + "; " + reason;
+    reason = "stale input: " + stale + "; " + reason;
     level = std::max(level, shipauto::STABILITY_CAUTION);
   }
   const bool fresh = stale.empty();
