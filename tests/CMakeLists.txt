@@ -29,3 +29,5 @@ shipauto_test(pipeline_test integration SOURCES integration/pipeline_test.cpp in
               LIBS cli_lib TIMEOUT 300)
 shipauto_test(transport_test integration SOURCES integration/transport_test.cpp integration/process.cpp
               LIBS shipauto_dds shipauto_idl TIMEOUT 120)
+shipauto_test(stability_deadline_test integration SOURCES integration/stability_deadline_test.cpp
+              integration/process.cpp LIBS shipauto_dds shipauto_idl TIMEOUT 120)

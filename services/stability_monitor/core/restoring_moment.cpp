@@ -404,10 +404,13 @@ double calm_water_moment(const Hull& hull, double heel_rad, const Water& water) 
   return heel_rad < 0.0 ? -m : m;
 }
 
-double restoring_moment(const Hull& hull, double heel_rad, const WaveProfile& wave,
-                        const Water& water) {
-  if (!hull_ok(hull) || !heel_ok(heel_rad) || !wave_ok(wave) || !water_ok(water))
-    return std::numeric_limits<double>::quiet_NaN();
+namespace {
+
+// M_x over the hull segment x ∈ [x0, x1] (aft-end frame), inputs already validated and
+// 0 ≤ x0 ≤ x1. restoring_moment() is the case [0, L]; the arithmetic is the same, so the
+// two agree bit for bit there.
+double segment_moment(const Hull& hull, double heel_rad, const WaveProfile& wave,
+                      const Water& water, double x0, double x1) {
   const double abs_heel = std::fabs(heel_rad);
   if (abs_heel < kUprightHeelRad) return 0.0;  // the θ → 0 limit
   // The wave does not depend on y, so mirroring y gives M_x(−θ) = −M_x(θ).
@@ -418,9 +421,13 @@ double restoring_moment(const Hull& hull, double heel_rad, const WaveProfile& wa
     amp = -amp;
     delta += kPi;
   }
-  if (amp == 0.0) return sign * calm_water_moment(hull, abs_heel, water);
-
   const double t = std::tan(abs_heel);
+  const double seg_len = x1 - x0;
+  if (amp == 0.0) {  // every section alike
+    return sign * water.density_kgpm3 * water.gravity_mps2 * t * seg_len *
+           calm_section_over_t(hull, t);
+  }
+
   const double b = hull.beam_m;
   const double half_tb = 0.5 * t * b;
   const double h = hull.depth_m;
@@ -438,22 +445,42 @@ double restoring_moment(const Hull& hull, double heel_rad, const WaveProfile& wa
                   (-half_tb - d) / amp};    // u_bottom = 0: section dry beyond
   const Breakpoints bp = make_breakpoints(md);
 
-  // x = 0..L is φ = Δ..Δ + kL: whole periods (identical integrals) plus a remainder.
+  // x = x0..x1 is φ = Δ + k x0 .. Δ + k x1: whole periods (identical integrals) plus a
+  // remainder.
   const double lambda = wave.wavelength_m;
   const double k = kTwoPi / lambda;
-  const double rem_len = std::fmod(hull.length_m, lambda);  // exact
-  const double n_periods = std::round((hull.length_m - rem_len) / lambda);
+  const double rem_len = std::fmod(seg_len, lambda);  // exact
+  const double n_periods = std::round((seg_len - rem_len) / lambda);
   double sum = 0.0;
   if (n_periods > 0.0) {
     sum += n_periods * integrate_phase(md, bp, {0.0, 0.0, 1.0}, {kTwoPi, 0.0, 1.0});
   }
   if (rem_len > 0.0) {
-    const double p0 = shipauto::wrap_two_pi(delta);
+    const double p0 = shipauto::wrap_two_pi(x0 == 0.0 ? delta : delta + k * x0);
     const double p1 = p0 + k * rem_len;
     sum +=
         integrate_phase(md, bp, {p0, std::sin(p0), std::cos(p0)}, {p1, std::sin(p1), std::cos(p1)});
   }
   return sign * water.density_kgpm3 * water.gravity_mps2 * t / k * sum;
+}
+
+}  // namespace
+
+double restoring_moment(const Hull& hull, double heel_rad, const WaveProfile& wave,
+                        const Water& water) {
+  if (!hull_ok(hull) || !heel_ok(heel_rad) || !wave_ok(wave) || !water_ok(water))
+    return std::numeric_limits<double>::quiet_NaN();
+  if (wave.amplitude_m == 0.0) return calm_water_moment(hull, heel_rad, water);
+  return segment_moment(hull, heel_rad, wave, water, 0.0, hull.length_m);
+}
+
+double restoring_moment_segment(const Hull& hull, double heel_rad, const WaveProfile& wave,
+                                double x0_m, double x1_m, const Water& water) {
+  if (!hull_ok(hull) || !heel_ok(heel_rad) || !wave_ok(wave) || !water_ok(water) ||
+      !(std::isfinite(x0_m) && std::isfinite(x1_m) && 0.0 <= x0_m && x0_m <= x1_m &&
+        x1_m <= hull.length_m))
+    return std::numeric_limits<double>::quiet_NaN();
+  return segment_moment(hull, heel_rad, wave, water, x0_m, x1_m);
 }
 
 PhaseMinimum minimum_over_phase(const Hull& hull, double heel_rad, double amplitude_m,

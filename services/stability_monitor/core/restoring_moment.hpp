@@ -67,6 +67,14 @@ inline constexpr double kUprightHeelRad = 1e-9;
 double restoring_moment(const Hull& hull, double heel_rad, const WaveProfile& wave,
                         const Water& water = {});
 
+// The part of M_x [N·m] contributed by the hull segment x ∈ [x0_m, x1_m] (x from the aft
+// end, same wave profile and phase reference as restoring_moment), i.e. ∫_{x0}^{x1} m dx,
+// by the same closed form. restoring_moment_segment(h, θ, w, 0, L) == restoring_moment(h,
+// θ, w); with x0 = 0 it is the moment accumulated along the length (seed 000, Fig. 5).
+// NaN on invalid input or unless 0 ≤ x0_m ≤ x1_m ≤ L.
+double restoring_moment_segment(const Hull& hull, double heel_rad, const WaveProfile& wave,
+                                double x0_m, double x1_m, const Water& water = {});
+
 // Still-water M_x [N·m] (A = 0; seed 000, eq. 6 when both sides are wet, and the
 // deck-edge / bilge cases otherwise). NaN on invalid input.
 double calm_water_moment(const Hull& hull, double heel_rad, const Water& water = {});
