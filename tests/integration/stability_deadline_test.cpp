@@ -66,9 +66,20 @@ OwnShipState own_ship() {
 
 class MonitorDeadlines : public ::testing::Test {
  protected:
-  static constexpr int kDomain = 121;
+  // Each test on its own domain: ctest runs them in parallel.
+  static int domain_of_current_test() {
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    static const char* names[] = {"StaleWaveInputWithinTheDeadlineAndFreshAgain", "StaleOwnShipInputIsNamed",
+                                  "KilledMonitorMissesItsDeadlineAndLosesLiveliness",
+                                  "ImpossibleSamplesAreDroppedCountedAndLogged"};
+    for (int i = 0; i < 4; ++i) {
+      if (name == names[i]) return 121 + i;
+    }
+    return 129;
+  }
 
   void SetUp() override {
+    const int kDomain = domain_of_current_test();
     dir_ = make_temp_dir("monitor-deadlines");
     std::string text = read_file(SHIPAUTO_SOURCE_DIR "/config/stability_monitor.yaml");
     ASSERT_TRUE(replace_all(text, "domain_id: 42", "domain_id: " + std::to_string(kDomain)));
