@@ -9,7 +9,7 @@ DEBIAN_PACKAGES := cmake g++ make pkg-config libfastrtps-dev fastddsgen fastdds-
   libspdlog-dev libeigen3-dev libgtest-dev libsqlite3-dev sqlite3 libsystemd-dev libcli11-dev \
   nlohmann-json3-dev cpp libbenchmark-dev gnuplot-nox
 
-.PHONY: all deps configure build test demo clean
+.PHONY: all deps configure build test bench demo clean
 
 all: build
 
@@ -29,6 +29,9 @@ build: configure
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS) -LE "bench|soak|fuzz"
+
+bench: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -L bench -V
 
 demo: build
 	@mkdir -p demo-output

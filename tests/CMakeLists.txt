@@ -31,3 +31,17 @@ shipauto_test(transport_test integration SOURCES integration/transport_test.cpp 
               LIBS shipauto_dds shipauto_idl TIMEOUT 120)
 shipauto_test(stability_deadline_test integration SOURCES integration/stability_deadline_test.cpp
               integration/process.cpp LIBS shipauto_dds shipauto_idl TIMEOUT 120)
+shipauto_test(calc_wave_test unit SOURCES unit/cli/calc_wave_test.cpp LIBS cli_lib)
+
+# Benchmarks: programs, run by `make bench` (ctest label bench), never in the default run.
+find_package(benchmark REQUIRED)
+function(shipauto_bench name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE ${B_LIBS} shipauto_warnings)
+  target_compile_definitions(${name} PRIVATE SHIPAUTO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS bench TIMEOUT 900)
+endfunction()
+
+shipauto_bench(bench_wave_crlb SOURCES bench/bench_wave_crlb.cpp LIBS wave_estimator_core)

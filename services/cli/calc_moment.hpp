@@ -19,14 +19,14 @@ namespace shipauto::cli {
 
 // Inputs as given on the command line: metres, degrees, SI.
 struct MomentArgs {
-  double length_m = 0.0;       // --length L > 0
-  double beam_m = 0.0;         // --beam B > 0
-  double depth_m = 0.0;        // --depth H > 0 (keel to deck)
-  double draft_m = 0.0;        // --draft T, 0 < T < H
-  double heel_deg = 0.0;       // --heel-deg θ, |θ| < 90, starboard positive
-  double amplitude_m = 0.0;    // --amplitude A ≥ 0
-  double wavelength_m = 0.0;   // --wavelength λ > 0, as met along the hull
-  double phase_deg = 0.0;      // --phase-deg Δ at the aft end x = 0, any finite value
+  double length_m = 0.0;          // --length L > 0
+  double beam_m = 0.0;            // --beam B > 0
+  double depth_m = 0.0;           // --depth H > 0 (keel to deck)
+  double draft_m = 0.0;           // --draft T, 0 < T < H
+  double heel_deg = 0.0;          // --heel-deg θ, |θ| < 90, starboard positive
+  double amplitude_m = 0.0;       // --amplitude A ≥ 0
+  double wavelength_m = 0.0;      // --wavelength λ > 0, as met along the hull
+  double phase_deg = 0.0;         // --phase-deg Δ at the aft end x = 0, any finite value
   double density_kgpm3 = 1025.0;  // --density ρ > 0
   double gravity_mps2 = 9.81;     // --gravity g > 0
 };

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -20,6 +21,10 @@ namespace {
 // Margin [s] added to the file's time span for the window and the staleness limit, so that
 // the first sample lies strictly inside (t_now - window, t_now] and no sensor is stale.
 constexpr double kWindowMarginS = 1.0;
+// Longest time span [s] of a file: the service's longest window. The tone fit's coarse scan
+// grows with the span (grid ~ 3 points per second of span), so an unbounded span (e.g. one
+// stray epoch timestamp among relative ones) would exhaust time and memory.
+constexpr double kMaxSpanS = 3600;
 
 nlohmann::ordered_json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
@@ -88,7 +93,10 @@ void print_text(std::ostream& out, const WaveArgs& args, const WaveCsv& csv, con
   out << buf;
   out << "  amplitude        " << fixed(e.amplitude_m, 3, "m") << "\n";
   out << "  wavelength       " << fixed(e.wavelength_m, 2, "m") << "\n";
-  out << "  relative heading " << fixed(heading_deg(e.relative_heading_rad), 1, "deg");
+  // Shown to 0.1 deg: 359.97 reads as 0.0, not 360.0.
+  double q_deg = heading_deg(e.relative_heading_rad);
+  if (q_deg >= 359.95) q_deg = 0.0;
+  out << "  relative heading " << fixed(q_deg, 1, "deg");
   if (std::isfinite(e.relative_heading_rad))
     out << (e.heading_measured ? " (measured from the sensor phases)" : " (assumed, --wave-heading-deg)");
   out << "  [wave from; 0 head, 90 starboard, 180 following]\n";
@@ -168,6 +176,12 @@ int calc_wave(const WaveArgs& args, std::ostream& out, std::ostream& err) {
   if (csv.rows.empty()) return bad(csv.header_line, "no samples after the header");
   if (csv.rows.size() < 2)
     return bad(csv.rows.front().line, "only one sample; the estimate needs a time series");
+  if (const Span span = span_of(csv); span.last_s - span.first_s > kMaxSpanS) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "the file spans %.6g s (t_s %.6g .. %.6g); at most %.0f s are allowed",
+                  span.last_s - span.first_s, span.first_s, span.last_s, kMaxSpanS);
+    return bad(csv.rows.back().line, buf);
+  }
 
   const wave::Estimate e = estimate_wave_csv(csv, args);
   if (args.json) {

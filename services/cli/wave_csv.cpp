@@ -18,8 +18,9 @@ enum Column : std::size_t { kTime, kSensorId, kX, kY, kElevation, kColumnCount }
 constexpr std::array<const char*, kColumnCount> kColumnNames = {"t_s", "sensor_id", "x_m", "y_m",
                                                                "elevation_m"};
 
-// Longest field text echoed in a message: a fuzzed or binary file must not flood stderr.
+// Longest field text (after escaping) echoed in a message: a fuzzed or binary file must not flood stderr.
 constexpr std::size_t kMaxEcho = 40;
+constexpr std::size_t kMaxEchoedColumns = 3;
 
 bool is_blank(char c) { return c == ' ' || c == '\t'; }
 
@@ -32,7 +33,8 @@ std::string_view trim(std::string_view s) {
 // Field text for a message: quoted, non-printable bytes as \xNN, truncated.
 std::string echo(std::string_view s) {
   std::string out = "'";
-  for (std::size_t i = 0; i < s.size() && i < kMaxEcho; ++i) {
+  std::size_t i = 0;
+  for (; i < s.size() && out.size() <= kMaxEcho; ++i) {
     const auto c = static_cast<unsigned char>(s[i]);
     if (c >= 0x20 && c < 0x7f && c != '\'') {
       out += static_cast<char>(c);
@@ -42,7 +44,7 @@ std::string echo(std::string_view s) {
       out += buf;
     }
   }
-  if (s.size() > kMaxEcho) out += "...";
+  if (i < s.size()) out += "...";
   return out + "'";
 }
 
@@ -113,11 +115,18 @@ std::string parse_header(const std::vector<std::string>& fields, std::array<std:
   constexpr std::size_t kUnset = static_cast<std::size_t>(-1);
   index.fill(kUnset);
   std::string unexpected, duplicated;
+  std::size_t unexpected_count = 0;
   for (std::size_t f = 0; f < fields.size(); ++f) {
     std::size_t c = 0;
     while (c < kColumnCount && fields[f] != kColumnNames[c]) ++c;
     if (c == kColumnCount) {
-      unexpected += (unexpected.empty() ? "" : ", ") + echo(fields[f]);
+      // The first few only: the message stays short whatever the line holds.
+      if (unexpected_count < kMaxEchoedColumns) {
+        unexpected += (unexpected.empty() ? "" : ", ") + echo(fields[f]);
+      } else if (unexpected_count == kMaxEchoedColumns) {
+        unexpected += ", ...";
+      }
+      ++unexpected_count;
     } else if (index[c] != kUnset) {
       duplicated += (duplicated.empty() ? "" : ", ") + std::string(kColumnNames[c]);
     } else {

@@ -84,6 +84,7 @@ void WaveEstimatorNode::on_tick() {
   wave::Estimate e;
   if (have_epoch_) {
     e = estimator_.estimate(to_model_time(now), speed_mps_.value_or(0.0));
+    if (!speed_mps_) e.reason += "; no OwnShipState yet: speed 0 m/s assumed";
   } else {
     e.status = wave::Status::kLost;
     e.reason = "no WaveElevation sample yet";

@@ -8,8 +8,8 @@
 namespace shipauto::test {
 
 using stability::Hull;
-using stability::WaveProfile;
 using stability::Water;
+using stability::WaveProfile;
 
 namespace {
 
@@ -78,7 +78,7 @@ SectionCase classify(long double w, long double t, long double b, long double h)
   const long double y1 = (h - w) / t, y2 = -w / t;
   if (y2 >= b / 2) return kDry;
   if (y1 <= -b / 2) return kSubmerged;
-  const bool deck = y1 < b / 2, bottom = y2 > -b / 2;
+  const bool deck = y1<b / 2, bottom = y2> - b / 2;
   if (deck && bottom) return kDeckBottom;
   if (deck) return kSideDeck;
   if (bottom) return kSideBottom;
@@ -141,10 +141,9 @@ OracleResult oracle(const Hull& hull, double heel, double amp, double kx, double
 
 double oracle_moment(const Hull& hull, double heel, const WaveProfile& wave, const Water& water,
                      long double rel_tol) {
-  return static_cast<double>(
-      oracle(hull, heel, wave.amplitude_m, 2 * kPiD / wave.wavelength_m, wave.phase_rad, water,
-             rel_tol)
-          .moment);
+  return static_cast<double>(oracle(hull, heel, wave.amplitude_m, 2 * kPiD / wave.wavelength_m,
+                                    wave.phase_rad, water, rel_tol)
+                                 .moment);
 }
 
 }  // namespace shipauto::test

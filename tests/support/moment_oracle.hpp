@@ -28,7 +28,7 @@ long double oracle_section(long double w, long double t, long double b, long dou
 SectionCase classify(long double w, long double t, long double b, long double h);
 
 struct OracleResult {
-  long double moment;                   // M_x [N·m]
+  long double moment;                  // M_x [N·m]
   std::array<bool, kNumCases> seen{};  // section cases met along the hull (sampled)
 };
 
@@ -38,9 +38,8 @@ inline constexpr long double kOracleDefaultRelTol = 1e-15L;
 
 // M_x for the profile z_w = T + A sin(kx·x + Δ) + y tanθ, x ∈ [0, L], θ > 0; kx [rad/m] may
 // be negative (a profile running the other way). All arithmetic in long double.
-OracleResult oracle(const stability::Hull& hull, double heel, double amp, double kx,
-                    double phase, const stability::Water& water = {},
-                    long double rel_tol = kOracleDefaultRelTol);
+OracleResult oracle(const stability::Hull& hull, double heel, double amp, double kx, double phase,
+                    const stability::Water& water = {}, long double rel_tol = kOracleDefaultRelTol);
 
 // M_x [N·m] for a WaveProfile (kx = 2π/λ), rounded to double.
 double oracle_moment(const stability::Hull& hull, double heel, const stability::WaveProfile& wave,

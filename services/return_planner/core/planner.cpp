@@ -503,6 +503,49 @@ Plan plan_return(const ShipState& own, const Track& programmed,
   return plan;
 }
 
+Plan plan_return(const ShipState& own, const Track& programmed,
+                 const std::vector<ShipState>& targets,
+                 const std::vector<std::optional<Track>>& target_tracks,
+                 const PlannerSettings& settings) {
+  if (!target_tracks.empty() && target_tracks.size() != targets.size()) {
+    Plan bad;
+    bad.safe_distance_m = settings.safe_distance_m;
+    bad.reason = "target_tracks must be empty or have one entry per target";
+    return bad;
+  }
+  for (std::size_t i = 0; i < target_tracks.size(); ++i) {
+    const auto& tr = target_tracks[i];
+    if (tr && (!std::isfinite(tr->x_m) || !std::isfinite(tr->y_m) || !std::isfinite(tr->course_rad))) {
+      Plan bad;
+      bad.safe_distance_m = settings.safe_distance_m;
+      bad.reason = "programmed track of target " + std::to_string(i) + " is not finite";
+      return bad;
+    }
+  }
+  Plan plan = plan_return(own, programmed, targets, settings);
+  if (target_tracks.empty() || targets.empty() ||
+      !validate_inputs(own, programmed, targets, settings).empty()) {
+    return plan;
+  }
+  // Table 1 (situation.hpp): q_v, q_c = −sign(offset) from each ship's own track at t = 0.
+  const std::size_t i = situation_target_index(own, targets);
+  plan.situation_target = static_cast<int>(i);
+  const auto& tr = target_tracks[i];
+  if (!tr) {
+    plan.situation_details = Situation{};
+    plan.situation_details.name =
+        "unclassified: programmed track of target " + std::to_string(i) + " not given (q_c undefined)";
+  } else {
+    const int q_v = side_from_offset(cross_track_offset(programmed, own.x_m, own.y_m));
+    const int q_c = side_from_offset(cross_track_offset(*tr, targets[i].x_m, targets[i].y_m));
+    plan.situation_details = classify_situation(make_situation_input(own, q_v, targets[i], q_c));
+  }
+  plan.situation = plan.situation_details.name;
+  plan.paired_maneuver =
+      plan.situation_details.classified ? maneuver_name(plan.situation_details.maneuver) : std::string();
+  return plan;
+}
+
 std::vector<TraceSample> trace_plan(const ShipState& own, const Track& programmed,
                                     const std::vector<ShipState>& targets,
                                     const PlannerSettings& settings, const Plan& plan) {

@@ -45,19 +45,25 @@
 // the relative position linear between samples. A return whose t_kk is beyond the horizon
 // is not admissible.
 //
-// Table 1 classification (situations G1..G18 → paired manoeuvres M_{i,j}) is not
-// implemented: `situation` and `paired_maneuver` are always empty. The table cannot be
-// applied completely and unambiguously from the paper: the relative bearing γ is not
-// defined (from which ship, relative to which heading), K_1 in K_cmin,max = K_1 ∓ arccos(ρ)
-// and the bounds K_vmin,max are not defined, and G5/G6 and G7/G8 have identical conditions
-// with different manoeuvres (MODELS.md: G7 repeats G8, G4 looks column-swapped).
+// Table 1 classification (situations G1..G18 → paired manoeuvres M_{i,j}, situation.hpp):
+// it needs q_c, the side the target must turn to reach *its* programmed track, which the
+// planner's inputs above do not contain. The four-argument plan_return therefore leaves
+// `situation` and `paired_maneuver` empty (as the service does, having no target tracks);
+// the overload with target_tracks fills them for one target, the nearest by CPA
+// (situation_target_index): `situation` = "G1".."G18" or "unclassified: <why>" (also when
+// that target's track is not given), `paired_maneuver` = "M(+,-)" etc. or "". The
+// classification is reported next to the plan; the trajectory type is still chosen by
+// simulation as above. See situation.hpp for the reading of γ, K_1, K_vmin/max and the
+// typos of G4 and G7 (MODELS.md: "G4 looks column-swapped, G7 repeats G8").
 //
 // Pure: no clocks, no logging, no global state; thread-safe.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "services/return_planner/core/relative_motion.hpp"
+#include "services/return_planner/core/situation.hpp"
 #include "services/return_planner/core/turn_model.hpp"
 
 namespace shipauto::planner {
@@ -112,8 +118,10 @@ struct Plan {
   double safe_distance_m = 0;     // L_d used
   bool admissible = false;
   int iterations = 0;             // type-3 lengthening iterations (0 for types 1, 2)
-  std::string situation;          // Table 1 G1..G18: not implemented, always ""
-  std::string paired_maneuver;    // Table 1 M(i,j): not implemented, always ""
+  std::string situation;          // Table 1 "G1".."G18" / "unclassified: <why>"; "" if not asked
+  std::string paired_maneuver;    // Table 1 "M(+,-)" etc.; "" if unclassified or not asked
+  int situation_target = -1;      // index of the target classified (-1: none)
+  Situation situation_details;    // the full classification (classified = false if none)
   std::vector<TypeTrial> trials;  // every simulated candidate, in order
   double cross_track_m = 0;       // own ship's offset at t = 0, + to starboard of the track
   int turn_side = 0;              // q = −sign(offset) used for the chosen return
@@ -124,6 +132,16 @@ struct Plan {
 
 Plan plan_return(const ShipState& own, const Track& programmed,
                  const std::vector<ShipState>& targets, const PlannerSettings& settings);
+
+// As above, and classifies the initial situation (Table 1) of own ship and the target
+// nearest by CPA. target_tracks: empty (no classification, as the overload above) or one
+// entry per target, its programmed track or nullopt if unknown (→ "unclassified: ...").
+// Any other size is invalid input (ok = false). The situation is filled whenever the inputs
+// are valid, whatever the plan's outcome.
+Plan plan_return(const ShipState& own, const Track& programmed,
+                 const std::vector<ShipState>& targets,
+                 const std::vector<std::optional<Track>>& target_tracks,
+                 const PlannerSettings& settings);
 
 // Signed cross-track offset of (x, y) from the track, + to starboard of its direction.
 double cross_track_offset(const Track& track, double x_m, double y_m);
