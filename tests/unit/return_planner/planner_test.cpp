@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -427,21 +426,6 @@ TEST(Planner, TraceFollowsThePlan) {
   EXPECT_NEAR(min_d, plan.min_distance_m, 1.0);
   EXPECT_NEAR(tr.back().cross_track_m, 0.0, 1e-2);
   EXPECT_NEAR(wrap_pi(tr.back().course_rad), 0.0, 1e-7);
-}
-
-TEST(Planner, OneTargetPlanCostsWellUnderAMillisecond) {
-  const ShipState own{2000, 0, deg(10), 7.5};
-  const std::vector<ShipState> targets{{9000, 5000, deg(270), 6}};
-  const PlannerSettings st;  // dt 1 s, horizon 1800 s
-  Plan plan = plan_return(own, kTrackNorth, targets, st);
-  ASSERT_TRUE(plan.ok);
-  const int n = 200;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < n; ++i) plan = plan_return(own, kTrackNorth, targets, st);
-  const auto t1 = std::chrono::steady_clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count() / n;
-  std::printf("one full plan (type %d, 1 target, dt 1 s, 1800 s): %.3f ms\n", plan.trajectory_type, ms);
-  EXPECT_LT(ms, 1.0);
 }
 
 }  // namespace

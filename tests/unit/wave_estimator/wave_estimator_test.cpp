@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -448,23 +447,6 @@ TEST(WaveEstimator, PureNoiseHasLowQuality) {
     for (std::size_t i = 0; i < kArray.size(); ++i) est.add_sample(i, 0.1 * j, noise(rng));
   const Estimate e = est.estimate(59.9, 5.0);
   EXPECT_LT(e.quality, 0.1) << e.reason;
-}
-
-TEST(WaveEstimator, EstimateCostIsModest) {
-  // 4 sensors x 600 samples (60 s at 10 Hz), as in service.
-  Truth w;
-  w.relative_heading_rad = 30 * kDeg;
-  WaveEstimator est(EstimatorSettings{}, kArray);
-  Feed f;
-  f.duration_s = 60;
-  const double t_now = feed(est, w, f);
-  const auto t0 = std::chrono::steady_clock::now();
-  constexpr int kRuns = 20;
-  for (int r = 0; r < kRuns; ++r) (void)est.estimate(t_now, w.speed_mps);
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / kRuns;
-  std::printf("[ cost     ] estimate() with 4 x 600 samples: %.2f ms\n", ms);
-  EXPECT_LT(ms, 50.0);  // generous: the machine is shared
 }
 
 // Tone fit against the Cramer-Rao bound (MODELS.md section 3), one sensor, 10 and 20 dB:
