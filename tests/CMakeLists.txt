@@ -16,7 +16,7 @@ endfunction()
 
 shipauto_test(config_test unit SOURCES unit/common/config_test.cpp LIBS stability_monitor_lib)
 shipauto_test(stability_core_test unit SOURCES unit/stability_monitor/restoring_moment_test.cpp
-              unit/stability_monitor/assessment_test.cpp
+              unit/stability_monitor/assessment_test.cpp support/moment_oracle.cpp
               LIBS stability_monitor_core)
 shipauto_test(wave_core_test unit SOURCES unit/wave_estimator/wave_estimator_test.cpp
               unit/simulator/wave_field_test.cpp LIBS wave_estimator_core simulator_core)
@@ -32,6 +32,7 @@ shipauto_test(transport_test integration SOURCES integration/transport_test.cpp 
 shipauto_test(stability_deadline_test integration SOURCES integration/stability_deadline_test.cpp
               integration/process.cpp LIBS shipauto_dds shipauto_idl TIMEOUT 120)
 shipauto_test(calc_wave_test unit SOURCES unit/cli/calc_wave_test.cpp LIBS cli_lib)
+shipauto_test(calc_moment_test unit SOURCES unit/cli/calc_moment_test.cpp support/moment_oracle.cpp LIBS cli_lib)
 
 # Benchmarks: programs, run by `make bench` (ctest label bench), never in the default run.
 find_package(benchmark REQUIRED)
@@ -45,3 +46,10 @@ function(shipauto_bench name)
 endfunction()
 
 shipauto_bench(bench_wave_crlb SOURCES bench/bench_wave_crlb.cpp LIBS wave_estimator_core)
+shipauto_bench(bench_restoring_moment SOURCES bench/bench_restoring_moment.cpp support/moment_oracle.cpp
+               LIBS stability_monitor_core benchmark::benchmark)
+
+# `shipauto figures` draws every figure with gnuplot (the list of files ends with the last PNG).
+add_test(NAME Figures.WritesEveryFigure COMMAND shipauto figures --out ${CMAKE_BINARY_DIR}/testing/figures)
+set_tests_properties(Figures.WritesEveryFigure PROPERTIES LABELS integration TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "fig8_moment_vs_wavelength.png")

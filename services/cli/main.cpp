@@ -1,8 +1,10 @@
 #include <CLI/CLI.hpp>
 
 #include "common/runtime/exit_codes.hpp"
+#include "services/cli/calc_moment.hpp"
 #include "services/cli/calc_wave.hpp"
 #include "services/cli/command.hpp"
+#include "services/cli/figures.hpp"
 #include "services/cli/launch.hpp"
 #include "services/cli/record_info.hpp"
 #include "services/cli/validate_config.hpp"
@@ -18,9 +20,11 @@ int main(int argc, char** argv) {
   cli::add_record_info_command(app, action);
   cli::add_validate_config_command(app, action);
   cli::add_watch_command(app, action);
-  auto* calc = app.add_subcommand("calc", "compute with the models, offline: wave");
+  auto* calc = app.add_subcommand("calc", "compute with the models, offline: moment, wave");
   calc->require_subcommand(1);
+  cli::add_calc_moment_command(*calc, action);
   cli::add_calc_wave_command(*calc, action);
+  cli::add_figures_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

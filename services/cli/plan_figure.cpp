@@ -21,7 +21,7 @@ std::string num(double v) {
 }
 
 // gnuplot single-quoted string (no enhanced text processing is used).
-std::string quoted(const std::string& s) {
+std::string gp_quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
   return out + "'";
@@ -87,10 +87,31 @@ Result<PlanFigureFiles> write_plan_figure(const std::string& out_dir, const Scen
     for (const auto& t : s.targets) pts.emplace_back(t.x_m, t.y_m);
   }
 
+  // Equal scales on a box shaped like the plot area (about 1.3 : 1), so that a long narrow
+  // picture (tracks along one axis) still fills the figure.
+  double x_lo = pts.front().first, x_hi = x_lo, y_lo = pts.front().second, y_hi = y_lo;
+  for (const auto& p : pts) {
+    x_lo = std::min(x_lo, p.first);
+    x_hi = std::max(x_hi, p.first);
+    y_lo = std::min(y_lo, p.second);
+    y_hi = std::max(y_hi, p.second);
+  }
+  {
+    constexpr double kAspect = 1.3;
+    const double w = std::max({x_hi - x_lo, (y_hi - y_lo) * kAspect, 200.0}) * 1.08;
+    const double h = w / kAspect;
+    const double cx = 0.5 * (x_lo + x_hi);
+    const double cy = 0.5 * (y_lo + y_hi);
+    x_lo = cx - 0.5 * w;
+    x_hi = cx + 0.5 * w;
+    y_lo = cy - 0.5 * h;
+    y_hi = cy + 0.5 * h;
+  }
+
   std::ostringstream gp;
   const std::string csv_file = stem + ".csv";
   const std::string png_file = stem + ".png";
-  std::string title = sc.name + ": type " + std::to_string(plan.trajectory_type) + " return";
+  std::string title = sc.name + " - plan: type " + std::to_string(plan.trajectory_type);
   if (plan.trajectory_type == 3) {
     title += " (hold " + num(plan.t_bn_s) + " s, " + std::to_string(plan.iterations) + " iterations)";
   }
@@ -102,12 +123,15 @@ Result<PlanFigureFiles> write_plan_figure(const std::string& out_dir, const Scen
   }
   gp << "# shipauto calc plan --figure: " << sc.file << "\n"
      << "set terminal pngcairo size 1000,800 noenhanced font 'Sans,10'\n"
-     << "set output " << quoted(png_file) << "\n"
+     << "set output " << gp_quote(png_file) << "\n"
      << "set datafile separator ','\n"
-     << "set title " << quoted(title) << "\n"
+     << "set title " << gp_quote(title) << "\n"
      << "set xlabel 'x, m east'\n"
      << "set ylabel 'y, m north'\n"
      << "set size ratio -1\n"
+     << "set clip two\n"  // the track segments may start and end outside the view
+     << "set xrange [" << num(x_lo) << ":" << num(x_hi) << "]\n"
+     << "set yrange [" << num(y_lo) << ":" << num(y_hi) << "]\n"
      << "set grid\n"
      << "set key outside below\n";
   gp << "$track << EOD\n";
@@ -149,27 +173,28 @@ Result<PlanFigureFiles> write_plan_figure(const std::string& out_dir, const Scen
   gp << "$start << EOD\n" << num(sc.own.x_m) << "," << num(sc.own.y_m) << "\n";
   for (const auto& t : sc.targets) gp << num(t.state.x_m) << "," << num(t.state.y_m) << "\n";
   gp << "EOD\n";
-  gp << "plot $track using 1:2 with lines dt 2 lw 1.5 lc rgb 'gray30' title "
-     << quoted("programmed track, K0 = " + num(std::round(wrap_360(rad_to_deg(sc.track.course_rad)) * 10) / 10) +
+  // Ships first, the programmed tracks drawn over them (a target may run along one).
+  gp << "plot " << gp_quote(csv_file)
+     << " skip 1 using 2:3 with lines lw 2 lc rgb '#1f77b4' title 'own ship (simulated)'";
+  for (std::size_t i = 0; i < sc.targets.size(); ++i) {
+    gp << ", \\\n     " << gp_quote(csv_file) << " skip 1 using " << 8 + 3 * i << ":" << 9 + 3 * i
+       << " with lines lw 1.5 lc rgb '" << kTargetColours[i % 6] << "' title "
+       << gp_quote("target " + sc.targets[i].id);
+  }
+  gp << ", \\\n     $track using 1:2 with lines dt 2 lw 1.5 lc rgb 'gray20' title "
+     << gp_quote("programmed track, K0 = " + num(std::round(wrap_360(rad_to_deg(sc.track.course_rad)) * 10) / 10) +
                " deg");
   for (std::size_t i = 0; i < sc.targets.size(); ++i) {
     if (!sc.targets[i].track) continue;
     gp << ", \\\n     $ttrack" << i << " using 1:2 with lines dt 3 lw 1 lc rgb '"
-       << kTargetColours[i % 6] << "' title " << quoted("track of " + sc.targets[i].id);
-  }
-  gp << ", \\\n     " << quoted(csv_file)
-     << " skip 1 using 2:3 with lines lw 2 lc rgb '#1f77b4' title 'own ship (simulated)'";
-  for (std::size_t i = 0; i < sc.targets.size(); ++i) {
-    gp << ", \\\n     " << quoted(csv_file) << " skip 1 using " << 8 + 3 * i << ":" << 9 + 3 * i
-       << " with lines lw 1.5 lc rgb '" << kTargetColours[i % 6] << "' title "
-       << quoted("target " + sc.targets[i].id);
+       << kTargetColours[i % 6] << "' title " << gp_quote("programmed track of " + sc.targets[i].id);
   }
   gp << ", \\\n     $start using 1:2 with points pt 7 ps 1.2 lc rgb 'black' title 'positions at t = 0'";
   gp << ", \\\n     $events using 1:2 with points pt 6 ps 1.5 lc rgb '#1f77b4' notitle"
      << ", \\\n     $events using 1:2:3 with labels left offset 1,0.6 notitle";
   if (has_min) {
     gp << ", \\\n     $minl using 1:2 with linespoints dt 4 pt 2 lc rgb 'black' title "
-       << quoted("closest approach " + num(std::round(plan.min_distance_m)) + " m at t = " +
+       << gp_quote("closest approach " + num(std::round(plan.min_distance_m)) + " m at t = " +
                  num(std::round(plan.min_distance_time_s)) + " s");
   }
   gp << "\n";

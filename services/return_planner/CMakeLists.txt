@@ -1,4 +1,5 @@
-shipauto_core_library(return_planner_core core/relative_motion.cpp core/turn_model.cpp core/planner.cpp)
+shipauto_core_library(return_planner_core core/relative_motion.cpp core/turn_model.cpp core/planner.cpp
+                      core/situation.cpp)
 
 add_library(return_planner_lib STATIC config.cpp node.cpp)
 target_link_libraries(return_planner_lib PUBLIC return_planner_core shipauto_config shipauto_dds shipauto_runtime
