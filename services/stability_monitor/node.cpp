@@ -77,7 +77,7 @@ void StabilityMonitorNode::on_wave(const shipauto::WaveEstimate& s) {
     if (s.amplitude_m() < 0 || s.amplitude_m() > 50) {
       return drop(fmt::format("WaveEstimate with amplitude {} m", s.amplitude_m()));
     }
-    if (s.encounter_period_s() <= 0 || s.encounter_frequency_radps() == 0) {
+    if (s.encounter_period_s() < 0) {
       return drop(fmt::format("WaveEstimate with encounter period {} s", s.encounter_period_s()));
     }
   }
@@ -113,8 +113,13 @@ void StabilityMonitorNode::on_tick() {
   double since_stamp_s = 0.0;
   std::string wave_note;
   if (wave_ && usable(*wave_)) {
-    wave = stability::WaveState{wave_->amplitude_m(), wave_->wavelength_m(), deg_to_rad(wave_->relative_heading_deg()),
-                                wave_->phase_rad(), wave_->encounter_frequency_radps()};
+    // The estimator's measured ω_e; without one, deep-water dispersion at own ship's speed.
+    const double q = deg_to_rad(wave_->relative_heading_deg());
+    const double omega_e = wave_->encounter_frequency_radps() != 0.0
+                               ? wave_->encounter_frequency_radps()
+                               : stability::encounter_frequency(wave_->wavelength_m(), own_ ? own_->speed_mps() : 0.0, q,
+                                                                config_.water.gravity_mps2);
+    wave = stability::WaveState{wave_->amplitude_m(), wave_->wavelength_m(), q, wave_->phase_rad(), omega_e};
     since_stamp_s = ns_to_s(now - wave_->stamp_ns());
   } else {
     wave_note = wave_ ? fmt::format("no usable wave estimate ({}): assessed in calm water",

@@ -253,4 +253,9 @@ Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
   return out;
 }
 
+double encounter_frequency(double wavelength_m, double speed_mps, double relative_heading_rad, double gravity_mps2) {
+  const double k = kTwoPi / wavelength_m;
+  return k * (std::sqrt(gravity_mps2 / k) + speed_mps * std::cos(relative_heading_rad));
+}
+
 }  // namespace shipauto::stability

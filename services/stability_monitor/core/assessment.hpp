@@ -121,6 +121,12 @@ std::optional<std::string> validate(const AssessmentSettings& settings);
 // Level for one heel from its reduction and minimum (NaN reduction: only the minimum counts).
 Level level_for(double reduction_pct, double moment_min_Nm, const AssessmentSettings& settings);
 
+// Encounter frequency of a deep-water regular wave met by a ship at speed V (seed 000,
+// eqs. 3-4): ω_e = k(C + V cos q), k = 2π/λ, C = √(g/k); negative when the ship overtakes
+// the waves in following seas. Used when a wave estimate carries no measured ω_e.
+double encounter_frequency(double wavelength_m, double speed_mps, double relative_heading_rad,
+                           double gravity_mps2 = 9.81);
+
 Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
                   double seconds_since_wave_stamp, const AssessmentSettings& settings,
                   const Water& water = {});

@@ -276,4 +276,14 @@ TEST(Assessment, InvalidInputIsFlaggedNotNormal) {
 }
 
 }  // namespace
+TEST(EncounterFrequency, DeepWaterDispersionEquationsThreeAndFour) {
+  // λ = 150 m: k = 0.041888 1/m, C = √(g/k) = 15.303 m/s.
+  const double k = 2 * M_PI / 150.0, c = std::sqrt(9.81 / k);
+  EXPECT_NEAR(encounter_frequency(150.0, 0.0, 0.0), k * c, 1e-12);
+  EXPECT_NEAR(encounter_frequency(150.0, 7.5, 0.0), k * (c + 7.5), 1e-12);                 // head seas
+  EXPECT_NEAR(encounter_frequency(150.0, 7.5, M_PI / 2), k * c, 1e-12);                    // beam seas
+  EXPECT_NEAR(encounter_frequency(150.0, 7.5, M_PI), k * (c - 7.5), 1e-12);                // following
+  EXPECT_LT(encounter_frequency(150.0, 20.0, M_PI), 0.0);                                  // overtaking the waves
+}
+
 }  // namespace shipauto::stability
