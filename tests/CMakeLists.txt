@@ -22,6 +22,7 @@ shipauto_test(wave_core_test unit SOURCES unit/wave_estimator/wave_estimator_tes
               unit/simulator/wave_field_test.cpp LIBS wave_estimator_core simulator_core)
 shipauto_test(planner_core_test unit SOURCES unit/return_planner/planner_test.cpp
               unit/return_planner/relative_motion_test.cpp unit/return_planner/turn_model_test.cpp
+              unit/return_planner/situation_test.cpp
               LIBS return_planner_core)
 shipauto_test(recorder_storage_test unit SOURCES unit/recorder/storage_test.cpp LIBS recorder_storage cli_lib)
 shipauto_test(launch_test unit SOURCES unit/cli/launch_test.cpp LIBS cli_lib)
@@ -32,6 +33,7 @@ shipauto_test(transport_test integration SOURCES integration/transport_test.cpp 
 shipauto_test(stability_deadline_test integration SOURCES integration/stability_deadline_test.cpp
               integration/process.cpp LIBS shipauto_dds shipauto_idl TIMEOUT 120)
 shipauto_test(calc_wave_test unit SOURCES unit/cli/calc_wave_test.cpp LIBS cli_lib)
+shipauto_test(calc_plan_test unit SOURCES unit/cli/calc_plan_test.cpp LIBS cli_lib)
 shipauto_test(calc_moment_test unit SOURCES unit/cli/calc_moment_test.cpp support/moment_oracle.cpp LIBS cli_lib)
 
 # Benchmarks: programs, run by `make bench` (ctest label bench), never in the default run.
@@ -48,6 +50,7 @@ endfunction()
 shipauto_bench(bench_wave_crlb SOURCES bench/bench_wave_crlb.cpp LIBS wave_estimator_core)
 shipauto_bench(bench_restoring_moment SOURCES bench/bench_restoring_moment.cpp support/moment_oracle.cpp
                LIBS stability_monitor_core benchmark::benchmark)
+shipauto_bench(bench_planner SOURCES bench/bench_planner.cpp LIBS return_planner_core)
 
 # `shipauto figures` draws every figure with gnuplot (the list of files ends with the last PNG).
 add_test(NAME Figures.WritesEveryFigure COMMAND shipauto figures --out ${CMAKE_BINARY_DIR}/testing/figures)

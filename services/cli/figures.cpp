@@ -1,5 +1,7 @@
 #include "services/cli/figures.hpp"
 
+#include "services/cli/plan_figure.hpp"
+
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -10,12 +12,37 @@
 #include <memory>
 #include <sstream>
 
+#include "common/config/document.hpp"
 #include "common/core/angles.hpp"
 #include "common/runtime/exit_codes.hpp"
 #include "services/cli/gnuplot.hpp"
 #include "services/stability_monitor/core/restoring_moment.hpp"
 
 namespace shipauto::cli {
+
+namespace {
+const char* const kType3Scenario = R"yaml(name: head-on target, type 3 return
+own_ship: {x_m: 2500, y_m: 0, course_deg: 0, speed_mps: 7.5}
+programmed_track: {x_m: 0, y_m: 0, course_deg: 0}
+targets:
+  - id: T1
+    x_m: 0
+    y_m: 8000
+    course_deg: 180
+    speed_mps: 7.5
+    rate_of_turn_dps: 0
+    programmed_track: {x_m: 0, y_m: 0, course_deg: 180}
+planner:
+  intercept_angle_deg: 30
+  safe_distance_m: 1852
+  time_step_s: 1
+  horizon_s: 1800
+  max_type3_iterations: 20
+  type3_step_s: 60
+turn_model: {t1_s: 20, t2_s: 2, k_omega_per_s: 0.05, rudder_deg: 20}
+)yaml";
+}  // namespace
+
 
 namespace {
 
@@ -336,6 +363,27 @@ int figures_command(const FiguresOptions& options, std::ostream& out, std::ostre
     return r.ok();
   };
   bool ok = run(write_stability_figures(dir, out, files));
+  // Seed 001: one plan's tracks, the head-on case where types 1 and 2 pass too close and
+  // type 3 is chosen; the scenario is written beside the figure (as in
+  // tests/data/scenarios/type3_head_on.yaml) so that `calc plan --scenario` reproduces it.
+  const std::string scenario = dir + "/plan_type3_scenario.yaml";
+  {
+    std::ofstream file(scenario);
+    file << kType3Scenario;
+  }
+  out << "figures: plan tracks (seed 001, type 3 return)\n";
+  try {
+    auto plan = write_plan_figure_from_file(dir, scenario, "plan_type3");
+    if (plan) {
+      files.insert(files.end(), {scenario, plan.value().csv, plan.value().script, plan.value().png});
+    } else {
+      err << "shipauto figures: " << plan.error() << "\n";
+      ok = false;
+    }
+  } catch (const config::ConfigError& e) {
+    err << "shipauto figures: " << e.what() << "\n";
+    ok = false;
+  }
   out << "figures: " << files.size() << " files written in " << dir << ":\n";
   for (const std::string& f : files) out << "  " << f << "\n";
   return ok ? runtime::kExitOk : runtime::kExitRuntimeFailure;

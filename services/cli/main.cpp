@@ -2,6 +2,7 @@
 
 #include "common/runtime/exit_codes.hpp"
 #include "services/cli/calc_moment.hpp"
+#include "services/cli/calc_plan.hpp"
 #include "services/cli/calc_wave.hpp"
 #include "services/cli/command.hpp"
 #include "services/cli/figures.hpp"
@@ -20,10 +21,13 @@ int main(int argc, char** argv) {
   cli::add_record_info_command(app, action);
   cli::add_validate_config_command(app, action);
   cli::add_watch_command(app, action);
-  auto* calc = app.add_subcommand("calc", "compute with the models, offline: moment, wave");
+  auto* calc = app.add_subcommand("calc", "compute with the models, offline: moment, wave, turn, relative, plan");
   calc->require_subcommand(1);
   cli::add_calc_moment_command(*calc, action);
   cli::add_calc_wave_command(*calc, action);
+  cli::add_calc_turn_command(*calc, action);
+  cli::add_calc_relative_command(*calc, action);
+  cli::add_calc_plan_command(*calc, action);
   cli::add_figures_command(app, action);
   try {
     app.parse(argc, argv);

@@ -170,17 +170,50 @@ struct Exposure {
   double min_time = kNaN;
 };
 
+// The targets do not react to own ship, so their positions at each simulation step are
+// the same in every trial of a plan: computed once per step and reused.
+class TargetPositions {
+ public:
+  explicit TargetPositions(const std::vector<ShipState>& targets) : targets_(targets) {}
+  // x, y of every target at step `k` (time t_s); valid until the next call.
+  const double* at(std::size_t k, double t_s) {
+    const std::size_t n = targets_.size();
+    if (k >= times_.size()) {
+      times_.resize(k + 1, kNaN);
+      xy_.resize((k + 1) * 2 * n);
+    }
+    if (!(times_[k] == t_s)) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const ShipState tg = advance_ship(targets_[i], t_s);
+        xy_[(k * n + i) * 2] = tg.x_m;
+        xy_[(k * n + i) * 2 + 1] = tg.y_m;
+      }
+      times_[k] = t_s;
+    }
+    return &xy_[k * n * 2];
+  }
+
+ private:
+  const std::vector<ShipState>& targets_;
+  std::vector<double> times_;
+  std::vector<double> xy_;
+};
+
 // Minimum distance over [0, horizon] between own ship (schedule from t = 0) and every
-// target; relative positions linear between samples.
+// target; relative positions linear between samples. `positions` caches the targets'
+// positions across trials (nullptr: computed here, as for the trace).
 Exposure simulate_exposure(const YawDynamics& dyn, const Schedule& sch, const ShipState& own,
                            const std::vector<ShipState>& targets, double horizon, double dt,
-                           std::vector<TraceSample>* trace, const Track* track) {
+                           std::vector<TraceSample>* trace, const Track* track,
+                           TargetPositions* positions = nullptr) {
   Exposure ex;
   OwnSim sim(dyn, sch, own.x_m, own.y_m, 0.0, own.speed_mps, dt);
   const std::size_t nt = targets.size();
   std::vector<double> prev(2 * nt);
   double prev_time = 0.0;
+  std::size_t step = 0;
   auto sample = [&](double t, bool first) {
+    const double* cached = positions ? positions->at(step++, t) : nullptr;
     double nearest = kInf;
     TraceSample* ts = nullptr;
     if (trace) {
@@ -191,10 +224,18 @@ Exposure simulate_exposure(const YawDynamics& dyn, const Schedule& sch, const Sh
       ts->targets.reserve(nt);
     }
     for (std::size_t i = 0; i < nt; ++i) {
-      const ShipState tg = advance_ship(targets[i], t);
-      if (ts) ts->targets.push_back(tg);
-      const double rx = tg.x_m - sim.x();
-      const double ry = tg.y_m - sim.y();
+      double tx = 0.0, ty = 0.0;
+      if (cached) {
+        tx = cached[2 * i];
+        ty = cached[2 * i + 1];
+      } else {
+        const ShipState tg = advance_ship(targets[i], t);
+        if (ts) ts->targets.push_back(tg);
+        tx = tg.x_m;
+        ty = tg.y_m;
+      }
+      const double rx = tx - sim.x();
+      const double ry = ty - sim.y();
       if (first) {
         const double d = std::hypot(rx, ry);
         if (d < ex.min_distance) {
@@ -240,6 +281,7 @@ struct Context {
   const PlannerSettings& settings;
   YawDynamics dyn;
   double settle_s;
+  TargetPositions* positions;
 };
 
 struct Candidate {
@@ -383,7 +425,7 @@ Candidate build_candidate(const Context& cx, int type, double hold) {
   }
   c.feasible = true;
   c.exposure = simulate_exposure(cx.dyn, c.schedule, own, cx.targets, st.horizon_s, dt, nullptr,
-                                 nullptr);
+                                 nullptr, cx.positions);
   return c;
 }
 
@@ -445,8 +487,9 @@ Plan plan_return(const ShipState& own, const Track& programmed,
     return plan;
   }
   const YawDynamics dyn(settings.turn);
+  TargetPositions positions(targets);
   const Context cx{own, programmed, targets, settings, dyn,
-                   kSettleTimeConstants * dyn.slow_time_constant_s()};
+                   kSettleTimeConstants * dyn.slow_time_constant_s(), &positions};
   const double ld = settings.safe_distance_m;
 
   double best_min = -kInf;
