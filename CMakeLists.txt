@@ -58,3 +58,8 @@ if(SHIPAUTO_BUILD_TESTS)
 endif()
 
 install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/shipauto FILES_MATCHING PATTERN "*.yaml")
+
+# Installation layout and unit files (deploy/CMakeLists.txt).
+if(EXISTS ${CMAKE_SOURCE_DIR}/deploy/CMakeLists.txt)
+  add_subdirectory(deploy)
+endif()

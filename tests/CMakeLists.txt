@@ -56,3 +56,10 @@ shipauto_bench(bench_planner SOURCES bench/bench_planner.cpp LIBS return_planner
 add_test(NAME Figures.WritesEveryFigure COMMAND shipauto figures --out ${CMAKE_BINARY_DIR}/testing/figures)
 set_tests_properties(Figures.WritesEveryFigure PROPERTIES LABELS integration TIMEOUT 120
                      PASS_REGULAR_EXPRESSION "fig8_moment_vs_wavelength.png")
+
+# Deployment, interoperability and security tests each have their own list file.
+foreach(part deploy interop security)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
