@@ -1,5 +1,7 @@
 #include "common/config/common_sections.hpp"
 
+#include <fstream>
+
 namespace shipauto::config {
 
 namespace {
@@ -9,7 +11,11 @@ SecuritySettings parse_security(Section s, const std::string& config_file) {
   out.enabled = s.boolean("enabled", false);
   auto file_key = [&](const char* key) {
     std::string value = resolve_relative_to(config_file, s.string(key, ""));
-    if (out.enabled && value.empty()) s.error(key, "required when dds.security.enabled is true (a file path)");
+    if (out.enabled && value.empty()) {
+      s.error(key, "required when dds.security.enabled is true (a file path)");
+    } else if (out.enabled && !std::ifstream(value)) {
+      s.error(key, "cannot read " + value);
+    }
     return value;
   };
   out.identity_ca = file_key("identity_ca");

@@ -11,9 +11,32 @@
 #include <netdb.h>
 #include <arpa/inet.h>
 
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+
 namespace shipauto::dds {
+
+// Makes refused participants visible: Fast DDS reports a failed authentication only to
+// the participant's listener.
+class ParticipantWatch : public fdds::DomainParticipantListener {
+ public:
+  void onParticipantAuthentication(fdds::DomainParticipant*,
+                                   eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo;
+    std::ostringstream guid;
+    guid << info.guid;
+    if (info.status == Info::UNAUTHORIZED_PARTICIPANT) {
+      const auto n = ++refused;
+      spdlog::warn("DDS Security: refused participant {} (authentication failed; {} refused so far)", guid.str(), n);
+    } else {
+      spdlog::info("DDS Security: participant {} authenticated", guid.str());
+    }
+  }
+  std::atomic<std::uint64_t> refused{0};
+};
 
 namespace {
 
@@ -108,13 +131,37 @@ fdds::DomainParticipantQos participant_qos(const config::DdsSettings& settings, 
   return qos;
 }
 
+std::string check_security_files(const config::SecuritySettings& s) {
+  if (!s.enabled) return "";
+  std::string problems;
+  const std::pair<const char*, const std::string*> files[] = {
+      {"identity_ca", &s.identity_ca}, {"cert", &s.cert},         {"key", &s.key},
+      {"permissions_ca", &s.permissions_ca}, {"governance", &s.governance}, {"permissions", &s.permissions}};
+  for (const auto& [key, path] : files) {
+    std::ifstream in(*path);
+    if (!in) problems += std::string(problems.empty() ? "" : "; ") + "dds.security." + key + ": cannot read " + *path;
+  }
+  return problems;
+}
+
 Participant::Participant(const config::DdsSettings& settings, const std::string& name)
-    : domain_id_(settings.domain_id) {
+    : watch_(std::make_unique<ParticipantWatch>()), domain_id_(settings.domain_id) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  participant_ = factory->create_participant(settings.domain_id, participant_qos(settings, name));
+  if (settings.security.enabled) {
+    const std::string problems = check_security_files(settings.security);
+    if (!problems.empty()) throw SecurityError("DDS Security: " + problems);
+  }
+  participant_ = factory->create_participant(settings.domain_id, participant_qos(settings, name), watch_.get(),
+                                             fdds::StatusMask::none());
+  if (participant_ == nullptr && settings.security.enabled) {
+    throw SecurityError(
+        "DDS Security refused the configured files: the certificate must be signed by dds.security.identity_ca, "
+        "the governance and permissions documents signed by dds.security.permissions_ca and unmodified, and the "
+        "permissions must grant the certificate's subject (" + settings.security.cert + ", " +
+        settings.security.permissions + ")");
+  }
   if (participant_ == nullptr) {
-    throw std::runtime_error("dds: cannot create the participant on domain " + std::to_string(settings.domain_id) +
-                             (settings.security.enabled ? " (check the security files and their CA)" : ""));
+    throw std::runtime_error("dds: cannot create the participant on domain " + std::to_string(settings.domain_id));
   }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -135,6 +182,8 @@ Participant::~Participant() {
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
+
+std::uint64_t Participant::refused_participants() const { return watch_->refused.load(); }
 
 fdds::Topic* Participant::topic(const std::string& topic_name, fdds::TypeSupport type) {
   std::lock_guard<std::mutex> lock(mutex_);

@@ -6,8 +6,11 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <atomic>
 #include <map>
+#include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 
 #include "common/config/common_sections.hpp"
@@ -15,6 +18,15 @@
 namespace shipauto::dds {
 
 namespace fdds = eprosima::fastdds::dds;
+
+// DDS Security refused the configured files (bad signature, wrong CA, subject not in the
+// permissions): a configuration problem, exit code 2.
+class SecurityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class ParticipantWatch;
 
 // The DomainParticipant of one service, built from the YAML `dds:` section: domain id,
 // UDP/SHM transports, interface whitelist, initial peers, discovery-server client, a short
@@ -34,8 +46,11 @@ class Participant {
   fdds::Publisher* publisher() const { return publisher_; }
   fdds::Subscriber* subscriber() const { return subscriber_; }
   int domain_id() const { return domain_id_; }
+  // Remote participants that failed DDS Security authentication (Fast DDS logs nothing).
+  std::uint64_t refused_participants() const;
 
  private:
+  std::unique_ptr<ParticipantWatch> watch_;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
@@ -43,6 +58,10 @@ class Participant {
   std::mutex mutex_;
   int domain_id_ = 0;
 };
+
+// Problems with the security files that can be seen before Fast DDS reads them (missing,
+// unreadable); empty when none.
+std::string check_security_files(const config::SecuritySettings& security);
 
 // The participant QoS the settings describe (exposed for tests and tools).
 fdds::DomainParticipantQos participant_qos(const config::DdsSettings& settings, const std::string& name);

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "common/config/document.hpp"
+#include "common/dds/participant.hpp"
 #include "common/runtime/exit_codes.hpp"
 #include "common/runtime/logging.hpp"
 #include "common/runtime/run_loop.hpp"
@@ -73,6 +74,9 @@ int service_main(int argc, char** argv, const ServiceInfo& info, Config (*load_c
   std::unique_ptr<Node> node;
   try {
     node = std::make_unique<Node>(config, loop);
+  } catch (const dds::SecurityError& e) {
+    spdlog::critical("cannot start: {}", e.what());
+    return kExitBadConfig;
   } catch (const std::exception& e) {
     spdlog::critical("cannot start: {}", e.what());
     return kExitRuntimeFailure;

@@ -116,7 +116,13 @@ TEST(ConfigReader, SecurityNeedsItsFilesWhenEnabled) {
   auto common = shipauto::config::parse_common(doc.root(), "x");
   EXPECT_EQ(common.dds.security.cert, "/etc/x/c.pem");
   EXPECT_THROW(doc.finish(), ConfigError);
-  EXPECT_EQ(doc.issues().size(), 5u);  // identity_ca, key, permissions_ca, governance, permissions
+  // identity_ca, key, permissions_ca, governance, permissions missing; cert unreadable.
+  ASSERT_EQ(doc.issues().size(), 6u);
+  bool cert_reported = false;
+  for (const auto& issue : doc.issues()) {
+    cert_reported = cert_reported || (issue.key == "dds.security.cert" && issue.message == "cannot read /etc/x/c.pem");
+  }
+  EXPECT_TRUE(cert_reported);
 }
 
 }  // namespace
