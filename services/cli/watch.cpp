@@ -119,10 +119,11 @@ class Watcher {
     out += fmt::format("ReturnPlan samples: {}\n", plan_count_);
     if (plan_) {
       out += fmt::format("last plan: type {} {} K_b={:.1f} deg t_bn={:.0f} t_bk={:.0f} t_kn={:.0f} t_kk={:.0f} s, "
-                         "min distance {:.0f} m (L_d {:.0f} m), cross-track {:.0f} m\n",
+                         "min distance {:.0f} m (L_d {:.0f} m), cross-track {:.0f} m; situation: {}\n",
                          plan_->trajectory_type(), plan_->admissible() ? "admissible" : "NOT admissible",
                          plan_->return_course_deg(), plan_->t_bn_s(), plan_->t_bk_s(), plan_->t_kn_s(),
-                         plan_->t_kk_s(), plan_->min_distance_m(), plan_->safe_distance_m(), plan_->cross_track_m());
+                         plan_->t_kk_s(), plan_->min_distance_m(), plan_->safe_distance_m(), plan_->cross_track_m(),
+                         plan_->situation().empty() ? "-" : plan_->situation());
     }
     return out;
   }

@@ -100,7 +100,10 @@ void ReturnPlannerNode::replan(StampNs now) {
   }
   const planner::ShipState own{own_->x_m(), own_->y_m(), deg_to_rad(own_->course_deg()), own_->speed_mps(),
                                deg_to_rad(own_->rate_of_turn_dps())};
-  const planner::Plan p = planner::plan_return(own, *track_, targets, config_.planner);
+  // TargetTrack carries no programmed track of the target, so Table 1's q_c is unknown:
+  // the situation is published as "unclassified: ..." with the reason, never guessed.
+  const std::vector<std::optional<planner::Track>> target_tracks(targets.size());
+  const planner::Plan p = planner::plan_return(own, *track_, targets, target_tracks, config_.planner);
 
   shipauto::ReturnPlan out;
   out.vessel_id(config_.vessel_id);
