@@ -63,7 +63,7 @@ install(CODE "
   set(SHIPAUTO_FASTDDS [[${SHIPAUTO_FASTDDS_TOOL}]])
   set(SHIPAUTO_FAST_DISCOVERY_SERVER [[${SHIPAUTO_FAST_DISCOVERY_SERVER}]])
   foreach(unit IN ITEMS ${_units})
-    configure_file([[${CMAKE_CURRENT_SOURCE_DIR}/systemd/]]\${unit}.in [[${_unit_build_dir}/]]\${unit} @ONLY)
+    configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/systemd/\${unit}.in\" \"${_unit_build_dir}/\${unit}\" @ONLY)
   endforeach()
   message(STATUS \"shipauto unit files: ExecStart in \${SHIPAUTO_BINDIR}, configuration in \${SHIPAUTO_CONFDIR}\")
 ")

@@ -43,14 +43,14 @@ const char* const kUnits[] = {"shipauto-simulator.service",      "shipauto-wave-
                               "shipauto-recorder.service",       "shipauto-discovery-server.service",
                               "shipauto.target"};
 
-struct Run {
+struct Outcome {
   std::optional<int> rc;
   std::string output;
 };
 
-Run run(std::vector<std::string> argv, const std::string& log, std::chrono::seconds timeout = 60s) {
+Outcome run(std::vector<std::string> argv, const std::string& log, std::chrono::seconds timeout = 60s) {
   Process p(std::move(argv), log);
-  Run r;
+  Outcome r;
   r.rc = p.wait(timeout);
   r.output = p.log();
   return r;
@@ -59,7 +59,7 @@ Run run(std::vector<std::string> argv, const std::string& log, std::chrono::seco
 bool is_executable(const fs::path& p) { return fs::is_regular_file(p) && access(p.c_str(), X_OK) == 0; }
 
 // `DESTDIR=<dir> cmake --install <build> --prefix <prefix>`.
-Run install(const std::string& destdir, const std::string& prefix) {
+Outcome install(const std::string& destdir, const std::string& prefix) {
   return run({"/usr/bin/env", "DESTDIR=" + destdir, SHIPAUTO_CMAKE_COMMAND, "--install", kBuild, "--prefix", prefix},
              destdir + ".install.log", 120s);
 }
@@ -87,7 +87,7 @@ class Install : public ::testing::Test {
   void install_to(const std::string& prefix) {
     prefix_ = prefix;
     destdir_ = make_temp_dir("install-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    const Run r = install(destdir_, prefix);
+    const Outcome r = install(destdir_, prefix);
     ASSERT_TRUE(r.rc.has_value()) << "cmake --install did not finish";
     ASSERT_EQ(*r.rc, 0) << "cmake --install failed (are all programs built?):\n" << r.output;
   }
@@ -173,7 +173,7 @@ TEST_F(Install, InstalledConfigurationsAreValid) {
   for (const auto& s : kServices) {
     const std::string program = (under_prefix("bin") / (std::string("shipauto-") + s.unit)).string();
     const std::string config = (root() / "etc/shipauto" / (std::string(s.config) + ".yaml")).string();
-    const Run r = run({program, "--config", config, "--validate-config"}, destdir_ + "/validate.log");
+    const Outcome r = run({program, "--config", config, "--validate-config"}, destdir_ + "/validate.log");
     ASSERT_TRUE(r.rc.has_value());
     EXPECT_EQ(*r.rc, 0) << r.output;
   }
@@ -200,14 +200,14 @@ TEST_F(Install, SystemdAnalyzeVerifiesEveryUnit) {
     if (std::string(unit) == "shipauto-discovery-server.service" && !fs::exists(server)) continue;
     argv.push_back(unit);
   }
-  const Run r = run(argv, destdir_ + ".verify.log");
+  const Outcome r = run(argv, destdir_ + ".verify.log");
   ASSERT_TRUE(r.rc.has_value());
   EXPECT_EQ(*r.rc, 0) << r.output;
   EXPECT_EQ(r.output, "") << "systemd-analyze verify printed warnings";
 
   // The check has teeth: a unit whose program is missing fails.
   fs::remove(root() / "usr/bin/shipauto-recorder");
-  const Run missing = run({analyze, "verify", "--root=" + destdir_, "shipauto-recorder.service"},
+  const Outcome missing = run({analyze, "verify", "--root=" + destdir_, "shipauto-recorder.service"},
                           destdir_ + ".verify-missing.log");
   ASSERT_TRUE(missing.rc.has_value());
   EXPECT_NE(*missing.rc, 0) << missing.output;
@@ -218,7 +218,7 @@ TEST_F(Install, SysusersCreatesTheSystemUser) {
   const std::string sysusers = "/usr/bin/systemd-sysusers";
   if (access(sysusers.c_str(), X_OK) != 0) GTEST_SKIP() << sysusers << " is not installed";
   install_to("/usr");
-  const Run r = run({sysusers, "--dry-run", "--root=" + destdir_}, destdir_ + ".sysusers.log");
+  const Outcome r = run({sysusers, "--dry-run", "--root=" + destdir_}, destdir_ + ".sysusers.log");
   ASSERT_TRUE(r.rc.has_value());
   EXPECT_EQ(*r.rc, 0) << r.output;
   EXPECT_NE(r.output.find("Creating user 'shipauto'"), std::string::npos) << r.output;
@@ -239,7 +239,7 @@ TEST(DeployExamples, EveryConfigurationIsValid) {
     if (entry.path().extension() != ".yaml") continue;
     const auto program = programs.find(entry.path().stem().string());
     ASSERT_NE(program, programs.end()) << entry.path() << ": not named after a service";
-    const Run r = run({kBuild + "/bin/" + program->second, "--config", entry.path().string(), "--validate-config"}, log);
+    const Outcome r = run({kBuild + "/bin/" + program->second, "--config", entry.path().string(), "--validate-config"}, log);
     ASSERT_TRUE(r.rc.has_value());
     EXPECT_EQ(*r.rc, 0) << entry.path() << ":\n" << r.output;
     ++checked;

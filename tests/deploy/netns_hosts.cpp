@@ -177,7 +177,13 @@ std::string Subnet::create(const std::vector<std::string>& hosts, bool block_mul
   const std::string bridge = bridge_ns();
   made_.push_back(bridge);
   if (!(err = step({"netns", "add", bridge})).empty()) return err;
-  if (!(err = step({"-n", bridge, "link", "add", "br0", "type", "bridge"})).empty()) return err;
+  // Without IGMP snooping every multicast frame is "unregistered", and ports with
+  // mcast_flood off get none of them (broadcast, hence ARP, still floods).
+  if (!(err = step({"-n", bridge, "link", "add", "br0", "type", "bridge", "mcast_snooping",
+                    block_multicast ? "0" : "1"}))
+           .empty()) {
+    return err;
+  }
   if (!(err = step({"-n", bridge, "link", "set", "br0", "up"})).empty()) return err;
   for (size_t i = 0; i < hosts.size(); ++i) {
     Host h{hosts[i], base_ + "-" + hosts[i], subnet_ + "." + std::to_string(i + 1)};
@@ -193,8 +199,12 @@ std::string Subnet::create(const std::vector<std::string>& hosts, bool block_mul
     if (!(err = step({"-n", h.ns, "addr", "add", h.address + "/24", "dev", "eth0"})).empty()) return err;
     if (!(err = step({"-n", h.ns, "link", "set", "eth0", "up"})).empty()) return err;
     if (!(err = step({"-n", h.ns, "link", "set", "lo", "up"})).empty()) return err;
+    // A route (blackhole, unreachable) cannot stop it: with IP_MULTICAST_IF set, which Fast
+    // DDS does, the kernel sends multicast on-link whatever the routing table says.
     if (block_multicast) {
-      if (!(err = step({"-n", h.ns, "route", "add", "blackhole", "224.0.0.0/4"})).empty()) return err;
+      if (!(err = step({"-n", bridge, "link", "set", port, "type", "bridge_slave", "mcast_flood", "off"})).empty()) {
+        return err;
+      }
     }
     hosts_.push_back(h);
   }

@@ -48,8 +48,9 @@ class Subnet {
   Subnet(const Subnet&) = delete;
   Subnet& operator=(const Subnet&) = delete;
 
-  // Makes the bridge namespace and one namespace per host. With `block_multicast` every
-  // host gets a blackhole route for 224.0.0.0/4, so only unicast crosses the bridge.
+  // Makes the bridge namespace and one namespace per host. With `block_multicast` the
+  // bridge forwards no multicast (snooping off, mcast_flood off on every port), so only
+  // unicast and broadcast cross it.
   // Returns "" on success, else what failed; `*unavailable` is set when the failure means
   // namespaces / veth / bridges are not available here (not root, no kernel support, no
   // permission) rather than a bug. Whatever was made is removed by remove() anyway.

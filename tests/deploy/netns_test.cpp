@@ -2,7 +2,7 @@
 // each run in a network namespace of their own, with their own address on a test subnet
 // (veth pairs on a bridge that lives in a namespace of its own), SHM off and UDP bound to
 // that address. Once discovery goes by unicast initial peers, once through a Fast DDS
-// discovery server on a fifth host; multicast is blackholed on every host, so only the
+// discovery server on a fifth host; the bridge forwards no multicast, so only the
 // configured mechanism can make them meet. The recorder's file must hold every topic of
 // the three other hosts. Needs root and iproute2, else skipped.
 #include <gtest/gtest.h>
@@ -176,7 +176,7 @@ class SeparateHosts : public ::testing::Test {
     ASSERT_TRUE(info.ok()) << info.error() << "\n" << services_[0]->log();
     std::map<std::string, cli::TopicInfo> recorded;
     for (const auto& t : info.value().topics) recorded[t.name] = t;
-    std::cout << tag << ": all topics recorded after "
+    std::cout << tag << ": " << seen << " of " << kTopics.size() << " topics recorded after "
               << std::chrono::duration_cast<std::chrono::milliseconds>(crossed).count() << " ms\n";
     for (const auto& [topic, writer_host] : kTopics) {
       ASSERT_EQ(recorded.count(topic), 1u) << topic << " missing from the recording";
