@@ -57,7 +57,6 @@ if(SHIPAUTO_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/shipauto FILES_MATCHING PATTERN "*.yaml")
 
 # Installation layout and unit files (deploy/CMakeLists.txt).
 if(EXISTS ${CMAKE_SOURCE_DIR}/deploy/CMakeLists.txt)

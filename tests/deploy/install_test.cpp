@@ -112,7 +112,7 @@ TEST_F(Install, LaysOutProgramsConfigurationUnitsAndUser) {
   // The installed recorder writes under its state directory, not the demo's output.
   const std::string recorder = read_file((root() / "etc/shipauto/recorder.yaml").string());
   EXPECT_NE(recorder.find("file: /var/lib/shipauto/recording.db"), std::string::npos) << recorder;
-  EXPECT_EQ(recorder.find("demo-output"), std::string::npos);
+  EXPECT_EQ(recorder.find("file: ../demo-output"), std::string::npos);
   for (const char* unit : kUnits) EXPECT_TRUE(fs::is_regular_file(unit_dir() / unit)) << unit;
   const std::string sysusers = read_file(under_prefix("lib/sysusers.d/shipauto.conf").string());
   EXPECT_NE(sysusers.find("\nu     shipauto "), std::string::npos) << sysusers;

@@ -82,16 +82,16 @@ class NotifySocket {
   // Waits for a message holding `line`; its index, or -1 on timeout.
   int wait_for(const std::string& line, std::chrono::milliseconds timeout) const {
     const auto deadline = Clock::now() + timeout;
-    while (Clock::now() < deadline) {
+    while (true) {
       {
         std::lock_guard<std::mutex> lock(mutex_);
         for (std::size_t i = 0; i < messages_.size(); ++i) {
           if (messages_[i].has(line)) return static_cast<int>(i);
         }
       }
+      if (Clock::now() >= deadline) return -1;
       std::this_thread::sleep_for(5ms);
     }
-    return -1;
   }
 
  private:
@@ -146,6 +146,9 @@ const Service kServices[] = {
     {"recorder", "shipauto-recorder", "deploy/etc/recorder.yaml", 135},
 };
 
+// Test names instead of the bytes of the struct in ctest's output.
+void PrintTo(const Service& s, std::ostream* os) { *os << s.binary; }
+
 class SystemdNotify : public ::testing::TestWithParam<Service> {};
 
 TEST_P(SystemdNotify, ReadyWatchdogStopping) {
@@ -169,7 +172,11 @@ TEST_P(SystemdNotify, ReadyWatchdogStopping) {
   }
 
   const int ready = socket.wait_for("READY=1", 15s);
-  ASSERT_GE(ready, 0) << "no READY=1 within 15 s; log:\n" << service->log();
+  ASSERT_GE(ready, 0) << "no READY=1 within 15 s ("
+                       << (service->running() ? std::string("still running")
+                                              : "exited with " + std::to_string(*service->wait(0ms)))
+                       << "); log:\n"
+                       << service->log();
   auto messages = socket.messages();
   const auto ready_at = messages[ready].at;
   const auto ready_ms = std::chrono::duration_cast<std::chrono::milliseconds>(ready_at - started).count();
@@ -208,8 +215,9 @@ TEST_P(SystemdNotify, ReadyWatchdogStopping) {
   const auto rc = service->terminate(10s, &took);
   ASSERT_TRUE(rc.has_value()) << "no exit within 10 s of SIGTERM; log:\n" << service->log();
   EXPECT_EQ(*rc, 0) << service->log();
+  // Sent before the exit; the receiving thread may still be picking it up.
+  const int stopping = socket.wait_for("STOPPING=1", 1s);
   messages = socket.messages();
-  const int stopping = socket.wait_for("STOPPING=1", 0ms);
   ASSERT_GE(stopping, 0) << "no STOPPING=1 after SIGTERM; log:\n" << service->log();
   for (std::size_t i = static_cast<std::size_t>(stopping) + 1; i < messages.size(); ++i) {
     EXPECT_FALSE(messages[i].has("WATCHDOG=1")) << "WATCHDOG=1 after STOPPING=1";
