@@ -39,22 +39,25 @@ ReturnPlannerConfig load_return_planner_config(const std::string& path) {
   c.replan_course_change_deg = p.number("replan_course_change_deg", 5, Range::closed(0, 180), "deg");
   c.replan_speed_change_mps = p.number("replan_speed_change_mps", 0.5, Range::non_negative(), "m/s");
   c.max_target_age_s = p.number("max_target_age_s", 30, Range::positive(), "s");
-  auto& s = c.planner;
+  c.planner = parse_planner_settings(p, root.section("turn_model"));
+  doc.finish();
+  return c;
+}
+
+planner::PlannerSettings parse_planner_settings(config::Section p, config::Section turn) {
+  planner::PlannerSettings s;
   s.intercept_angle_rad = deg_to_rad(p.number("intercept_angle_deg", 30, Range{0, 90, true, false}, "deg"));
   s.safe_distance_m = p.number("safe_distance_m", 1852, Range::non_negative(), "m");
   s.dt_s = p.number("time_step_s", 1, Range::closed(0.01, 60), "s");
   s.horizon_s = p.number("horizon_s", 1800, Range::closed(10, 86400), "s");
   s.max_type3_iterations = static_cast<int>(p.integer("max_type3_iterations", 20, 0, 1000));
   s.type3_step_s = p.number("type3_step_s", 60, Range::closed(1, 3600), "s");
-
-  auto turn = root.section("turn_model");
   s.turn.t1_s = turn.number("t1_s", 20, Range::positive(), "s");
   s.turn.t2_s = turn.number("t2_s", 2, Range::positive(), "s");
   s.turn.k_omega_per_s = turn.number("k_omega_per_s", 0.05, Range::positive(), "1/s");
   s.turn.rudder_rad = deg_to_rad(turn.number("rudder_deg", 20, Range{0, 45, true, false}, "deg"));
   if (s.turn.t1_s == s.turn.t2_s) turn.error("t2_s", "must differ from turn_model.t1_s");
-  doc.finish();
-  return c;
+  return s;
 }
 
 }  // namespace shipauto::return_planner

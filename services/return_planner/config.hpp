@@ -19,6 +19,10 @@ struct ReturnPlannerConfig {
   planner::PlannerSettings planner;
 };
 
+// The `planner:` limits and the `turn_model:` section (shared with `shipauto calc plan`'s
+// scenario files); problems are recorded in the sections' document.
+planner::PlannerSettings parse_planner_settings(config::Section planner, config::Section turn_model);
+
 // Reads and validates a planner file; throws config::ConfigError with every problem.
 ReturnPlannerConfig load_return_planner_config(const std::string& path);
 
