@@ -3,6 +3,8 @@
 // tests/data/scenarios, and every chosen plan re-simulated here independently (RK4 on the
 // turn ODE and on both ships' positions, 0.05 s steps) from the JSON's rudder schedule.
 #include <gtest/gtest.h>
+
+#include "tests/support/csv_table.hpp"
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -30,37 +32,8 @@ double deg(double d) { return d * kPi / 180.0; }
 const std::string kData = SHIPAUTO_TEST_DATA_DIR;
 std::string scenario(const std::string& name) { return kData + "/scenarios/" + name + ".yaml"; }
 
-std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
-  std::vector<std::map<std::string, std::string>> rows;
-  std::ifstream in(path);
-  std::string line;
-  auto chomp = [](std::string& l) {
-    while (!l.empty() && (l.back() == '\r' || l.back() == '\n')) l.pop_back();
-  };
-  if (!std::getline(in, line)) return rows;
-  chomp(line);
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) header.push_back(cell);
-  }
-  while (std::getline(in, line)) {
-    chomp(line);
-    if (line.empty()) continue;
-    std::map<std::string, std::string> row;
-    std::stringstream ss(line);
-    std::string cell;
-    for (std::size_t i = 0; i < header.size(); ++i) {
-      if (!std::getline(ss, cell, ',')) cell.clear();
-      row[header[i]] = cell;
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-double num(const std::string& s) { return s == "nan" ? std::nan("") : std::stod(s); }
+using test::num;
+using test::read_csv;
 
 struct CmdRun {
   int rc;

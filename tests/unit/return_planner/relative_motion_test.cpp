@@ -1,6 +1,8 @@
 // Unit tests of relative motion, its derivatives (seed 001, eqs. 2, 4, 5) and CPA/TCPA.
 #include <gtest/gtest.h>
 
+#include "tests/support/csv_table.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -17,37 +19,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 double deg(double d) { return d * kPi / 180.0; }
 
-std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
-  std::vector<std::map<std::string, std::string>> rows;
-  std::ifstream in(path);
-  std::string line;
-  auto chomp = [](std::string& l) {
-    while (!l.empty() && (l.back() == '\r' || l.back() == '\n')) l.pop_back();
-  };
-  if (!std::getline(in, line)) return rows;
-  chomp(line);
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) header.push_back(cell);
-  }
-  while (std::getline(in, line)) {
-    chomp(line);
-    if (line.empty()) continue;
-    std::map<std::string, std::string> row;
-    std::stringstream ss(line);
-    std::string cell;
-    for (std::size_t i = 0; i < header.size(); ++i) {
-      if (!std::getline(ss, cell, ',')) cell.clear();
-      row[header[i]] = cell;
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-double num(const std::string& s) { return s == "nan" ? std::nan("") : std::stod(s); }
+using test::num;
+using test::read_csv;
 
 TEST(RelativeMotion, EveryReferenceRow) {
   const auto rows =

@@ -1,6 +1,8 @@
 // Unit tests of the third-order turn model (seed 001; MODELS.md section 2).
 #include <gtest/gtest.h>
 
+#include "tests/support/csv_table.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -16,36 +18,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 double deg(double d) { return d * kPi / 180.0; }
 
-// Reads a CSV with a header line into rows of column → text.
-std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
-  std::vector<std::map<std::string, std::string>> rows;
-  std::ifstream in(path);
-  std::string line;
-  auto chomp = [](std::string& l) {
-    while (!l.empty() && (l.back() == '\r' || l.back() == '\n')) l.pop_back();
-  };
-  if (!std::getline(in, line)) return rows;
-  chomp(line);
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) header.push_back(cell);
-  }
-  while (std::getline(in, line)) {
-    chomp(line);
-    if (line.empty()) continue;
-    std::map<std::string, std::string> row;
-    std::stringstream ss(line);
-    std::string cell;
-    for (std::size_t i = 0; i < header.size(); ++i) {
-      if (!std::getline(ss, cell, ',')) cell.clear();
-      row[header[i]] = cell;
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
+using test::read_csv;
 
 // RK4 oracle: T1T2K''' + (T1+T2)K'' + K' = kω·β·u(t), plus x' = V sin K, y' = V cos K, for
 // the two-phase rudder (u = +s on [0, τ1), −s on [τ1, τ1+τ2), 0 after). Steps never cross a
