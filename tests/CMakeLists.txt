@@ -33,6 +33,9 @@ shipauto_test(transport_test integration SOURCES integration/transport_test.cpp 
 shipauto_test(stability_deadline_test integration SOURCES integration/stability_deadline_test.cpp
               integration/process.cpp LIBS shipauto_dds shipauto_idl TIMEOUT 120)
 shipauto_test(calc_wave_test unit SOURCES unit/cli/calc_wave_test.cpp LIBS cli_lib)
+shipauto_test(recording_tools_test unit SOURCES unit/cli/recording_tools_test.cpp LIBS cli_lib)
+shipauto_test(replay_test integration SOURCES integration/replay_test.cpp integration/process.cpp
+              LIBS cli_lib TIMEOUT 180)
 shipauto_test(calc_plan_test unit SOURCES unit/cli/calc_plan_test.cpp LIBS cli_lib)
 shipauto_test(calc_moment_test unit SOURCES unit/cli/calc_moment_test.cpp support/moment_oracle.cpp LIBS cli_lib)
 

@@ -5,9 +5,12 @@
 #include "services/cli/calc_plan.hpp"
 #include "services/cli/calc_wave.hpp"
 #include "services/cli/command.hpp"
+#include "services/cli/echo.hpp"
+#include "services/cli/export_csv.hpp"
 #include "services/cli/figures.hpp"
 #include "services/cli/launch.hpp"
 #include "services/cli/record_info.hpp"
+#include "services/cli/replay.hpp"
 #include "services/cli/validate_config.hpp"
 #include "services/cli/watch.hpp"
 
@@ -21,6 +24,9 @@ int main(int argc, char** argv) {
   cli::add_record_info_command(app, action);
   cli::add_validate_config_command(app, action);
   cli::add_watch_command(app, action);
+  cli::add_replay_command(app, action);
+  cli::add_echo_command(app, action);
+  cli::add_export_command(app, action);
   auto* calc = app.add_subcommand("calc", "compute with the models, offline: moment, wave, turn, relative, plan");
   calc->require_subcommand(1);
   cli::add_calc_moment_command(*calc, action);

@@ -51,7 +51,7 @@ class Security : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    domain_ = 161 + static_cast<int>(std::hash<std::string>{}(name) % 20);
+    domain_ = 185 + static_cast<int>(std::hash<std::string>{}(name) % 10);  // 185..194
     dir_ = make_temp_dir("security-" + name);
     certs_ = dir_ + "/certs";
     const std::string script = SHIPAUTO_SOURCE_DIR "/deploy/security/make-certs.sh";

@@ -1,0 +1,276 @@
+#include "services/cli/sample_fields.hpp"
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+#include <fmt/format.h>
+
+#include <cstring>
+#include <functional>
+#include <map>
+
+#include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
+#include "shipauto_idl/ReturnPlanPubSubTypes.h"
+#include "shipauto_idl/StabilityStatusPubSubTypes.h"
+#include "shipauto_idl/TargetTrackPubSubTypes.h"
+#include "shipauto_idl/WaveElevationPubSubTypes.h"
+#include "shipauto_idl/WaveEstimatePubSubTypes.h"
+
+namespace shipauto::cli {
+
+namespace {
+
+std::string level_name(shipauto::StabilityLevel level) {
+  switch (level) {
+    case shipauto::STABILITY_NORMAL: return "STABILITY_NORMAL";
+    case shipauto::STABILITY_CAUTION: return "STABILITY_CAUTION";
+    case shipauto::STABILITY_WARNING: return "STABILITY_WARNING";
+    case shipauto::STABILITY_ALARM: return "STABILITY_ALARM";
+  }
+  return std::to_string(static_cast<std::uint32_t>(level));
+}
+
+std::string status_name(shipauto::WaveEstimateStatus status) {
+  switch (status) {
+    case shipauto::WAVE_INITIALIZING: return "WAVE_INITIALIZING";
+    case shipauto::WAVE_TRACKING: return "WAVE_TRACKING";
+    case shipauto::WAVE_AMBIGUOUS: return "WAVE_AMBIGUOUS";
+    case shipauto::WAVE_LOST: return "WAVE_LOST";
+  }
+  return std::to_string(static_cast<std::uint32_t>(status));
+}
+
+Fields fields_of(const shipauto::OwnShipState& s) {
+  return {{"vessel_id", s.vessel_id()},   {"stamp_ns", std::int64_t{s.stamp_ns()}},
+          {"x_m", s.x_m()},               {"y_m", s.y_m()},
+          {"course_deg", s.course_deg()}, {"heading_deg", s.heading_deg()},
+          {"speed_mps", s.speed_mps()},   {"rate_of_turn_dps", s.rate_of_turn_dps()},
+          {"heel_deg", s.heel_deg()},     {"draft_m", s.draft_m()}};
+}
+
+Fields fields_of(const shipauto::ProgrammedTrack& s) {
+  return {{"vessel_id", s.vessel_id()}, {"stamp_ns", std::int64_t{s.stamp_ns()}}, {"x_m", s.x_m()},
+          {"y_m", s.y_m()},             {"course_deg", s.course_deg()}};
+}
+
+Fields fields_of(const shipauto::ReturnPlan& s) {
+  return {{"vessel_id", s.vessel_id()},
+          {"stamp_ns", std::int64_t{s.stamp_ns()}},
+          {"source_stamp_ns", std::int64_t{s.source_stamp_ns()}},
+          {"trajectory_type", std::int64_t{s.trajectory_type()}},
+          {"return_course_deg", s.return_course_deg()},
+          {"t_bn_s", s.t_bn_s()},
+          {"t_bk_s", s.t_bk_s()},
+          {"t_kn_s", s.t_kn_s()},
+          {"t_kk_s", s.t_kk_s()},
+          {"min_distance_m", s.min_distance_m()},
+          {"safe_distance_m", s.safe_distance_m()},
+          {"admissible", s.admissible()},
+          {"iterations", std::int64_t{s.iterations()}},
+          {"cross_track_m", s.cross_track_m()},
+          {"situation", s.situation()},
+          {"paired_maneuver", s.paired_maneuver()},
+          {"reason", s.reason()}};
+}
+
+Fields fields_of(const shipauto::StabilityStatus& s) {
+  return {{"vessel_id", s.vessel_id()},
+          {"stamp_ns", std::int64_t{s.stamp_ns()}},
+          {"source_stamp_ns", std::int64_t{s.source_stamp_ns()}},
+          {"heel_deg", s.heel_deg()},
+          {"restoring_moment_Nm", s.restoring_moment_Nm()},
+          {"restoring_moment_min_Nm", s.restoring_moment_min_Nm()},
+          {"restoring_moment_calm_Nm", s.restoring_moment_calm_Nm()},
+          {"reduction_pct", s.reduction_pct()},
+          {"reference_heel_deg", s.reference_heel_deg()},
+          {"reference_moment_min_Nm", s.reference_moment_min_Nm()},
+          {"reference_reduction_pct", s.reference_reduction_pct()},
+          {"level", level_name(s.level())},
+          {"inputs_fresh", s.inputs_fresh()},
+          {"reason", s.reason()}};
+}
+
+Fields fields_of(const shipauto::TargetTrack& s) {
+  return {{"target_id", s.target_id()}, {"stamp_ns", std::int64_t{s.stamp_ns()}},
+          {"x_m", s.x_m()},             {"y_m", s.y_m()},
+          {"course_deg", s.course_deg()}, {"speed_mps", s.speed_mps()},
+          {"rate_of_turn_dps", s.rate_of_turn_dps()}};
+}
+
+Fields fields_of(const shipauto::WaveElevation& s) {
+  return {{"sensor_id", s.sensor_id()},     {"vessel_id", s.vessel_id()},
+          {"stamp_ns", std::int64_t{s.stamp_ns()}}, {"elevation_m", s.elevation_m()},
+          {"sensor_x_m", s.sensor_x_m()},   {"sensor_y_m", s.sensor_y_m()}};
+}
+
+Fields fields_of(const shipauto::WaveEstimate& s) {
+  return {{"vessel_id", s.vessel_id()},
+          {"stamp_ns", std::int64_t{s.stamp_ns()}},
+          {"source_stamp_ns", std::int64_t{s.source_stamp_ns()}},
+          {"amplitude_m", s.amplitude_m()},
+          {"wavelength_m", s.wavelength_m()},
+          {"wave_period_s", s.wave_period_s()},
+          {"encounter_period_s", s.encounter_period_s()},
+          {"encounter_frequency_radps", s.encounter_frequency_radps()},
+          {"celerity_mps", s.celerity_mps()},
+          {"relative_heading_deg", s.relative_heading_deg()},
+          {"phase_rad", s.phase_rad()},
+          {"quality", s.quality()},
+          {"status", status_name(s.status())},
+          {"reason", s.reason()}};
+}
+
+using Decoder = std::function<Result<Fields>(const std::vector<std::uint8_t>&)>;
+
+template <typename PubSubType>
+Result<Fields> decode_with(const std::vector<std::uint8_t>& bytes) {
+  using eprosima::fastrtps::rtps::SerializedPayload_t;
+  if (bytes.size() < 4) return Error{"payload shorter than its encapsulation header"};
+  SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
+  std::memcpy(payload.data, bytes.data(), bytes.size());
+  payload.length = static_cast<std::uint32_t>(bytes.size());
+  PubSubType type;
+  typename PubSubType::type sample;
+  bool ok = false;
+  try {
+    ok = type.deserialize(&payload, &sample);
+  } catch (const std::exception& e) {
+    return Error{std::string("cannot deserialize the payload: ") + e.what()};
+  }
+  if (!ok) return Error{"cannot deserialize the payload"};
+  return fields_of(sample);
+}
+
+const std::map<std::string, Decoder>& decoders() {
+  static const std::map<std::string, Decoder> map{
+      {"shipauto::OwnShipState", decode_with<shipauto::OwnShipStatePubSubType>},
+      {"shipauto::ProgrammedTrack", decode_with<shipauto::ProgrammedTrackPubSubType>},
+      {"shipauto::ReturnPlan", decode_with<shipauto::ReturnPlanPubSubType>},
+      {"shipauto::StabilityStatus", decode_with<shipauto::StabilityStatusPubSubType>},
+      {"shipauto::TargetTrack", decode_with<shipauto::TargetTrackPubSubType>},
+      {"shipauto::WaveElevation", decode_with<shipauto::WaveElevationPubSubType>},
+      {"shipauto::WaveEstimate", decode_with<shipauto::WaveEstimatePubSubType>},
+  };
+  return map;
+}
+
+template <typename Sample>
+std::vector<std::string> names_of() {
+  std::vector<std::string> names;
+  for (const auto& f : fields_of(Sample())) names.push_back(f.name);
+  return names;
+}
+
+std::string number(double v) { return fmt::format("{}", v); }
+
+}  // namespace
+
+bool is_shipauto_type(const std::string& type_name) { return decoders().count(type_name) > 0; }
+
+std::string default_type_of_topic(const std::string& topic_name) {
+  const std::string type = "shipauto::" + topic_name;
+  return is_shipauto_type(type) ? type : "";
+}
+
+std::vector<std::string> field_names(const std::string& type_name) {
+  if (type_name == "shipauto::OwnShipState") return names_of<shipauto::OwnShipState>();
+  if (type_name == "shipauto::ProgrammedTrack") return names_of<shipauto::ProgrammedTrack>();
+  if (type_name == "shipauto::ReturnPlan") return names_of<shipauto::ReturnPlan>();
+  if (type_name == "shipauto::StabilityStatus") return names_of<shipauto::StabilityStatus>();
+  if (type_name == "shipauto::TargetTrack") return names_of<shipauto::TargetTrack>();
+  if (type_name == "shipauto::WaveElevation") return names_of<shipauto::WaveElevation>();
+  if (type_name == "shipauto::WaveEstimate") return names_of<shipauto::WaveEstimate>();
+  return {};
+}
+
+Result<Fields> decode_payload(const std::string& type_name, const std::vector<std::uint8_t>& payload) {
+  auto it = decoders().find(type_name);
+  if (it == decoders().end()) return Error{type_name + " is not a shipauto type"};
+  return it->second(payload);
+}
+
+nlohmann::json fields_to_json(const std::string& topic, const Fields& fields) {
+  nlohmann::json j = nlohmann::json::object();
+  j["_topic"] = topic;
+  for (const auto& f : fields) {
+    std::visit([&](const auto& v) { j[f.name] = v; }, f.value);
+  }
+  return j;
+}
+
+std::string fields_to_text(const std::string& topic, const Fields& fields) {
+  std::string out = topic;
+  for (const auto& f : fields) {
+    out += ' ';
+    out += f.name;
+    out += '=';
+    std::visit(
+        [&](const auto& v) {
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, std::int64_t>) {
+            out += std::to_string(v);
+          } else if constexpr (std::is_same_v<T, double>) {
+            out += number(v);
+          } else if constexpr (std::is_same_v<T, bool>) {
+            out += v ? "true" : "false";
+          } else if constexpr (std::is_same_v<T, std::string>) {
+            out += nlohmann::json(v).dump();  // quoted, escaped
+          } else {
+            out += '[';
+            for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + number(v[i]);
+            out += ']';
+          }
+        },
+        f.value);
+  }
+  return out;
+}
+
+std::string csv_escape(const std::string& cell) {
+  if (cell.find_first_of(",\"\r\n") == std::string::npos) return cell;
+  std::string out = "\"";
+  for (char c : cell) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  out += '"';
+  return out;
+}
+
+std::vector<std::string> fields_to_csv_cells(const Fields& fields) {
+  std::vector<std::string> cells;
+  cells.reserve(fields.size());
+  for (const auto& f : fields) {
+    std::visit(
+        [&](const auto& v) {
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, std::int64_t>) {
+            cells.push_back(std::to_string(v));
+          } else if constexpr (std::is_same_v<T, double>) {
+            cells.push_back(number(v));
+          } else if constexpr (std::is_same_v<T, bool>) {
+            cells.push_back(v ? "1" : "0");
+          } else if constexpr (std::is_same_v<T, std::string>) {
+            cells.push_back(csv_escape(v));
+          } else {
+            std::string joined;
+            for (std::size_t i = 0; i < v.size(); ++i) joined += (i ? ";" : "") + number(v[i]);
+            cells.push_back(joined);
+          }
+        },
+        f.value);
+  }
+  return cells;
+}
+
+std::string to_hex(const std::vector<std::uint8_t>& bytes) {
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  out.reserve(bytes.size() * 2);
+  for (auto b : bytes) {
+    out += digits[b >> 4];
+    out += digits[b & 15];
+  }
+  return out;
+}
+
+}  // namespace shipauto::cli

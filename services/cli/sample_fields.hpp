@@ -1,0 +1,49 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "common/core/result.hpp"
+
+namespace shipauto::cli {
+
+// One field of a decoded sample. Enums are their IDL names (strings), sequences arrays.
+using FieldValue = std::variant<std::int64_t, double, bool, std::string, std::vector<double>>;
+
+struct Field {
+  std::string name;
+  FieldValue value;
+};
+
+using Fields = std::vector<Field>;
+
+// The one place that knows the fields of shipauto's seven types (echo, export, tests).
+
+// True for the seven shipauto type names ("shipauto::OwnShipState", ...).
+bool is_shipauto_type(const std::string& type_name);
+// "shipauto::<name>" for one of the seven default topic names, "" otherwise.
+std::string default_type_of_topic(const std::string& topic_name);
+// The field names of a shipauto type in IDL order (empty for other types).
+std::vector<std::string> field_names(const std::string& type_name);
+
+// Deserializes a serialized payload (CDR with its 4-byte encapsulation header, as stored
+// by the recorder) with the type's generated PubSubType; every field in IDL order.
+Result<Fields> decode_payload(const std::string& type_name, const std::vector<std::uint8_t>& payload);
+
+// {"_topic": topic, field: value, ...}; doubles keep their exact value (shortest round trip).
+nlohmann::json fields_to_json(const std::string& topic, const Fields& fields);
+// "topic field=value field=value ..." (sequences as [a, b], strings quoted).
+std::string fields_to_text(const std::string& topic, const Fields& fields);
+// One CSV cell per field: numbers in shortest round-trip form, booleans 1/0, enums as
+// names, sequences ';'-joined; cells are quoted when needed (RFC 4180).
+std::vector<std::string> fields_to_csv_cells(const Fields& fields);
+// RFC 4180 quoting of one cell when it holds a comma, quote or line break.
+std::string csv_escape(const std::string& cell);
+// Lower-case hex of bytes ("00010000...").
+std::string to_hex(const std::vector<std::uint8_t>& bytes);
+
+}  // namespace shipauto::cli
