@@ -9,11 +9,14 @@ recorder:
   flush_interval_ms: 200
   batch_size: 5000
   max_buffer_mb: 64
-topics:                               # type defaults to shipauto::<name> for shipauto's topic names
-  - {name: OwnShipState}
-  - {name: WaveElevation}
-  - {name: TargetTrack}
-  - {name: ProgrammedTrack, durability: transient_local}
-  - {name: WaveEstimate, durability: transient_local}
-  - {name: StabilityStatus, durability: transient_local}
-  - {name: ReturnPlan, durability: transient_local}
+  rotate_mb: 0                        # 0: one file; else start recording-0001.db, ... at this size
+  rotate_s: 0                         # 0: no rotation by time
+  depth: 1000                         # reader KEEP_LAST depth per instance
+  # Every topic of a shipauto type, whatever its name: type, keyedness and the writer's
+  # reliability/durability come from discovery (TRANSIENT_LOCAL history is recorded).
+  allow: [{topic: "*", type: "shipauto::*"}]
+  block: []                           # e.g. [{topic: "Debug*"}]
+# The explicit form works too (type defaults to shipauto::<name>):
+# topics:
+#   - {name: OwnShipState}
+#   - {name: Thing, type: "thirdparty::Thing"}

@@ -23,7 +23,21 @@ namespace shipauto::dds {
 // the participant's listener.
 class ParticipantWatch : public fdds::DomainParticipantListener {
  public:
-  void onParticipantAuthentication(fdds::DomainParticipant*,
+  explicit ParticipantWatch(fdds::DomainParticipantListener* extra) : extra_(extra) {}
+
+  void on_participant_discovery(fdds::DomainParticipant* p,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    if (extra_) extra_->on_participant_discovery(p, std::move(info));
+  }
+  void on_publisher_discovery(fdds::DomainParticipant* p,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    if (extra_) extra_->on_publisher_discovery(p, std::move(info));
+  }
+  void on_subscriber_discovery(fdds::DomainParticipant* p,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    if (extra_) extra_->on_subscriber_discovery(p, std::move(info));
+  }
+  void onParticipantAuthentication(fdds::DomainParticipant* p,
                                    eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
     using Info = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo;
     std::ostringstream guid;
@@ -34,8 +48,12 @@ class ParticipantWatch : public fdds::DomainParticipantListener {
     } else {
       spdlog::info("DDS Security: participant {} authenticated", guid.str());
     }
+    if (extra_) extra_->onParticipantAuthentication(p, std::move(info));
   }
   std::atomic<std::uint64_t> refused{0};
+
+ private:
+  fdds::DomainParticipantListener* extra_ = nullptr;
 };
 
 namespace {
@@ -83,7 +101,8 @@ void add_property(fdds::DomainParticipantQos& qos, const std::string& name, cons
 
 }  // namespace
 
-fdds::DomainParticipantQos participant_qos(const config::DdsSettings& settings, const std::string& name) {
+fdds::DomainParticipantQos participant_qos(const config::DdsSettings& settings, const std::string& name,
+                                           bool all_discovery) {
   fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
   qos.name(name);
   auto& discovery = qos.wire_protocol().builtin.discovery_config;
@@ -107,7 +126,8 @@ fdds::DomainParticipantQos participant_qos(const config::DdsSettings& settings, 
     qos.wire_protocol().builtin.initialPeersList.push_back(make_locator(peer, false));
   }
   if (!settings.discovery_server.empty()) {
-    discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+    discovery.discoveryProtocol = all_discovery ? eprosima::fastrtps::rtps::DiscoveryProtocol_t::SUPER_CLIENT
+                                                : eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
     eprosima::fastdds::rtps::RemoteServerAttributes server;
     // Server id 0: the prefix `fastdds discovery -i 0` uses.
     eprosima::fastdds::rtps::get_server_client_default_guidPrefix(0, server.guidPrefix);
@@ -144,14 +164,15 @@ std::string check_security_files(const config::SecuritySettings& s) {
   return problems;
 }
 
-Participant::Participant(const config::DdsSettings& settings, const std::string& name)
-    : watch_(std::make_unique<ParticipantWatch>()), domain_id_(settings.domain_id) {
+Participant::Participant(const config::DdsSettings& settings, const std::string& name,
+                         fdds::DomainParticipantListener* extra)
+    : watch_(std::make_unique<ParticipantWatch>(extra)), domain_id_(settings.domain_id) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (settings.security.enabled) {
     const std::string problems = check_security_files(settings.security);
     if (!problems.empty()) throw SecurityError("DDS Security: " + problems);
   }
-  participant_ = factory->create_participant(settings.domain_id, participant_qos(settings, name), watch_.get(),
+  participant_ = factory->create_participant(settings.domain_id, participant_qos(settings, name, extra != nullptr), watch_.get(),
                                              fdds::StatusMask::none());
   if (participant_ == nullptr && settings.security.enabled) {
     throw SecurityError(

@@ -34,7 +34,11 @@ class ParticipantWatch;
 // deletes every entity it made on destruction. Throws std::runtime_error at start-up.
 class Participant {
  public:
-  Participant(const config::DdsSettings& settings, const std::string& name);
+  // `extra` (optional, not owned, must outlive the participant) also gets the discovery and
+  // authentication callbacks (the recorder learns topics from discovery); such a participant
+  // is a SUPER_CLIENT of a discovery server, so that it hears of every writer.
+  Participant(const config::DdsSettings& settings, const std::string& name,
+              fdds::DomainParticipantListener* extra = nullptr);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
@@ -64,6 +68,9 @@ class Participant {
 std::string check_security_files(const config::SecuritySettings& security);
 
 // The participant QoS the settings describe (exposed for tests and tools).
-fdds::DomainParticipantQos participant_qos(const config::DdsSettings& settings, const std::string& name);
+// `all_discovery`: with a discovery server, be a SUPER_CLIENT, to which the server forwards
+// every endpoint of the domain, not only those matching our own (a recorder learning topics).
+fdds::DomainParticipantQos participant_qos(const config::DdsSettings& settings, const std::string& name,
+                                           bool all_discovery = false);
 
 }  // namespace shipauto::dds

@@ -2,7 +2,7 @@ add_library(recorder_storage STATIC storage.cpp)
 target_link_libraries(recorder_storage PUBLIC SQLite::SQLite3 Threads::Threads PRIVATE shipauto_warnings)
 target_include_directories(recorder_storage PUBLIC ${CMAKE_SOURCE_DIR})
 
-add_library(recorder_lib STATIC config.cpp node.cpp raw_type.cpp)
+add_library(recorder_lib STATIC config.cpp discovery.cpp node.cpp raw_type.cpp)
 target_link_libraries(recorder_lib PUBLIC recorder_storage shipauto_config shipauto_dds shipauto_runtime
                       shipauto_idl_texts PRIVATE shipauto_warnings)
 shipauto_service(shipauto-recorder recorder_lib)

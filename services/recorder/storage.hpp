@@ -3,9 +3,12 @@
 #include <sqlite3.h>
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <functional>
+#include <map>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -29,7 +32,31 @@ struct StorageSettings {
   int flush_interval_ms = 200;
   std::size_t batch_size = 5000;
   std::size_t max_buffer_bytes = 64u << 20;
+  // Rotation: after a commit that makes the file (database + WAL) at least this big, or
+  // once it has been open this long, the next samples go to a new file next to it
+  // (recording.db, recording-0001.db, recording-0002.db, ...), each a complete recording
+  // with its own meta and topics tables. 0 turns a criterion off.
+  std::uint64_t rotate_bytes = 0;
+  double rotate_s = 0;
+  // Told the name of each new file (from the writer thread), e.g. to log it.
+  std::function<void(const std::string& closed, const std::string& opened)> on_rotate{};
 };
+
+// Per writer of a topic, what the recorder saw (stored at stop in `writers`).
+struct WriterStats {
+  std::int64_t topic_id = 0;
+  std::string writer_guid;
+  std::string vendor;
+  std::string qos;                  // what the writer offered, e.g. "RELIABLE, TRANSIENT_LOCAL"
+  std::uint64_t samples = 0;
+  std::int64_t first_sequence = 0;
+  std::int64_t last_sequence = 0;
+  std::uint64_t gaps = 0;
+};
+
+// The name of the n-th file of a rotated recording: n = 0 is `file` itself, then
+// `<stem>-0001<ext>` in the same directory.
+std::string rotated_file_name(const std::string& file, int n);
 
 // The SQLite recording (WAL, synchronous=NORMAL) with a writer thread: push() only queues,
 // so a slow disk never blocks DDS; the thread commits a transaction every flush interval
@@ -39,6 +66,9 @@ struct StorageSettings {
 //   topics(id INTEGER PRIMARY KEY, name, type_name, keyed, qos, idl)
 //   samples(id INTEGER PRIMARY KEY, topic_id, writer_guid, sequence_number,
 //           source_timestamp_ns, reception_timestamp_ns, instance_handle BLOB, payload BLOB)
+//   writers(topic_id, writer_guid, vendor, qos, samples, first_sequence, last_sequence, gaps)
+// Topic ids returned by add_topic are the recording's own (1, 2, ... in call order); each
+// file maps them to its own rows, so rotation and appending to an old file work alike.
 class Storage {
  public:
   // Throws std::runtime_error naming the file and SQLite's message.
@@ -49,7 +79,10 @@ class Storage {
 
   std::int64_t add_topic(const std::string& name, const std::string& type_name, bool keyed, const std::string& qos,
                          const std::string& idl);
+  // Stored in the current file and repeated in every later one.
   void set_meta(const std::string& key, const std::string& value);
+  // Replaces the current file's `writers` rows (at stop).
+  void set_writer_stats(const std::vector<WriterStats>& writers);
 
   // Thread-safe; false (and counted) when the buffer limit is reached.
   bool push(RecordedSample sample);
@@ -63,11 +96,25 @@ class Storage {
   std::size_t buffered_bytes() const;
   // Empty while healthy; the first error of the writer thread (disk full, I/O error).
   std::string failure() const;
+  // The file samples go to now, and how many files this recording has used.
+  std::string current_file() const;
+  int files() const;
 
  private:
+  struct TopicRow {
+    std::string name, type_name, qos, idl;
+    bool keyed = false;
+  };
   void run();
   void exec(const std::string& sql);
   void commit(std::deque<RecordedSample>& batch);
+  // Opens `file` (schema, pragmas, statement) and writes every known topic and meta value
+  // into it; db_mutex_ held. Throws runtime_error naming the file.
+  void open_file(const std::string& file);
+  void close_file();
+  std::int64_t insert_topic(const TopicRow& row);
+  void write_meta(const std::string& key, const std::string& value);
+  void maybe_rotate();
 
   StorageSettings settings_;
   sqlite3* db_ = nullptr;
@@ -85,6 +132,12 @@ class Storage {
   std::string failure_;
   std::atomic<std::uint64_t> stored_{0};
   std::atomic<std::uint64_t> dropped_{0};
+  std::vector<TopicRow> topics_;              // db_mutex_
+  std::vector<std::int64_t> file_topic_ids_;  // db_mutex_: recording id - 1 -> this file's id
+  std::map<std::string, std::string> meta_;   // db_mutex_
+  std::string file_;                          // db_mutex_ (written), mutex_ for readers
+  int file_index_ = 0;
+  std::chrono::steady_clock::time_point opened_at_;
   std::thread thread_;
 };
 
