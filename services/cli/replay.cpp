@@ -20,11 +20,24 @@
 #include "common/runtime/exit_codes.hpp"
 #include "common/runtime/signal_watcher.hpp"
 #include "services/cli/recording_reader.hpp"
-#include "services/cli/replay_type.hpp"
+#include "services/recorder/raw_type.hpp"
 
 namespace shipauto::cli {
 
 namespace {
+
+// The handle for a recorded `instance_handle` column: its 16 bytes, or nil (the raw
+// type's constant handle) when it is empty, has another size or is all zeros.
+eprosima::fastrtps::rtps::InstanceHandle_t handle_from_bytes(const std::vector<std::uint8_t>& bytes) {
+  eprosima::fastrtps::rtps::InstanceHandle_t h;
+  if (bytes.size() != 16) return h;
+  bool zero = true;
+  for (auto b : bytes) zero = zero && b == 0;
+  if (zero) return h;
+  for (std::size_t i = 0; i < 16; ++i) h.value[i] = bytes[i];
+  return h;
+}
+
 
 namespace fdds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
@@ -226,7 +239,7 @@ int replay_command(const ReplayOptions& o, std::ostream& out, std::ostream& err)
       auto w = std::make_unique<TopicWriter>();
       w->topic = t;
       w->listener = std::make_unique<dds::WriterListener>(t.name);
-      fdds::Topic* topic = participant->topic(t.name, fdds::TypeSupport(new ReplayType(t.type_name, t.keyed)));
+      fdds::Topic* topic = participant->topic(t.name, fdds::TypeSupport(new recorder::RawType(t.type_name, t.keyed)));
       w->writer = participant->publisher()->create_datawriter(topic, writer_qos(parse_recorded_qos(t.qos)),
                                                               w->listener.get(), fdds::StatusMask::all());
       if (w->writer == nullptr) throw std::runtime_error("cannot create a writer on " + t.name);
@@ -270,7 +283,7 @@ int replay_command(const ReplayOptions& o, std::ostream& out, std::ostream& err)
                        o.loop ? fmt::format(", pass {}", pass + 1) : "")
         << std::endl;
   };
-  ReplaySample sample;
+  recorder::RawSample sample;
   try {
     do {
       const auto t0 = Clock::now();

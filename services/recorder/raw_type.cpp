@@ -25,8 +25,9 @@ bool RawType::serialize(void* data, SerializedPayload_t* payload) {
 }
 
 bool RawType::deserialize(SerializedPayload_t* payload, void* data) {
-  auto& raw = static_cast<RawSample*>(data)->payload;
-  raw.assign(payload->data, payload->data + payload->length);
+  auto* raw = static_cast<RawSample*>(data);
+  raw->payload.assign(payload->data, payload->data + payload->length);
+  raw->handle = InstanceHandle_t();
   return true;
 }
 
@@ -39,10 +40,15 @@ void* RawType::createData() { return new RawSample(); }
 
 void RawType::deleteData(void* data) { delete static_cast<RawSample*>(data); }
 
-bool RawType::getKey(void*, InstanceHandle_t* handle, bool) {
+bool RawType::getKey(void* data, InstanceHandle_t* handle, bool) {
   if (!m_isGetKeyDefined) return false;
-  *handle = InstanceHandle_t();
-  handle->value[0] = 1;  // constant, non-nil
+  const auto* raw = static_cast<RawSample*>(data);
+  if (raw->handle.isDefined()) {
+    *handle = raw->handle;
+  } else {
+    *handle = InstanceHandle_t();
+    handle->value[0] = 1;  // constant, non-nil
+  }
   return true;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <fastdds/dds/topic/TopicDataType.hpp>
+#include <fastdds/rtps/common/InstanceHandle.h>
 
 #include <cstdint>
 #include <string>
@@ -8,9 +9,11 @@
 
 namespace shipauto::recorder {
 
-// A sample of any type, as its serialized payload (encapsulation header included).
+// A sample of any type, as its serialized payload (encapsulation header included), and
+// the instance handle to write it with (replay; nil: the constant handle below).
 struct RawSample {
   std::vector<std::uint8_t> payload;
+  eprosima::fastrtps::rtps::InstanceHandle_t handle;
 };
 
 // A TopicDataType that knows only a type name and whether it is keyed, so the recorder
@@ -26,9 +29,10 @@ class RawType : public eprosima::fastdds::dds::TopicDataType {
   std::function<uint32_t()> getSerializedSizeProvider(void* data) override;
   void* createData() override;
   void deleteData(void* data) override;
-  // Without the key fields we cannot hash; every sample gets one constant handle (a
-  // `false` here aborts Debian's Fast DDS). The reader is KEEP_LAST with a deep history,
-  // so nothing is replaced by instance.
+  // Without the key fields we cannot hash: a sample's own handle when it has one (replay of
+  // a recorded handle), otherwise one constant handle (a `false` or a nil handle here aborts
+  // Debian's Fast DDS). The recorder's reader is KEEP_LAST with a deep history, so nothing
+  // is replaced by instance.
   bool getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool force_md5) override;
 };
 
