@@ -42,20 +42,6 @@ struct Judged {
   Level level;
 };
 
-const char* threshold_name(Level level) {
-  switch (level) {
-    case Level::kCaution:
-      return "caution";
-    case Level::kWarning:
-      return "warning";
-    case Level::kAlarm:
-      return "alarm";
-    case Level::kNormal:
-      break;
-  }
-  return "normal";
-}
-
 double threshold_of(Level level, const AssessmentSettings& s) {
   switch (level) {
     case Level::kCaution:
@@ -81,7 +67,7 @@ std::string explain(const Judged& j, const AssessmentSettings& s) {
   } else if (j.min_Nm <= s.alarm_min_moment_Nm && !(j.reduction_pct >= s.alarm_reduction_pct)) {
     r += " (minimum at or below the alarm limit " + nm(s.alarm_min_moment_Nm) + ")";
   } else {
-    r += " (" + std::string(threshold_name(j.level)) + " threshold " +
+    r += " (" + std::string(to_string(j.level)) + " threshold " +
          pct(threshold_of(j.level, s)) + ")";
   }
   return r;
