@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/csv_table.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -53,22 +55,18 @@ double tolerance(double expected) { return std::max(1e-9 * std::fabs(expected), 
 // ---------------------------------------------------------------------------------------
 
 TEST(RestoringMoment, ReferenceTable) {
-  const std::string path = std::string(SHIPAUTO_TEST_DATA_DIR) + "/reference/restoring_moment.csv";
-  std::ifstream in(path);
-  ASSERT_TRUE(in.good()) << "cannot open " << path;
-  std::string line;
-  std::getline(in, line);
-  ASSERT_EQ(line.rfind("L,B,H,T,theta_deg,A,lambda,Delta_deg,rho,g,Mx_Nm", 0), 0u) << line;
+  const auto table = test::read_csv(std::string(SHIPAUTO_TEST_DATA_DIR) + "/reference/restoring_moment.csv");
   int rows = 0;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::stringstream ss(line);
+  for (const auto& row : table) {
+    // L,B,H,T,theta_deg,A,lambda,Delta_deg,rho,g,Mx_Nm
     std::array<double, 11> v{};
-    for (double& x : v) {
-      std::string cell;
-      ASSERT_TRUE(std::getline(ss, cell, ',')) << line;
-      x = std::stod(cell);
+    std::size_t i = 0;
+    for (const char* column : {"L", "B", "H", "T", "theta_deg", "A", "lambda", "Delta_deg", "rho", "g", "Mx_Nm"}) {
+      ASSERT_EQ(row.count(column), 1u) << column;
+      v[i++] = test::num(row.at(column));
     }
+    const std::string line = row.at("L") + "," + row.at("theta_deg") + "," + row.at("A") + "," + row.at("lambda") +
+                             "," + row.at("Delta_deg");
     const Hull hull{v[0], v[1], v[2], v[3]};
     const Water water{v[8], v[9]};
     const double m = restoring_moment(hull, deg(v[4]), {v[5], v[6], deg(v[7])}, water);
