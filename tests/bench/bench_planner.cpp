@@ -66,6 +66,57 @@ Timing time_plan(const ShipState& own, const Track& track, const std::vector<Shi
   return {batch[batch.size() / 2], plan};
 }
 
+// Machine-speed baseline, measured in the same run: one trial simulated the straightforward
+// way — per 1 s step the exact yaw propagation twice (mid and end of the step), libm sin and
+// cos at both for Simpson's rule, the target advanced and the distance by std::hypot — over
+// the horizon, with the chosen plan's rudder (switched at step boundaries: a cost baseline,
+// not an accuracy one). A full plan's time in these units does not depend on the machine's
+// speed or load as much as milliseconds do.
+double naive_trial(const PlannerSettings& st, const ShipState& own, const ShipState& target, const Plan& plan) {
+  const YawDynamics dyn(st.turn);
+  const YawDynamics::Step half = dyn.step(0.5 * st.dt_s);
+  YawState s{own.course_rad, 0.0, 0.0};
+  double x = own.x_m, y = own.y_m, min_d = std::hypot(target.x_m - x, target.y_m - y);
+  auto rudder = [&](double t) {
+    for (const TurnCommand* c : {&plan.first_turn, &plan.final_turn}) {
+      const double side = c->dk_rad > 0 ? 1.0 : (c->dk_rad < 0 ? -1.0 : 0.0);
+      if (t >= c->start_s && t < c->start_s + c->tau1_s) return side;
+      if (t >= c->start_s + c->tau1_s && t < c->start_s + c->tau1_s + c->tau2_s) return -side;
+    }
+    return 0.0;
+  };
+  for (double t = 0; t < st.horizon_s; t += st.dt_s) {
+    const double u = rudder(t);
+    const YawState mid = dyn.propagate(s, u, half);
+    const YawState end = dyn.propagate(mid, u, half);
+    x += own.speed_mps * st.dt_s / 6.0 * (std::sin(s.heading_rad) + 4.0 * std::sin(mid.heading_rad) + std::sin(end.heading_rad));
+    y += own.speed_mps * st.dt_s / 6.0 * (std::cos(s.heading_rad) + 4.0 * std::cos(mid.heading_rad) + std::cos(end.heading_rad));
+    s = end;
+    const ShipState tg = advance_ship(target, t + st.dt_s);
+    min_d = std::min(min_d, std::hypot(tg.x_m - x, tg.y_m - y));
+  }
+  return min_d;
+}
+
+double time_naive_trial_ms(const PlannerSettings& st, const ShipState& own, const ShipState& target, const Plan& plan) {
+  int reps = 1;
+  for (;;) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < reps; ++i) g_sink = g_sink + naive_trial(st, own, target, plan);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (ms > 50.0 || reps > (1 << 20)) break;
+    reps *= 2;
+  }
+  std::vector<double> batch;
+  for (int b = 0; b < 7; ++b) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < reps; ++i) g_sink = g_sink + naive_trial(st, own, target, plan);
+    batch.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / reps);
+  }
+  std::sort(batch.begin(), batch.end());
+  return batch[batch.size() / 2];
+}
+
 }  // namespace
 
 int main() {
@@ -88,12 +139,15 @@ int main() {
     }
   }
   const double t1 = res[0].ms_per_plan;
-  std::printf("%8s %8s %8s %14s %14s %12s\n", "targets", "type", "trials", "ms/plan", "ms/trial", "ratio vs 1");
+  const double naive = time_naive_trial_ms(st, own, targets(1)[0], res[0].plan);
+  std::printf("baseline: one naive 1800-step trial, 1 target (libm trig and hypot every step): %.4f ms\n", naive);
+  std::printf("%8s %8s %8s %14s %14s %12s %16s\n", "targets", "type", "trials", "ms/plan", "ms/trial", "ratio vs 1",
+              "naive trials");
   for (std::size_t i = 0; i < res.size(); ++i) {
     const Plan& p = res[i].plan;
-    std::printf("%8d %8d %8zu %14.4f %14.4f %12.2f\n", counts[i], p.trajectory_type, p.trials.size(),
+    std::printf("%8d %8d %8zu %14.4f %14.4f %12.2f %16.2f\n", counts[i], p.trajectory_type, p.trials.size(),
                 res[i].ms_per_plan, res[i].ms_per_plan / static_cast<double>(p.trials.size()),
-                res[i].ms_per_plan / t1);
+                res[i].ms_per_plan / t1, res[i].ms_per_plan / naive);
   }
   // Linear model through N = 1 and N = 100.
   const double b = (res[2].ms_per_plan - t1) / 99.0;

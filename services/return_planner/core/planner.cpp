@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <deque>
 #include <limits>
+#include <utility>
 
 #include "common/core/angles.hpp"
 
@@ -66,8 +68,30 @@ struct Schedule {
   }
 };
 
+// sin and cos of k0 + d from those of k0, for |d| ≤ kSeriesMaxRad, by the Taylor series
+// of sin d and cos d to d⁷ and d⁸: the first omitted terms, d⁹/9! and d¹⁰/10!, are below
+// 3e-15 there, i.e. at the rounding of libm's own result.
+constexpr double kSeriesMaxRad = 0.1;
+// Rudder amidships and heading, K'·T1 and K''·T1² all within this of rest: the heading
+// stays within ~1e-12 rad of K∞ for good, so the ship runs straight on K∞ (the position
+// error this makes is below V·T1·1e-12, i.e. nanometres).
+constexpr double kRestRad = 1e-12;
+inline void sincos_near(double s0, double c0, double d, double& s, double& c) {
+  constexpr double k6 = 1.0 / 6.0, k20 = 1.0 / 20.0, k42 = 1.0 / 42.0;
+  constexpr double k12 = 1.0 / 12.0, k30 = 1.0 / 30.0, k56 = 1.0 / 56.0;
+  const double d2 = d * d;
+  const double sd = d * (1.0 - d2 * k6 * (1.0 - d2 * k20 * (1.0 - d2 * k42)));
+  const double cd = 1.0 - 0.5 * d2 * (1.0 - d2 * k12 * (1.0 - d2 * k30 * (1.0 - d2 * k56)));
+  s = s0 * cd + c0 * sd;
+  c = c0 * cd - s0 * sd;
+}
+
 // Own ship: exact yaw propagation, positions by Simpson on each (sub)step from the heading
 // at the start, middle and end. Starts at rest (K' = K'' = 0) at time t0 ≤ first event.
+// With the rudder amidships the heading relaxes onto its rest heading K∞ (exact,
+// YawDynamics::rest_heading); within kSeriesMaxRad of it the sines and cosines come from
+// those of K∞ by sincos_near, which is most of a plan's steps (the legs and the run along
+// the track), instead of from libm.
 class OwnSim {
  public:
   OwnSim(const YawDynamics& dyn, const Schedule& sch, double x, double y, double t0,
@@ -77,7 +101,7 @@ class OwnSim {
     s_.heading_rad = sch.course0;
     sin_ = std::sin(s_.heading_rad);
     cos_ = std::cos(s_.heading_rad);
-    while (next_ < sch_.n && sch_.t[next_] <= t0) u_ = sch_.u[next_++];
+    while (next_ < sch_.n && sch_.t[next_] <= t0) set_rudder(sch_.u[next_++]);
   }
 
   // Advances by h (= dt except possibly the last step), splitting at rudder events.
@@ -88,7 +112,7 @@ class OwnSim {
     } else {
       while (next_ < sch_.n && sch_.t[next_] <= t_end) {
         sub_step(sch_.t[next_] - t_, nullptr);
-        u_ = sch_.u[next_++];
+        set_rudder(sch_.u[next_++]);
       }
       sub_step(t_end - t_, nullptr);
     }
@@ -101,21 +125,59 @@ class OwnSim {
   const YawState& yaw() const { return s_; }
 
  private:
+  void set_rudder(double u) {
+    u_ = u;
+    rest_valid_ = false;
+    at_rest_ = false;
+  }
+
+  void trig(double heading, double& s, double& c) {
+    if (u_ == 0.0) {
+      if (!rest_valid_) {
+        rest_heading_ = dyn_.rest_heading(s_);
+        rest_sin_ = std::sin(rest_heading_);
+        rest_cos_ = std::cos(rest_heading_);
+        rest_valid_ = true;
+      }
+      const double d = heading - rest_heading_;
+      if (std::fabs(d) <= kSeriesMaxRad) {
+        sincos_near(rest_sin_, rest_cos_, d, s, c);
+        return;
+      }
+    }
+    s = std::sin(heading);
+    c = std::cos(heading);
+  }
+
   void sub_step(double hs, const YawDynamics::Step* cached) {
     if (!(hs > 0.0)) return;
+    if (at_rest_) {  // straight on the rest heading: exact, no yaw left to propagate
+      x_ += speed_ * hs * rest_sin_;
+      y_ += speed_ * hs * rest_cos_;
+      t_ += hs;
+      return;
+    }
     const YawDynamics::Step st = cached ? *cached : dyn_.step(0.5 * hs);
     const YawState mid = dyn_.propagate(s_, u_, st);
     const YawState end = dyn_.propagate(mid, u_, st);
-    const double sm = std::sin(mid.heading_rad);
-    const double cm = std::cos(mid.heading_rad);
-    const double se = std::sin(end.heading_rad);
-    const double ce = std::cos(end.heading_rad);
+    double sm = 0.0, cm = 0.0, se = 0.0, ce = 0.0;
+    trig(mid.heading_rad, sm, cm);
+    trig(end.heading_rad, se, ce);
     x_ += speed_ * hs / 6.0 * (sin_ + 4.0 * sm + se);
     y_ += speed_ * hs / 6.0 * (cos_ + 4.0 * cm + ce);
     t_ += hs;
     s_ = end;
     sin_ = se;
     cos_ = ce;
+    if (u_ == 0.0 && rest_valid_ && std::fabs(s_.heading_rad - rest_heading_) <= kRestRad &&
+        std::fabs(s_.yaw_rate_radps) * dyn_.slow_time_constant_s() <= kRestRad &&
+        std::fabs(s_.yaw_accel_radps2) * dyn_.slow_time_constant_s() * dyn_.slow_time_constant_s() <=
+            kRestRad) {
+      at_rest_ = true;
+      s_ = YawState{rest_heading_, 0.0, 0.0};
+      sin_ = rest_sin_;
+      cos_ = rest_cos_;
+    }
   }
 
   const YawDynamics& dyn_;
@@ -131,6 +193,11 @@ class OwnSim {
   double cos_ = 1.0;
   double u_ = 0.0;
   int next_ = 0;
+  bool rest_valid_ = false;
+  bool at_rest_ = false;   // u = 0 and the yaw motion left is below kRestRad
+  double rest_heading_ = 0.0;
+  double rest_sin_ = 0.0;
+  double rest_cos_ = 1.0;
 };
 
 // Runs own ship alone from (x, y) at t0 to t1; returns the end position.
@@ -142,25 +209,44 @@ void run_own(const YawDynamics& dyn, const Schedule& sch, double x, double y, do
   ye = sim.y();
 }
 
-// First t in [t_from, t_to] with side·(K(t) − target) ≥ 0: scan at dt, then bisect on the
-// closed-form heading. NaN if it is never reached.
+// First t in [t_from, t_to] with side·(K(t) − target) ≥ 0: scan at dt, then refine on
+// the closed-form heading by regula falsi (Illinois variant) until the bracket is at the
+// resolution of t. NaN if it is never reached.
 double first_crossing(const YawDynamics& dyn, const Schedule& sch, double target, double side,
                       double t_from, double t_to, double dt) {
-  auto reached = [&](double t) { return side * (sch.heading(dyn, t) - target) >= 0.0; };
-  if (reached(t_from)) return t_from;
+  auto f = [&](double t) { return side * (sch.heading(dyn, t) - target); };
+  double fa = f(t_from);
+  if (fa >= 0.0) return t_from;
   double lo = t_from;
   while (lo < t_to) {
     const double hi = std::min(t_to, lo + dt);
-    if (reached(hi)) {
+    double fb = f(hi);
+    if (fb >= 0.0) {
+      // Invariant: f(a) < 0 ≤ f(b); b is returned, so the result has reached the target.
       double a = lo;
       double b = hi;
+      int stale = 0;  // which end was kept last (−1 a, +1 b), for the Illinois halving
       for (int i = 0; i < kBisections; ++i) {
-        const double m = 0.5 * (a + b);
-        (reached(m) ? b : a) = m;
+        if (!(b - a > 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(b)))) break;
+        double m = (fb - fa) > 0.0 ? b - fb * (b - a) / (fb - fa) : 0.5 * (a + b);
+        if (!(m > a && m < b)) m = 0.5 * (a + b);
+        const double fm = f(m);
+        if (fm >= 0.0) {
+          b = m;
+          fb = fm;
+          if (stale == -1) fa *= 0.5;
+          stale = -1;
+        } else {
+          a = m;
+          fa = fm;
+          if (stale == 1) fb *= 0.5;
+          stale = 1;
+        }
       }
       return b;
     }
     lo = hi;
+    fa = fb;
   }
   return kNaN;
 }
@@ -192,28 +278,102 @@ class TargetPositions {
     }
     return &xy_[k * n * 2];
   }
+  // Every step of the grid t_0 = 0, t_k = t_{k−1} + min(dt, horizon − t_{k−1}) (the times
+  // OwnSim reaches) at once; times() and xy(k) are then valid.
+  void fill(double horizon, double dt) {
+    if (filled_) return;
+    double t = 0.0;
+    std::size_t k = 0;
+    at(k++, t);
+    while (t < horizon) {
+      t = t + std::min(dt, horizon - t);
+      at(k++, t);
+    }
+    filled_ = true;
+  }
+  const std::vector<double>& times() const { return times_; }
+  const double* xy(std::size_t k) const { return &xy_[k * targets_.size() * 2]; }
 
  private:
   const std::vector<ShipState>& targets_;
   std::vector<double> times_;
   std::vector<double> xy_;
+  bool filled_ = false;
 };
 
 // Minimum distance over [0, horizon] between own ship (schedule from t = 0) and every
-// target; relative positions linear between samples. `positions` caches the targets'
-// positions across trials (nullptr: computed here, as for the trace).
+// target, as simulate_exposure below without the trace: the same grid, steps and
+// arithmetic, in one tight loop over the positions filled once per plan.
+Exposure min_distance_over_horizon(const YawDynamics& dyn, const Schedule& sch,
+                                   const ShipState& own, std::size_t nt, double horizon,
+                                   double dt, TargetPositions& positions) {
+  positions.fill(horizon, dt);
+  const std::vector<double>& times = positions.times();
+  Exposure ex;
+  double min_d2 = kInf;
+  OwnSim sim(dyn, sch, own.x_m, own.y_m, 0.0, own.speed_mps, dt);
+  std::vector<double> prev(2 * nt);
+  {
+    const double* p = positions.xy(0);
+    for (std::size_t i = 0; i < nt; ++i) {
+      const double rx = p[2 * i] - sim.x();
+      const double ry = p[2 * i + 1] - sim.y();
+      const double d2 = rx * rx + ry * ry;
+      if (d2 < min_d2) {
+        min_d2 = d2;
+        ex.min_time = 0.0;
+      }
+      prev[2 * i] = rx;
+      prev[2 * i + 1] = ry;
+    }
+  }
+  double prev_time = 0.0;
+  for (std::size_t k = 1; k < times.size(); ++k) {
+    sim.advance(std::min(dt, horizon - sim.t()));  // reaches times[k] exactly (same sums)
+    const double t = times[k];
+    const double ox = sim.x();
+    const double oy = sim.y();
+    const double* p = positions.xy(k);
+    for (std::size_t i = 0; i < nt; ++i) {
+      const double rx = p[2 * i] - ox;
+      const double ry = p[2 * i + 1] - oy;
+      // Closest point of the segment prev → now; squared, the root only at the end.
+      const double px = prev[2 * i];
+      const double py = prev[2 * i + 1];
+      const double dx = rx - px;
+      const double dy = ry - py;
+      const double len2 = dx * dx + dy * dy;
+      double s = len2 > 0.0 ? -(px * dx + py * dy) / len2 : 0.0;
+      s = std::clamp(s, 0.0, 1.0);
+      const double cx = px + s * dx;
+      const double cy = py + s * dy;
+      const double d2 = cx * cx + cy * cy;
+      if (d2 < min_d2) {
+        min_d2 = d2;
+        ex.min_time = prev_time + s * (t - prev_time);
+      }
+      prev[2 * i] = rx;
+      prev[2 * i + 1] = ry;
+    }
+    prev_time = t;
+  }
+  ex.min_distance = std::sqrt(min_d2);
+  return ex;
+}
+
+// Minimum distance over [0, horizon] between own ship (schedule from t = 0) and every
+// target with the trace of both ships (trace_plan); relative positions linear between
+// samples. The planner's trials use min_distance_over_horizon, the same without the trace.
 Exposure simulate_exposure(const YawDynamics& dyn, const Schedule& sch, const ShipState& own,
                            const std::vector<ShipState>& targets, double horizon, double dt,
-                           std::vector<TraceSample>* trace, const Track* track,
-                           TargetPositions* positions = nullptr) {
+                           std::vector<TraceSample>* trace, const Track* track) {
   Exposure ex;
+  double min_d2 = kInf;
   OwnSim sim(dyn, sch, own.x_m, own.y_m, 0.0, own.speed_mps, dt);
   const std::size_t nt = targets.size();
   std::vector<double> prev(2 * nt);
   double prev_time = 0.0;
-  std::size_t step = 0;
   auto sample = [&](double t, bool first) {
-    const double* cached = positions ? positions->at(step++, t) : nullptr;
     double nearest = kInf;
     TraceSample* ts = nullptr;
     if (trace) {
@@ -224,25 +384,19 @@ Exposure simulate_exposure(const YawDynamics& dyn, const Schedule& sch, const Sh
       ts->targets.reserve(nt);
     }
     for (std::size_t i = 0; i < nt; ++i) {
-      double tx = 0.0, ty = 0.0;
-      if (cached) {
-        tx = cached[2 * i];
-        ty = cached[2 * i + 1];
-      } else {
-        const ShipState tg = advance_ship(targets[i], t);
-        if (ts) ts->targets.push_back(tg);
-        tx = tg.x_m;
-        ty = tg.y_m;
-      }
+      const ShipState tg = advance_ship(targets[i], t);
+      if (ts) ts->targets.push_back(tg);
+      const double tx = tg.x_m;
+      const double ty = tg.y_m;
       const double rx = tx - sim.x();
       const double ry = ty - sim.y();
+      // Squared distances; the root only when the minimum improves.
       if (first) {
-        const double d = std::hypot(rx, ry);
-        if (d < ex.min_distance) {
-          ex.min_distance = d;
+        const double d2 = rx * rx + ry * ry;
+        if (d2 < min_d2) {
+          min_d2 = d2;
           ex.min_time = t;
         }
-        nearest = std::min(nearest, d);
       } else {
         // Closest point of the segment prev → now.
         const double px = prev[2 * i];
@@ -252,13 +406,15 @@ Exposure simulate_exposure(const YawDynamics& dyn, const Schedule& sch, const Sh
         const double len2 = dx * dx + dy * dy;
         double s = len2 > 0.0 ? -(px * dx + py * dy) / len2 : 0.0;
         s = std::clamp(s, 0.0, 1.0);
-        const double d = std::hypot(px + s * dx, py + s * dy);
-        if (d < ex.min_distance) {
-          ex.min_distance = d;
+        const double cx = px + s * dx;
+        const double cy = py + s * dy;
+        const double d2 = cx * cx + cy * cy;
+        if (d2 < min_d2) {
+          min_d2 = d2;
           ex.min_time = prev_time + s * (t - prev_time);
         }
-        nearest = std::min(nearest, std::hypot(rx, ry));
       }
+      if (ts) nearest = std::min(nearest, std::hypot(rx, ry));
       prev[2 * i] = rx;
       prev[2 * i + 1] = ry;
     }
@@ -270,9 +426,42 @@ Exposure simulate_exposure(const YawDynamics& dyn, const Schedule& sch, const Sh
     sim.advance(std::min(dt, horizon - sim.t()));
     sample(sim.t(), false);
   }
+  ex.min_distance = std::sqrt(min_d2);
   return ex;
 }
 
+
+// A single turn from rest simulated alone until settled: its displacement and the first
+// moment the heading reaches the new course. The same turn (same course, course change and
+// rudder times) recurs in the trials of a plan — every type-3 hold turns onto the same K_b
+// from the same course, and every final turn is K_b → K0 — and depends on the start point
+// only by a translation, so each is simulated once per plan.
+struct TurnAlone {
+  double course0 = 0.0;
+  TurnCommand turn;   // start_s = 0
+  double t_end = 0.0;
+  double dx = 0.0;    // displacement over [0, t_end]
+  double dy = 0.0;
+  double t_reach = 0.0;  // first time the heading reaches course0 + dk (NaN: never)
+};
+
+class TurnCache {
+ public:
+  // solve_settled_turn, memoised (the same course changes recur in the trials of a plan).
+  const TurnSolution& solve(const TurnParams& params, double dk_rad, double speed_mps) {
+    for (const auto& e : solutions_) {
+      if (e.first == dk_rad) return e.second;
+    }
+    solutions_.emplace_back(dk_rad, solve_settled_turn(params, dk_rad, speed_mps, false));
+    return solutions_.back().second;
+  }
+  const TurnAlone& get(const YawDynamics& dyn, double course0, const TurnCommand& turn,
+                       double t_end, double speed, double dt);
+
+ private:
+  std::deque<TurnAlone> runs_;  // stable references
+  std::deque<std::pair<double, TurnSolution>> solutions_;  // one plan: same params and speed
+};
 
 struct Context {
   const ShipState& own;
@@ -282,7 +471,32 @@ struct Context {
   YawDynamics dyn;
   double settle_s;
   TargetPositions* positions;
+  TurnCache* turns;
 };
+
+const TurnAlone& TurnCache::get(const YawDynamics& dyn, double course0, const TurnCommand& turn,
+                                double t_end, double speed, double dt) {
+  for (const TurnAlone& r : runs_) {
+    if (r.course0 == course0 && r.turn.dk_rad == turn.dk_rad && r.turn.tau1_s == turn.tau1_s &&
+        r.turn.tau2_s == turn.tau2_s && r.t_end == t_end) {
+      return r;
+    }
+  }
+  TurnAlone r;
+  r.course0 = course0;
+  r.turn = turn;
+  r.turn.start_s = 0.0;
+  r.t_end = t_end;
+  Schedule sch;
+  sch.course0 = course0;
+  sch.add_turn(r.turn);
+  r.t_reach = turn.dk_rad == 0.0
+                  ? 0.0
+                  : first_crossing(dyn, sch, course0 + turn.dk_rad, sign_of(turn.dk_rad), 0.0, t_end, dt);
+  run_own(dyn, sch, 0.0, 0.0, 0.0, t_end, speed, dt, r.dx, r.dy);
+  runs_.push_back(r);
+  return runs_.back();
+}
 
 struct Candidate {
   bool feasible = false;
@@ -340,8 +554,8 @@ Candidate build_candidate(const Context& cx, int type, double hold) {
     dk1 = 0.0;
   }
   const double dk2 = -c.q * alpha;  // K_b → K0
-  const TurnSolution s1 = solve_settled_turn(st.turn, dk1, v);
-  const TurnSolution s2 = solve_settled_turn(st.turn, dk2, v);
+  const TurnSolution& s1 = cx.turns->solve(st.turn, dk1, v);
+  const TurnSolution& s2 = cx.turns->solve(st.turn, dk2, v);
   if (!s1.ok || !s2.ok) {
     c.note = "turn solver failed: " + (s1.ok ? s2.reason : s1.reason);
     return c;
@@ -352,31 +566,26 @@ Candidate build_candidate(const Context& cx, int type, double hold) {
   const double v_n = v * std::sin(c.k_b - k0);  // d' on the leg, towards the track
 
   // First turn alone (from p_bn): t_bk, and the settled leg line.
-  Schedule sch1;
-  sch1.course0 = kv;
-  sch1.add_turn(TurnCommand{0.0, dk1, s1.tau1_s, s1.tau2_s});
   const double t1_end = t_b + cx.settle_s;
-  const double t_bk_rel =
-      dk1 == 0.0 ? 0.0 : first_crossing(cx.dyn, sch1, kv + dk1, sign_of(dk1), 0.0, t1_end, dt);
+  const TurnAlone& run1 =
+      cx.turns->get(cx.dyn, kv, TurnCommand{0.0, dk1, s1.tau1_s, s1.tau2_s}, t1_end, v, dt);
+  const double t_bk_rel = run1.t_reach;
   if (!std::isfinite(t_bk_rel)) {
     c.note = "simulated heading never reached the return course";
     return c;
   }
-  double xs = 0.0;
-  double ys = 0.0;
-  run_own(cx.dyn, sch1, xb, yb, 0.0, t1_end, v, dt, xs, ys);
+  const double xs = xb + run1.dx;
+  const double ys = yb + run1.dy;
   c.t_bk = hold + t_bk_rel;
   // Signed offset at t_bk of the straight leg (settled line extrapolated back).
   const double l_b = cross_track_offset(cx.track, xs, ys) + v_n * (t_bk_rel - t1_end);
 
   // Final turn alone (from the origin on K_b): τ_k and L_k.
-  Schedule sch2;
-  sch2.course0 = c.k_b;
-  sch2.add_turn(TurnCommand{0.0, dk2, s2.tau1_s, s2.tau2_s});
   const double t2_end = t_k + cx.settle_s;
-  double xk = 0.0;
-  double yk = 0.0;
-  run_own(cx.dyn, sch2, 0.0, 0.0, 0.0, t2_end, v, dt, xk, yk);
+  const TurnAlone& run2 =
+      cx.turns->get(cx.dyn, c.k_b, TurnCommand{0.0, dk2, s2.tau1_s, s2.tau2_s}, t2_end, v, dt);
+  const double xk = run2.dx;
+  const double yk = run2.dy;
   const double d_k = xk * std::cos(k0) - yk * std::sin(k0);  // signed, towards the track
 
   // Seed 001: t_kn = t_bk + (L_b − L_k)/(Vv·sin(K0 − K_b)), here with signed offsets.
@@ -424,8 +633,8 @@ Candidate build_candidate(const Context& cx, int type, double hold) {
     return c;
   }
   c.feasible = true;
-  c.exposure = simulate_exposure(cx.dyn, c.schedule, own, cx.targets, st.horizon_s, dt, nullptr,
-                                 nullptr, cx.positions);
+  c.exposure = min_distance_over_horizon(cx.dyn, c.schedule, own, cx.targets.size(), st.horizon_s,
+                                         dt, *cx.positions);
   return c;
 }
 
@@ -488,8 +697,9 @@ Plan plan_return(const ShipState& own, const Track& programmed,
   }
   const YawDynamics dyn(settings.turn);
   TargetPositions positions(targets);
+  TurnCache turns;
   const Context cx{own, programmed, targets, settings, dyn,
-                   kSettleTimeConstants * dyn.slow_time_constant_s(), &positions};
+                   kSettleTimeConstants * dyn.slow_time_constant_s(), &positions, &turns};
   const double ld = settings.safe_distance_m;
 
   double best_min = -kInf;

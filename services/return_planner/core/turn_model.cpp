@@ -175,8 +175,12 @@ std::string validate_turn_params(const TurnParams& p) {
 // YawDynamics
 
 YawDynamics::YawDynamics(const TurnParams& params)
-    : t1_(0.0), t2_(0.0), critical_(false), a_omega_(params.k_omega_per_s * params.rudder_rad) {
+    : t1_(0.0), t2_(0.0), critical_(false), a_omega_(params.k_omega_per_s * params.rudder_rad),
+      inv_t1_(0.0), inv_t2_(0.0), inv_sep_(0.0) {
   ordered_constants(params, t1_, t2_, critical_);
+  inv_t1_ = 1.0 / t1_;
+  inv_t2_ = 1.0 / t2_;
+  inv_sep_ = critical_ ? 0.0 : 1.0 / (t1_ - t2_);
 }
 
 double YawDynamics::step_heading(double t) const {
@@ -230,21 +234,34 @@ YawState YawDynamics::propagate(const YawState& s, double u, const Step& st) con
   if (critical_) {
     const double tc = t1_;
     const double c1 = r0;
-    const double c2 = a0 + r0 / tc;
+    const double c2 = a0 + r0 * inv_t1_;
     const double poly = c1 + c2 * h;
     out.yaw_rate_radps = target + poly * st.e1;
-    out.yaw_accel_radps2 = (c2 - poly / tc) * st.e1;
+    out.yaw_accel_radps2 = (c2 - poly * inv_t1_) * st.e1;
     out.heading_rad = s.heading_rad + target * h + c1 * tc * st.m1 +
                       c2 * (tc * tc * st.m1 - tc * h * st.e1);
     return out;
   }
-  const double dt = t1_ - t2_;
-  const double a = t1_ * (t2_ * a0 + r0) / dt;
-  const double b = -t2_ * (r0 + t1_ * a0) / dt;
+  const double a = t1_ * (t2_ * a0 + r0) * inv_sep_;
+  const double b = -t2_ * (r0 + t1_ * a0) * inv_sep_;
   out.yaw_rate_radps = target + a * st.e1 + b * st.e2;
-  out.yaw_accel_radps2 = -a * st.e1 / t1_ - b * st.e2 / t2_;
+  out.yaw_accel_radps2 = -a * st.e1 * inv_t1_ - b * st.e2 * inv_t2_;
   out.heading_rad = s.heading_rad + target * h + a * t1_ * st.m1 + b * t2_ * st.m2;
   return out;
+}
+
+// Free motion: r = A e^(−t/T1) + B e^(−t/T2) (critical: (C1 + C2 t) e^(−t/T)), so the
+// heading still to come is A·T1 + B·T2 (critical: C1·T + C2·T²); A, B as in propagate.
+double YawDynamics::rest_heading(const YawState& s) const {
+  const double r0 = s.yaw_rate_radps;
+  const double a0 = s.yaw_accel_radps2;
+  if (critical_) {
+    const double c2 = a0 + r0 * inv_t1_;
+    return s.heading_rad + r0 * t1_ + c2 * t1_ * t1_;
+  }
+  const double a = t1_ * (t2_ * a0 + r0) * inv_sep_;
+  const double b = -t2_ * (r0 + t1_ * a0) * inv_sep_;
+  return s.heading_rad + a * t1_ + b * t2_;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -313,7 +330,8 @@ TurnSolution solve_turn(const TurnParams& params, double dk_rad, double speed_mp
   return out;
 }
 
-TurnSolution solve_settled_turn(const TurnParams& params, double dk_rad, double speed_mps) {
+TurnSolution solve_settled_turn(const TurnParams& params, double dk_rad, double speed_mps,
+                                bool with_increments) {
   TurnSolution out;
   out.reason = check_turn_input(params, dk_rad, speed_mps);
   if (!out.reason.empty()) return out;
@@ -356,7 +374,7 @@ TurnSolution solve_settled_turn(const TurnParams& params, double dk_rad, double 
   out.ok = true;
   out.tau1_s = tau1;
   out.tau2_s = tau2;
-  turn_increments(dyn, sign_of(dk_rad), tau1, tau2, speed_mps, out);
+  if (with_increments) turn_increments(dyn, sign_of(dk_rad), tau1, tau2, speed_mps, out);
   return out;
 }
 

@@ -64,8 +64,10 @@ TurnSolution solve_turn(const TurnParams& params, double dk_rad, double speed_mp
 // with K'(τ1+τ2) = 0 and the *settled* heading after the rudder goes amidships equal to
 // dk, i.e. aω(τ1 − τ2) = |dk|. The heading overshoots dk by about the drift above and
 // relaxes back onto dk, so a straight leg after it really runs on the wanted course.
-// dx_m, dy_m are the increments over [0, τ1+τ2], as in solve_turn.
-TurnSolution solve_settled_turn(const TurnParams& params, double dk_rad, double speed_mps);
+// dx_m, dy_m are the increments over [0, τ1+τ2], as in solve_turn; with
+// with_increments = false they are left 0 (the planner simulates the turn itself).
+TurnSolution solve_settled_turn(const TurnParams& params, double dk_rad, double speed_mps,
+                                bool with_increments = true);
 
 struct HeadingState {
   double heading_rad = 0.0;       // K − K0
@@ -122,11 +124,18 @@ class YawDynamics {
     return propagate(s, u, step(h_s));
   }
 
+  // The heading the free motion (rudder amidships, u = 0) from s comes to rest at:
+  // K + ∫₀^∞ K' dt, exact. Constant along the free motion.
+  double rest_heading(const YawState& s) const;
+
  private:
   double t1_;  // larger time constant
   double t2_;  // smaller time constant
   bool critical_;  // |T1 − T2| tiny: double root t1_ used
   double a_omega_;
+  double inv_t1_;   // 1/t1_
+  double inv_t2_;   // 1/t2_
+  double inv_sep_;  // 1/(t1_ − t2_) (0 when critically damped)
 };
 
 }  // namespace shipauto::planner
