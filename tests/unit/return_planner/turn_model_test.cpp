@@ -162,6 +162,33 @@ TEST(TurnModel, Rk4OracleMatchesClosedForms) {
   }
 }
 
+// YawDynamics::rest_heading (used by the planner's simulation to take the sines of the
+// free motion about the heading it settles on) against the RK4 oracle run out to rest.
+TEST(TurnModel, RestHeadingIsWhereTheFreeMotionSettles) {
+  const TurnParams params[] = {{20, 2, 0.05, deg(10)}, {60, 10, 0.03, deg(20)}, {5, 20, 0.1, deg(15)},
+                               {20, 20, 0.05, deg(20)}};  // T1 = T2: critically damped
+  for (const TurnParams& p : params) {
+    for (double dk_deg : {3.0, 45.0, -90.0}) {
+      SCOPED_TRACE(std::to_string(p.t1_s) + " " + std::to_string(p.t2_s) + " dk " + std::to_string(dk_deg));
+      const TurnSolution s = solve_turn(p, deg(dk_deg), 6.0);
+      ASSERT_TRUE(s.ok) << s.reason;
+      const double side = dk_deg > 0 ? 1.0 : -1.0;
+      const double t_end = s.tau1_s + s.tau2_s;
+      const YawDynamics dyn(p);
+      // At the end of the rudder schedule, and part-way through the free motion.
+      for (double t0 : {t_end, t_end + 15.0}) {
+        const HeadingState h = turn_heading(p, s.tau1_s, s.tau2_s, side, t0);
+        const YawState st{h.heading_rad, h.yaw_rate_radps, h.yaw_accel_radps2};
+        const double slow = std::max(p.t1_s, p.t2_s);
+        const Rk4State far = rk4_turn(p, s.tau1_s, s.tau2_s, side, 6.0, t0 + 60.0 * slow, 0.01);
+        EXPECT_NEAR(dyn.rest_heading(st), far.k, 1e-9);
+        // Constant along the free motion.
+        EXPECT_NEAR(dyn.rest_heading(dyn.propagate(st, 0.0, 7.3)), dyn.rest_heading(st), 1e-12);
+      }
+    }
+  }
+}
+
 TEST(TurnModel, ConvergesOverWideRangeWithNewtonFallback) {
   int newton_used = 0;
   int total = 0;
