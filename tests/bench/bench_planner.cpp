@@ -2,8 +2,13 @@
 // time for one full plan with all trajectory types tried — type 1 and type 2 pass too close,
 // type 3 is lengthened until admissible (tests/data/scenarios/type3_head_on.yaml: 6
 // iterations, 8 simulated trials) — at Δt = 1 s over a 30 min horizon, with 1, 10 and 100
-// targets. The extra targets are 80-120 km away, so every run makes the same trials and the
-// time per plan grows only with the per-step cost of the targets.
+// targets, in two series whose extra targets never change the plan (every run makes the same
+// trials):
+//   near: 15-20 km away all round, moving with own ship (course 0, 7.5 m/s) or slowly
+//         turning: they stay > 10 km off, but the planner's speed bound cannot rule them
+//         out, so every target is swept over every trial: the per-target cost;
+//   far:  80-120 km away on assorted courses: the bound |r(0)| − (V_own + V_target)·horizon
+//         rules them out, as it does for most AIS targets in practice.
 //
 // Goal (issue): ≤ 1 ms for one target and linear growth. Prints, per target count, the
 // median time per plan over several batches, the time per simulated trial, the ratio to the
@@ -28,13 +33,19 @@ double deg(double d) { return d * kPi / 180.0; }
 
 volatile double g_sink = 0;  // keeps the optimiser from dropping the plans
 
-std::vector<ShipState> targets(int n) {
+std::vector<ShipState> targets(int n, bool near) {
   std::vector<ShipState> t{{0, 8000, deg(180), 7.5}};  // the head-on target forcing type 3
   for (int i = 1; i < n; ++i) {
     const double bearing = deg(360.0 * i / n + 7.0);
-    const double range = 80000 + 40000.0 * ((i * 37) % 100) / 100.0;
-    t.push_back({range * std::sin(bearing), range * std::cos(bearing), deg((i * 53) % 360), 3.0 + (i % 8),
-                 (i % 5 == 0) ? deg(0.2) : 0.0});
+    if (near) {
+      const double range = 15000 + 5000.0 * ((i * 37) % 100) / 100.0;
+      t.push_back({2500 + range * std::sin(bearing), range * std::cos(bearing), 0.0, 7.5,
+                   (i % 5 == 0) ? deg(0.002) : 0.0});
+    } else {
+      const double range = 80000 + 40000.0 * ((i * 37) % 100) / 100.0;
+      t.push_back({range * std::sin(bearing), range * std::cos(bearing), deg((i * 53) % 360), 3.0 + (i % 8),
+                   (i % 5 == 0) ? deg(0.2) : 0.0});
+    }
   }
   return t;
 }
@@ -128,34 +139,47 @@ int main() {
 
   bool sane = true;
   const int counts[] = {1, 10, 100};
-  std::vector<Timing> res;
-  for (int n : counts) {
-    res.push_back(time_plan(own, track, targets(n), st));
-    const Plan& p = res.back().plan;
-    if (!p.ok || p.trajectory_type != 3 || p.iterations != res.front().plan.iterations) {
-      std::printf("unexpected plan for %d targets: ok %d type %d iterations %d (%s)\n", n, p.ok,
-                  p.trajectory_type, p.iterations, p.reason.c_str());
-      sane = false;
+  double naive = 0.0;
+  double t1 = 0.0;
+  for (const bool near : {true, false}) {
+    std::vector<Timing> res;
+    for (int n : counts) {
+      res.push_back(time_plan(own, track, targets(n, near), st));
+      const Plan& p = res.back().plan;
+      if (!p.ok || p.trajectory_type != 3 || p.iterations != res.front().plan.iterations ||
+          std::fabs(p.min_distance_m - res.front().plan.min_distance_m) > 1e-9) {
+        std::printf("unexpected plan for %d targets: ok %d type %d iterations %d min L %.3f (%s)\n", n, p.ok,
+                    p.trajectory_type, p.iterations, p.min_distance_m, p.reason.c_str());
+        sane = false;
+      }
+    }
+    if (near) {
+      t1 = res[0].ms_per_plan;
+      naive = time_naive_trial_ms(st, own, targets(1, true)[0], res[0].plan);
+      std::printf("baseline: one naive 1800-step trial, 1 target (libm trig and hypot every step): %.4f ms\n", naive);
+    }
+    std::printf("%s extra targets (%s):\n", near ? "near" : "far",
+                near ? "15-20 km, not ruled out: every target simulated in every trial"
+                     : "80-120 km, ruled out by the speed bound");
+    std::printf("%8s %8s %8s %14s %14s %12s %16s\n", "targets", "type", "trials", "ms/plan", "ms/trial",
+                "ratio vs 1", "naive trials");
+    for (std::size_t i = 0; i < res.size(); ++i) {
+      const Plan& p = res[i].plan;
+      std::printf("%8d %8d %8zu %14.4f %14.4f %12.2f %16.2f\n", counts[i], p.trajectory_type, p.trials.size(),
+                  res[i].ms_per_plan, res[i].ms_per_plan / static_cast<double>(p.trials.size()),
+                  res[i].ms_per_plan / t1, res[i].ms_per_plan / naive);
+    }
+    if (near) {
+      // Linear model through N = 1 and N = 100.
+      const double b = (res[2].ms_per_plan - t1) / 99.0;
+      const double a = t1 - b;
+      const double pred10 = a + 10 * b;
+      std::printf("linear model t(N) = %.4f ms + %.5f ms * N; predicted t(10) = %.4f ms, measured %.4f ms (%+.1f %%)\n",
+                  a, b, pred10, res[1].ms_per_plan, 100.0 * (res[1].ms_per_plan - pred10) / pred10);
     }
   }
-  const double t1 = res[0].ms_per_plan;
-  const double naive = time_naive_trial_ms(st, own, targets(1)[0], res[0].plan);
-  std::printf("baseline: one naive 1800-step trial, 1 target (libm trig and hypot every step): %.4f ms\n", naive);
-  std::printf("%8s %8s %8s %14s %14s %12s %16s\n", "targets", "type", "trials", "ms/plan", "ms/trial", "ratio vs 1",
-              "naive trials");
-  for (std::size_t i = 0; i < res.size(); ++i) {
-    const Plan& p = res[i].plan;
-    std::printf("%8d %8d %8zu %14.4f %14.4f %12.2f %16.2f\n", counts[i], p.trajectory_type, p.trials.size(),
-                res[i].ms_per_plan, res[i].ms_per_plan / static_cast<double>(p.trials.size()),
-                res[i].ms_per_plan / t1, res[i].ms_per_plan / naive);
-  }
-  // Linear model through N = 1 and N = 100.
-  const double b = (res[2].ms_per_plan - t1) / 99.0;
-  const double a = t1 - b;
-  const double pred10 = a + 10 * b;
-  std::printf("linear model t(N) = %.4f ms + %.5f ms * N; predicted t(10) = %.4f ms, measured %.4f ms (%+.1f %%)\n",
-              a, b, pred10, res[1].ms_per_plan, 100.0 * (res[1].ms_per_plan - pred10) / pred10);
-  std::printf("goal <= 1 ms for one target: %s (%.4f ms)\n", t1 <= 1.0 ? "met" : "NOT met", t1);
+  std::printf("goal <= 1 ms for one target: %s (%.4f ms = %.2f naive trials)\n", t1 <= 1.0 ? "met" : "NOT met", t1,
+              t1 / naive);
 
   // For reference: a type-1 plan (one simulated trial) with one target.
   const Timing one = time_plan({2000, 0, deg(10), 7.5}, track, {{9000, 5000, deg(270), 6}}, st);

@@ -256,90 +256,115 @@ struct Exposure {
   double min_time = kNaN;
 };
 
-// The targets do not react to own ship, so their positions at each simulation step are
-// the same in every trial of a plan: computed once per step and reused.
+// The targets do not react to own ship, so what the trials need of them is the same in every
+// trial of a plan and prepared once: the time grid t_0 = 0, t_k = t_{k−1} + min(dt,
+// horizon − t_{k−1}) (the times OwnSim reaches), the positions of the turning targets on it
+// ([target][step]); straight targets (rate of turn 0) are x0 + vx·t, computed on the fly;
+// and the order of the targets by present range with the speed bound used for pruning.
 class TargetPositions {
  public:
-  explicit TargetPositions(const std::vector<ShipState>& targets) : targets_(targets) {}
-  // x, y of every target at step `k` (time t_s); valid until the next call.
-  const double* at(std::size_t k, double t_s) {
-    const std::size_t n = targets_.size();
-    if (k >= times_.size()) {
-      times_.resize(k + 1, kNaN);
-      xy_.resize((k + 1) * 2 * n);
-    }
-    if (!(times_[k] == t_s)) {
-      for (std::size_t i = 0; i < n; ++i) {
-        const ShipState tg = advance_ship(targets_[i], t_s);
-        xy_[(k * n + i) * 2] = tg.x_m;
-        xy_[(k * n + i) * 2 + 1] = tg.y_m;
-      }
-      times_[k] = t_s;
-    }
-    return &xy_[k * n * 2];
-  }
-  // Every step of the grid t_0 = 0, t_k = t_{k−1} + min(dt, horizon − t_{k−1}) (the times
-  // OwnSim reaches) at once; times() and xy(k) are then valid.
-  void fill(double horizon, double dt) {
-    if (filled_) return;
+  TargetPositions(const std::vector<ShipState>& targets, double horizon, double dt) : targets_(targets) {
     double t = 0.0;
-    std::size_t k = 0;
-    at(k++, t);
+    times_.push_back(t);
     while (t < horizon) {
       t = t + std::min(dt, horizon - t);
-      at(k++, t);
+      times_.push_back(t);
     }
-    filled_ = true;
+    const std::size_t n = targets.size();
+    slot_.assign(n, kStraight);
+    vx_.resize(n);
+    vy_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const ShipState& tg = targets[i];
+      vx_[i] = tg.speed_mps * std::sin(tg.course_rad);
+      vy_[i] = tg.speed_mps * std::cos(tg.course_rad);
+      if (tg.rate_of_turn_radps != 0.0) {
+        slot_[i] = xy_.size() / (2 * times_.size());
+        for (double tk : times_) {
+          const ShipState at = advance_ship(tg, tk);
+          xy_.push_back(at.x_m);
+          xy_.push_back(at.y_m);
+        }
+      }
+    }
   }
   const std::vector<double>& times() const { return times_; }
-  const double* xy(std::size_t k) const { return &xy_[k * targets_.size() * 2]; }
+  std::size_t size() const { return targets_.size(); }
+  const ShipState& target(std::size_t i) const { return targets_[i]; }
+  // Position of target i at step k.
+  void at(std::size_t i, std::size_t k, double& x, double& y) const {
+    if (slot_[i] == kStraight) {
+      x = targets_[i].x_m + vx_[i] * times_[k];
+      y = targets_[i].y_m + vy_[i] * times_[k];
+    } else {
+      const double* p = &xy_[2 * (slot_[i] * times_.size() + k)];
+      x = p[0];
+      y = p[1];
+    }
+  }
 
  private:
+  static constexpr std::size_t kStraight = static_cast<std::size_t>(-1);
   const std::vector<ShipState>& targets_;
   std::vector<double> times_;
+  std::vector<std::size_t> slot_;  // row in xy_ of a turning target, kStraight otherwise
+  std::vector<double> vx_, vy_;
   std::vector<double> xy_;
-  bool filled_ = false;
 };
 
 // Minimum distance over [0, horizon] between own ship (schedule from t = 0) and every
-// target, as simulate_exposure below without the trace: the same grid, steps and
-// arithmetic, in one tight loop over the positions filled once per plan.
+// target, as simulate_exposure below without the trace: the same grid, steps and arithmetic
+// per target. Own ship is simulated once into an array; then each target, nearest first, is
+// swept over it — unless it cannot come closer than the minimum found so far: its distance
+// is at least |r(0)| − (V_own + V_target)·horizon at every time (both speeds are constant),
+// so a target for which that bound is not below the current minimum cannot change min L or
+// its time, and is skipped. The result is exactly the unpruned minimum.
 Exposure min_distance_over_horizon(const YawDynamics& dyn, const Schedule& sch,
-                                   const ShipState& own, std::size_t nt, double horizon,
-                                   double dt, TargetPositions& positions) {
-  positions.fill(horizon, dt);
-  const std::vector<double>& times = positions.times();
+                                   const ShipState& own, double horizon, double dt,
+                                   const TargetPositions& tp, std::vector<double>& own_xy) {
+  const std::vector<double>& times = tp.times();
+  const std::size_t nk = times.size();
+  own_xy.resize(2 * nk);
+  OwnSim sim(dyn, sch, own.x_m, own.y_m, 0.0, own.speed_mps, dt);
+  own_xy[0] = sim.x();
+  own_xy[1] = sim.y();
+  for (std::size_t k = 1; k < nk; ++k) {
+    sim.advance(std::min(dt, horizon - sim.t()));  // reaches times[k] exactly (same sums)
+    own_xy[2 * k] = sim.x();
+    own_xy[2 * k + 1] = sim.y();
+  }
+  // Targets by present range, nearest first, so the bound prunes as early as possible.
+  const std::size_t nt = tp.size();
+  std::vector<std::pair<double, std::size_t>> order(nt);
+  for (std::size_t i = 0; i < nt; ++i) {
+    double x = 0.0, y = 0.0;
+    tp.at(i, 0, x, y);
+    order[i] = {std::hypot(x - own_xy[0], y - own_xy[1]), i};
+  }
+  std::sort(order.begin(), order.end());
+
   Exposure ex;
   double min_d2 = kInf;
-  OwnSim sim(dyn, sch, own.x_m, own.y_m, 0.0, own.speed_mps, dt);
-  std::vector<double> prev(2 * nt);
-  {
-    const double* p = positions.xy(0);
-    for (std::size_t i = 0; i < nt; ++i) {
-      const double rx = p[2 * i] - sim.x();
-      const double ry = p[2 * i + 1] - sim.y();
-      const double d2 = rx * rx + ry * ry;
+  for (const auto& [range0, i] : order) {
+    const double reach = (own.speed_mps + tp.target(i).speed_mps) * horizon;
+    if (range0 - reach >= std::sqrt(min_d2)) continue;
+    double px = 0.0, py = 0.0;
+    tp.at(i, 0, px, py);
+    px -= own_xy[0];
+    py -= own_xy[1];
+    {
+      const double d2 = px * px + py * py;
       if (d2 < min_d2) {
         min_d2 = d2;
         ex.min_time = 0.0;
       }
-      prev[2 * i] = rx;
-      prev[2 * i + 1] = ry;
     }
-  }
-  double prev_time = 0.0;
-  for (std::size_t k = 1; k < times.size(); ++k) {
-    sim.advance(std::min(dt, horizon - sim.t()));  // reaches times[k] exactly (same sums)
-    const double t = times[k];
-    const double ox = sim.x();
-    const double oy = sim.y();
-    const double* p = positions.xy(k);
-    for (std::size_t i = 0; i < nt; ++i) {
-      const double rx = p[2 * i] - ox;
-      const double ry = p[2 * i + 1] - oy;
+    for (std::size_t k = 1; k < nk; ++k) {
+      double rx = 0.0, ry = 0.0;
+      tp.at(i, k, rx, ry);
+      rx -= own_xy[2 * k];
+      ry -= own_xy[2 * k + 1];
       // Closest point of the segment prev → now; squared, the root only at the end.
-      const double px = prev[2 * i];
-      const double py = prev[2 * i + 1];
       const double dx = rx - px;
       const double dy = ry - py;
       const double len2 = dx * dx + dy * dy;
@@ -350,12 +375,11 @@ Exposure min_distance_over_horizon(const YawDynamics& dyn, const Schedule& sch,
       const double d2 = cx * cx + cy * cy;
       if (d2 < min_d2) {
         min_d2 = d2;
-        ex.min_time = prev_time + s * (t - prev_time);
+        ex.min_time = times[k - 1] + s * (times[k] - times[k - 1]);
       }
-      prev[2 * i] = rx;
-      prev[2 * i + 1] = ry;
+      px = rx;
+      py = ry;
     }
-    prev_time = t;
   }
   ex.min_distance = std::sqrt(min_d2);
   return ex;
@@ -447,6 +471,8 @@ struct TurnAlone {
 
 class TurnCache {
  public:
+  std::vector<double> own_xy;  // scratch for min_distance_over_horizon, reused by the trials
+
   // solve_settled_turn, memoised (the same course changes recur in the trials of a plan).
   const TurnSolution& solve(const TurnParams& params, double dk_rad, double speed_mps) {
     for (const auto& e : solutions_) {
@@ -470,7 +496,7 @@ struct Context {
   const PlannerSettings& settings;
   YawDynamics dyn;
   double settle_s;
-  TargetPositions* positions;
+  const TargetPositions* positions;
   TurnCache* turns;
 };
 
@@ -633,8 +659,8 @@ Candidate build_candidate(const Context& cx, int type, double hold) {
     return c;
   }
   c.feasible = true;
-  c.exposure = min_distance_over_horizon(cx.dyn, c.schedule, own, cx.targets.size(), st.horizon_s,
-                                         dt, *cx.positions);
+  c.exposure = min_distance_over_horizon(cx.dyn, c.schedule, own, st.horizon_s, dt, *cx.positions,
+                                         cx.turns->own_xy);
   return c;
 }
 
@@ -696,7 +722,7 @@ Plan plan_return(const ShipState& own, const Track& programmed,
     return plan;
   }
   const YawDynamics dyn(settings.turn);
-  TargetPositions positions(targets);
+  const TargetPositions positions(targets, settings.horizon_s, settings.dt_s);
   TurnCache turns;
   const Context cx{own, programmed, targets, settings, dyn,
                    kSettleTimeConstants * dyn.slow_time_constant_s(), &positions, &turns};

@@ -232,6 +232,38 @@ TEST(Planner, HeadOnOnTrackForcesType3WithIterations) {
   }
 }
 
+// The planner skips a target that cannot come within the minimum found so far (|r(0)| minus
+// both speeds times the horizon): the result must be exactly that of the target alone, for
+// every trial, whatever the order of the targets; and a near target is never skipped.
+TEST(Planner, TargetsRuledOutBySpeedBoundDoNotChangeAnyTrial) {
+  const ShipState own{2500, 0, 0, 7.5};
+  const ShipState head_on{0, 8000, deg(180), 7.5};
+  const PlannerSettings st;
+  const Plan alone = plan_return(own, kTrackNorth, {head_on}, st);
+  std::vector<ShipState> many;
+  for (int i = 0; i < 20; ++i) {
+    const double b = deg(18.0 * i + 3.0);
+    many.push_back({90000 * std::sin(b), 90000 * std::cos(b), deg(37.0 * i), 4.0 + i % 5, i % 3 ? 0.0 : deg(0.1)});
+  }
+  many.insert(many.begin() + 7, head_on);
+  const Plan mixed = plan_return(own, kTrackNorth, many, st);
+  ASSERT_EQ(alone.trials.size(), mixed.trials.size());
+  for (std::size_t i = 0; i < alone.trials.size(); ++i) {
+    EXPECT_EQ(alone.trials[i].min_distance_m, mixed.trials[i].min_distance_m) << i;
+  }
+  EXPECT_EQ(alone.min_distance_time_s, mixed.min_distance_time_s);
+  EXPECT_EQ(alone.t_kk_s, mixed.t_kk_s);
+  // A second head-on target slightly further out is not ruled out and shortens nothing it
+  // should not: min L is the smaller of the two targets' own results.
+  const ShipState second{150, 9000, deg(180), 7.5};
+  const Plan two = plan_return(own, kTrackNorth, {second, head_on}, st);
+  for (std::size_t i = 0; i < std::min(two.trials.size(), alone.trials.size()); ++i) {
+    if (two.trials[i].trajectory_type != alone.trials[i].trajectory_type || two.trials[i].hold_s != alone.trials[i].hold_s) break;
+    EXPECT_LE(two.trials[i].min_distance_m, alone.trials[i].min_distance_m) << i;
+  }
+  check_plan(own, kTrackNorth, {second, head_on}, st, two);
+}
+
 TEST(Planner, NoAdmissibleReturnWithinTheHorizon) {
   // 1000 m off the track: even holding the course the head-on target passes inside L_d.
   const ShipState own{1000, 0, 0, 7.5};
