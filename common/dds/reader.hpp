@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/dds/endpoint_status.hpp"
+#include "common/dds/guarded_type.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/qos.hpp"
 
@@ -26,7 +27,8 @@ class Reader {
   Reader(Participant& participant, const config::TopicSettings& settings, std::function<void()> wake,
          const fdds::DataReaderQos& qos)
       : participant_(participant), name_(settings.name), listener_(settings.name, std::move(wake)) {
-    fdds::Topic* topic = participant.topic(settings.name, fdds::TypeSupport(new PubSubType()));
+    // GuardedType: a 1 MB key or a garbage payload must not throw out of Fast DDS (guarded_type.hpp).
+    fdds::Topic* topic = participant.topic(settings.name, fdds::TypeSupport(new GuardedType<PubSubType>()));
     reader_ = participant.subscriber()->create_datareader(topic, qos, &listener_, fdds::StatusMask::all());
     if (reader_ == nullptr) throw std::runtime_error("dds: cannot create a reader on " + settings.name);
   }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/dds/endpoint_status.hpp"
+#include "common/dds/guarded_type.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/qos.hpp"
 
@@ -18,7 +19,8 @@ class Writer {
 
   Writer(Participant& participant, const config::TopicSettings& settings)
       : participant_(participant), name_(settings.name), listener_(settings.name) {
-    fdds::Topic* topic = participant.topic(settings.name, fdds::TypeSupport(new PubSubType()));
+    // GuardedType: a 1 MB key or a garbage payload must not throw out of Fast DDS (guarded_type.hpp).
+    fdds::Topic* topic = participant.topic(settings.name, fdds::TypeSupport(new GuardedType<PubSubType>()));
     writer_ = participant.publisher()->create_datawriter(topic, writer_qos(settings), &listener_,
                                                          fdds::StatusMask::all());
     if (writer_ == nullptr) throw std::runtime_error("dds: cannot create a writer on " + settings.name);

@@ -5,6 +5,7 @@
 
 #include "common/core/angles.hpp"
 #include "common/core/finite.hpp"
+#include "services/return_planner/validation.hpp"
 
 namespace shipauto::return_planner {
 
@@ -27,9 +28,9 @@ std::chrono::nanoseconds ReturnPlannerNode::tick_period() const {
   return std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / config_.publish_rate_hz));
 }
 
-void ReturnPlannerNode::drop(const std::string& what) {
-  if (dropped_.count()) {
-    spdlog::warn("dropped sample: {} ({} dropped in all, {} not logged since the last line)", what,
+void ReturnPlannerNode::drop(const check::Rejection& why) {
+  if (dropped_.count(why.reason)) {
+    spdlog::warn("dropped sample: {} ({} dropped in all, {} not logged since the last line)", why.text(),
                  dropped_.total(), dropped_.suppressed());
   }
 }
@@ -42,19 +43,17 @@ void ReturnPlannerNode::on_wake() {
 }
 
 void ReturnPlannerNode::on_own_ship(const shipauto::OwnShipState& s) {
-  if (s.vessel_id() != config_.vessel_id) return;
-  if (!all_finite({s.x_m(), s.y_m(), s.course_deg(), s.speed_mps(), s.rate_of_turn_dps()}) ||
-      s.speed_mps() < 0 || s.speed_mps() > 50) {
-    return drop(fmt::format("OwnShipState with a non-finite or impossible field (speed {} m/s)", s.speed_mps()));
-  }
+  // A well-formed vessel_id of another ship is ignored without counting.
+  if (!check::id("OwnShipState", "vessel_id", s.vessel_id(), true) && s.vessel_id() != config_.vessel_id) return;
+  if (auto why = validate(s, utc_now_ns())) return drop(*why);
   own_ = s;
 }
 
 void ReturnPlannerNode::on_target(const shipauto::TargetTrack& s) {
-  if (s.target_id().empty()) return drop("TargetTrack without target_id");
-  if (!all_finite({s.x_m(), s.y_m(), s.course_deg(), s.speed_mps(), s.rate_of_turn_dps()}) ||
-      s.speed_mps() < 0 || s.speed_mps() > 50 || std::abs(s.rate_of_turn_dps()) > 30) {
-    return drop(fmt::format("TargetTrack '{}' with a non-finite or impossible field", s.target_id()));
+  if (auto why = validate(s, utc_now_ns())) return drop(*why);
+  if (targets_.count(s.target_id()) == 0 && targets_.size() >= kMaxTargets) {
+    return drop({"TargetTrack.target_id beyond the target limit",
+                 fmt::format("'{}': {} targets tracked already (at most {})", s.target_id(), targets_.size(), kMaxTargets)});
   }
   if (targets_.count(s.target_id()) == 0) {
     spdlog::info("new target '{}' at ({:.0f}, {:.0f}) m", s.target_id(), s.x_m(), s.y_m());
@@ -66,14 +65,36 @@ void ReturnPlannerNode::on_target(const shipauto::TargetTrack& s) {
 }
 
 void ReturnPlannerNode::on_track(const shipauto::ProgrammedTrack& s) {
-  if (s.vessel_id() != config_.vessel_id) return;
-  if (!all_finite({s.x_m(), s.y_m(), s.course_deg()})) return drop("ProgrammedTrack with a non-finite field");
+  if (!check::id("ProgrammedTrack", "vessel_id", s.vessel_id(), true) && s.vessel_id() != config_.vessel_id) {
+    return on_other_track(s);
+  }
+  if (auto why = validate(s, utc_now_ns())) return drop(*why);
   planner::Track t{s.x_m(), s.y_m(), deg_to_rad(s.course_deg())};
   if (!track_ || track_->x_m != t.x_m || track_->y_m != t.y_m || track_->course_rad != t.course_rad) {
     spdlog::info("programmed track: through ({:.0f}, {:.0f}) m on {:.1f} deg", t.x_m, t.y_m, s.course_deg());
     inputs_changed_ = true;
   }
   track_ = t;
+}
+
+// Another vessel's programmed track: kept (bounded like the targets) so that a target with
+// the same id can be classified by Table 1.
+void ReturnPlannerNode::on_other_track(const shipauto::ProgrammedTrack& s) {
+  if (auto why = validate(s, utc_now_ns())) return drop(*why);
+  const planner::Track t{s.x_m(), s.y_m(), deg_to_rad(s.course_deg())};
+  auto it = other_tracks_.find(s.vessel_id());
+  if (it == other_tracks_.end() && other_tracks_.size() >= kMaxTargets) {
+    return drop({"ProgrammedTrack.vessel_id beyond the target limit",
+                 fmt::format("'{}': {} other vessels' tracks kept already (at most {})", s.vessel_id(),
+                             other_tracks_.size(), kMaxTargets)});
+  }
+  if (it == other_tracks_.end() || it->second.x_m != t.x_m || it->second.y_m != t.y_m ||
+      it->second.course_rad != t.course_rad) {
+    spdlog::info("programmed track of '{}': through ({:.0f}, {:.0f}) m on {:.1f} deg", s.vessel_id(), t.x_m, t.y_m,
+                 s.course_deg());
+    inputs_changed_ = true;
+  }
+  other_tracks_[s.vessel_id()] = t;
 }
 
 bool ReturnPlannerNode::replan_due(StampNs now) const {
@@ -87,6 +108,8 @@ bool ReturnPlannerNode::replan_due(StampNs now) const {
 void ReturnPlannerNode::replan(StampNs now) {
   // Targets are extrapolated to own ship's stamp; stale ones are dropped.
   std::vector<planner::ShipState> targets;
+  std::vector<std::optional<planner::Track>> target_tracks;  // each target's own track, if known
+  std::vector<std::string> target_ids;
   for (auto it = targets_.begin(); it != targets_.end();) {
     const double age_s = ns_to_s(own_->stamp_ns() - it->second.stamp_ns);
     if (age_s > config_.max_target_age_s) {
@@ -96,13 +119,16 @@ void ReturnPlannerNode::replan(StampNs now) {
       continue;
     }
     targets.push_back(planner::advance_ship(it->second.state, age_s));
+    const auto tr = other_tracks_.find(it->first);
+    target_tracks.push_back(tr == other_tracks_.end() ? std::nullopt : std::optional<planner::Track>(tr->second));
+    target_ids.push_back(it->first);
     ++it;
   }
   const planner::ShipState own{own_->x_m(), own_->y_m(), deg_to_rad(own_->course_deg()), own_->speed_mps(),
                                deg_to_rad(own_->rate_of_turn_dps())};
-  // TargetTrack carries no programmed track of the target, so Table 1's q_c is unknown:
-  // the situation is published as "unclassified: ..." with the reason, never guessed.
-  const std::vector<std::optional<planner::Track>> target_tracks(targets.size());
+  // Table 1 needs the target's own programmed track (q_c): a ProgrammedTrack whose vessel_id
+  // is the target's id. Without it, or outside the table, `situation` stays empty (the
+  // contract: G1..G18 or empty) and `reason` says why; never guessed.
   const planner::Plan p = planner::plan_return(own, *track_, targets, target_tracks, config_.planner);
 
   shipauto::ReturnPlan out;
@@ -120,9 +146,21 @@ void ReturnPlannerNode::replan(StampNs now) {
   out.admissible(p.ok && p.admissible);
   out.iterations(p.iterations);
   out.cross_track_m(p.cross_track_m);
-  out.situation(p.situation);
-  out.paired_maneuver(p.paired_maneuver);
+  const bool classified = p.situation_details.classified;
+  out.situation(classified ? p.situation : std::string());
+  out.paired_maneuver(classified ? p.paired_maneuver : std::string());
   std::string reason = p.reason;
+  if (p.situation_target >= 0 && static_cast<std::size_t>(p.situation_target) < target_ids.size()) {
+    const std::string& id = target_ids[static_cast<std::size_t>(p.situation_target)];
+    std::string why = p.situation;
+    const std::string prefix = "unclassified: ";
+    if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
+    if (!target_tracks[static_cast<std::size_t>(p.situation_target)]) {
+      why = "no ProgrammedTrack with vessel_id '" + id + "' (q_c undefined)";
+    }
+    reason += fmt::format("{}situation with target '{}': {}", reason.empty() ? "" : "; ", id,
+                          classified ? p.situation + " " + p.paired_maneuver : "unclassified, " + why);
+  }
   for (const auto& trial : p.trials) {
     reason += fmt::format("{}type {}{}: min L {:.0f} m{}{}", reason.empty() ? "" : "; ", trial.trajectory_type,
                           trial.trajectory_type == 3 ? fmt::format(" (hold {:.0f} s)", trial.hold_s) : "",
@@ -143,6 +181,13 @@ void ReturnPlannerNode::replan(StampNs now) {
       spdlog::warn("no admissible return: {}", reason);
     }
   }
+  if (!plan_ || plan_->situation() != out.situation()) {
+    if (!out.situation().empty()) {
+      spdlog::info("situation (Table 1): {} {}", out.situation(), out.paired_maneuver());
+    } else if (plan_ && !plan_->situation().empty()) {
+      spdlog::info("situation (Table 1): no longer classified");
+    }
+  }
   plan_ = out;
   planned_at_ns_ = now;
   planned_course_deg_ = own_->course_deg();
@@ -157,16 +202,22 @@ void ReturnPlannerNode::on_tick() {
   if (plan_) plan_writer_.write(*plan_);
 }
 
+void ReturnPlannerNode::on_stop() {
+  if (dropped_.total() > 0) spdlog::info("samples dropped by reason: {}", dropped_.breakdown());
+}
+
 std::string ReturnPlannerNode::status() const {
+  const std::uint64_t dds_rejected = own_reader_.counters().samples_rejected + target_reader_.counters().samples_rejected +
+                                     track_reader_.counters().samples_rejected;
   if (!plan_) {
-    return fmt::format("waiting for {}{}; {} target(s); {} samples dropped", own_ ? "" : "OwnShipState ",
-                       track_ ? "" : "ProgrammedTrack", targets_.size(), dropped_.total());
+    return fmt::format("waiting for {}{}; {} target(s); {}", own_ ? "" : "OwnShipState ",
+                       track_ ? "" : "ProgrammedTrack", targets_.size(), dropped_.summary() + runtime::rejected_by_readers(dds_rejected));
   }
   return fmt::format("plan type {} {} K_b {:.1f} deg, on track at +{:.0f} s, min distance {:.0f} m; cross-track "
-                     "{:.0f} m; {} target(s); {} plans made, {} written, {} samples dropped",
+                     "{:.0f} m; {} target(s); {} plans made, {} written, {}",
                      plan_->trajectory_type(), plan_->admissible() ? "admissible" : "NOT admissible",
                      plan_->return_course_deg(), plan_->t_kk_s(), plan_->min_distance_m(), plan_->cross_track_m(),
-                     planned_targets_, plans_made_, plan_writer_.written(), dropped_.total());
+                     planned_targets_, plans_made_, plan_writer_.written(), dropped_.summary() + runtime::rejected_by_readers(dds_rejected));
 }
 
 }  // namespace shipauto::return_planner

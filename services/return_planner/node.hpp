@@ -11,6 +11,8 @@
 #include "common/dds/participant.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
+#include "common/core/sample_check.hpp"
+#include "common/runtime/drop_counter.hpp"
 #include "common/runtime/logging.hpp"
 #include "common/runtime/run_loop.hpp"
 #include "common/runtime/service_node.hpp"
@@ -27,6 +29,7 @@ class ReturnPlannerNode : public runtime::ServiceNode {
   void on_wake() override;
   void on_tick() override;
   std::chrono::nanoseconds tick_period() const override;
+  void on_stop() override;  // logs the dropped samples by reason
   std::string status() const override;
 
  private:
@@ -37,7 +40,8 @@ class ReturnPlannerNode : public runtime::ServiceNode {
   void on_own_ship(const shipauto::OwnShipState& s);
   void on_target(const shipauto::TargetTrack& s);
   void on_track(const shipauto::ProgrammedTrack& s);
-  void drop(const std::string& what);
+  void on_other_track(const shipauto::ProgrammedTrack& s);
+  void drop(const check::Rejection& why);
   bool replan_due(StampNs now) const;
   void replan(StampNs now);
 
@@ -51,7 +55,10 @@ class ReturnPlannerNode : public runtime::ServiceNode {
   std::optional<shipauto::OwnShipState> own_;
   std::optional<planner::Track> track_;
   std::map<std::string, TargetEntry> targets_;
-  runtime::RateLimiter dropped_;
+  // Programmed tracks of other vessels (ProgrammedTrack with another vessel_id): a target's
+  // own track when vessel_id = its target_id, for Table 1's q_c.
+  std::map<std::string, planner::Track> other_tracks_;
+  runtime::DropCounter dropped_;
 
   // What the last plan was made from, to decide when to replan.
   std::optional<shipauto::ReturnPlan> plan_;

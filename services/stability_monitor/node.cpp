@@ -5,6 +5,7 @@
 
 #include "common/core/angles.hpp"
 #include "common/core/finite.hpp"
+#include "services/stability_monitor/validation.hpp"
 
 namespace shipauto::stability_monitor {
 
@@ -53,9 +54,10 @@ std::chrono::nanoseconds StabilityMonitorNode::tick_period() const {
   return std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / config_.publish_rate_hz));
 }
 
-void StabilityMonitorNode::drop(const std::string& what) {
-  if (dropped_.count()) {
-    spdlog::warn("dropped sample: {} ({} dropped in all, {} not logged since the last line)", what,
+void StabilityMonitorNode::drop(InputFreshness& input, const check::Rejection& why) {
+  input.reject(why.reason);
+  if (dropped_.count(why.reason)) {
+    spdlog::warn("dropped sample: {} ({} dropped in all, {} not logged since the last line)", why.text(),
                  dropped_.total(), dropped_.suppressed());
   }
 }
@@ -66,42 +68,30 @@ void StabilityMonitorNode::on_wake() {
 }
 
 void StabilityMonitorNode::on_wave(const shipauto::WaveEstimate& s) {
-  if (s.vessel_id() != config_.vessel_id) return;
-  if (!all_finite({s.amplitude_m(), s.wavelength_m(), s.phase_rad(), s.encounter_period_s(),
-                   s.encounter_frequency_radps(), s.relative_heading_deg(), s.quality()})) {
-    return drop("WaveEstimate with a non-finite field");
-  }
-  if (s.status() > shipauto::WAVE_LOST) return drop(fmt::format("WaveEstimate with unknown status {}", int(s.status())));
-  if (usable(s)) {
-    if (s.wavelength_m() <= 0) return drop(fmt::format("WaveEstimate with wavelength {} m", s.wavelength_m()));
-    if (s.amplitude_m() < 0 || s.amplitude_m() > 50) {
-      return drop(fmt::format("WaveEstimate with amplitude {} m", s.amplitude_m()));
-    }
-    if (s.encounter_period_s() < 0) {
-      return drop(fmt::format("WaveEstimate with encounter period {} s", s.encounter_period_s()));
-    }
-  }
+  // A well-formed vessel_id of another ship is ignored without counting.
+  if (!check::id("WaveEstimate", "vessel_id", s.vessel_id(), true) && s.vessel_id() != config_.vessel_id) return;
+  if (auto why = validate(s, utc_now_ns())) return drop(wave_fresh_, *why);
   wave_ = s;
-  wave_fresh_.received = true;
-  wave_fresh_.deadline_missed_seen = wave_reader_.counters().deadline_missed.load();
+  wave_fresh_.accept(wave_reader_.counters().deadline_missed.load());
 }
 
 void StabilityMonitorNode::on_own_ship(const shipauto::OwnShipState& s) {
-  if (s.vessel_id() != config_.vessel_id) return;
-  if (!all_finite({s.heel_deg(), s.draft_m(), s.speed_mps()})) return drop("OwnShipState with a non-finite field");
-  if (std::abs(s.heel_deg()) >= 90) return drop(fmt::format("OwnShipState with heel {} deg", s.heel_deg()));
-  if (s.draft_m() <= 0 || s.draft_m() >= config_.hull.depth_m) {
-    return drop(fmt::format("OwnShipState with draft {} m (hull depth {} m)", s.draft_m(), config_.hull.depth_m));
-  }
+  if (!check::id("OwnShipState", "vessel_id", s.vessel_id(), true) && s.vessel_id() != config_.vessel_id) return;
+  if (auto why = validate(s, utc_now_ns(), config_.hull.depth_m)) return drop(own_fresh_, *why);
   own_ = s;
-  own_fresh_.received = true;
-  own_fresh_.deadline_missed_seen = own_reader_.counters().deadline_missed.load();
+  own_fresh_.accept(own_reader_.counters().deadline_missed.load());
 }
 
 void StabilityMonitorNode::on_tick() {
   const StampNs now = utc_now_ns();
-  const bool wave_fresh = wave_fresh_.fresh(wave_reader_.counters().deadline_missed.load());
-  const bool own_fresh = own_fresh_.fresh(own_reader_.counters().deadline_missed.load());
+  const auto steady_now = std::chrono::steady_clock::now();
+  const auto max_age = [](const config::TopicSettings& t) {
+    return std::chrono::nanoseconds(static_cast<std::int64_t>(t.deadline_ms * 1e6));
+  };
+  const bool wave_fresh =
+      wave_fresh_.fresh(wave_reader_.counters().deadline_missed.load(), steady_now, max_age(config_.wave_topic));
+  const bool own_fresh =
+      own_fresh_.fresh(own_reader_.counters().deadline_missed.load(), steady_now, max_age(config_.own_ship_topic));
 
   stability::Hull hull = config_.hull;
   double heel_rad = 0.0;
@@ -148,11 +138,17 @@ void StabilityMonitorNode::on_tick() {
     reason = wave_note + "; " + reason;
     level = std::max(level, shipauto::STABILITY_CAUTION);
   }
+  // Why an input is stale: never received, or its samples arrive but are rejected.
+  const auto why_stale = [](const InputFreshness& in) -> std::string {
+    if (in.rejected_since_accepted > 0) {
+      return fmt::format(" ({} sample(s) rejected{}; last: {})", in.rejected_since_accepted,
+                         in.received ? " since the last accepted one" : ", none accepted", in.last_rejection);
+    }
+    return in.received ? "" : " (never received)";
+  };
   std::string stale;
-  if (!wave_fresh) stale += config_.wave_topic.name + (wave_fresh_.received ? "" : " (never received)");
-  if (!own_fresh) {
-    stale += (stale.empty() ? "" : " and ") + config_.own_ship_topic.name + (own_fresh_.received ? "" : " (never received)");
-  }
+  if (!wave_fresh) stale += config_.wave_topic.name + why_stale(wave_fresh_);
+  if (!own_fresh) stale += (stale.empty() ? "" : " and ") + config_.own_ship_topic.name + why_stale(own_fresh_);
   if (!stale.empty()) {
     reason = "stale input: " + stale + "; " + reason;
     level = std::max(level, shipauto::STABILITY_CAUTION);
@@ -170,13 +166,19 @@ void StabilityMonitorNode::on_tick() {
   last_ = out;
 }
 
+void StabilityMonitorNode::on_stop() {
+  if (dropped_.total() > 0) spdlog::info("samples dropped by reason: {}", dropped_.breakdown());
+}
+
 std::string StabilityMonitorNode::status() const {
   if (status_writer_.written() == 0) return "starting: no status published yet";
   return fmt::format("{} heel {:.1f} deg: M_x {:.4g} N·m, min {:.4g}, calm {:.4g} ({:.1f} % reduction), inputs {}; "
-                     "{} statuses written, {} samples dropped",
+                     "{} statuses written, {}",
                      level_name(last_.level()), last_.heel_deg(), last_.restoring_moment_Nm(),
                      last_.restoring_moment_min_Nm(), last_.restoring_moment_calm_Nm(), last_.reduction_pct(),
-                     last_.inputs_fresh() ? "fresh" : "STALE", status_writer_.written(), dropped_.total());
+                     last_.inputs_fresh() ? "fresh" : "STALE", status_writer_.written(),
+                     dropped_.summary() + runtime::rejected_by_readers(wave_reader_.counters().samples_rejected +
+                                                                      own_reader_.counters().samples_rejected));
 }
 
 }  // namespace shipauto::stability_monitor

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <chrono>
 #include <optional>
+#include <string>
 
 #include "shipauto_idl/OwnShipStatePubSubTypes.h"
 #include "shipauto_idl/StabilityStatusPubSubTypes.h"
@@ -9,6 +11,8 @@
 #include "common/dds/participant.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
+#include "common/core/sample_check.hpp"
+#include "common/runtime/drop_counter.hpp"
 #include "common/runtime/logging.hpp"
 #include "common/runtime/run_loop.hpp"
 #include "common/runtime/service_node.hpp"
@@ -17,12 +21,31 @@
 namespace shipauto::stability_monitor {
 
 // Freshness of one input: stale until the first sample, and again from a missed
-// requested DEADLINE until the next sample.
+// requested DEADLINE until the next sample. The reader's DEADLINE counts every sample that
+// arrives, rejected ones too, so an input whose samples keep arriving but are all rejected
+// also goes stale once the last accepted one is older than the deadline (`max_age`).
 struct InputFreshness {
   bool received = false;
   std::uint64_t deadline_missed_seen = 0;  // the reader's count at the last sample
+  std::chrono::steady_clock::time_point accepted_at{};
+  std::uint64_t rejected_since_accepted = 0;
+  std::string last_rejection;  // reason of the last rejected sample
   bool fresh(std::uint64_t deadline_missed_now) const {
     return received && deadline_missed_now == deadline_missed_seen;
+  }
+  bool fresh(std::uint64_t deadline_missed_now, std::chrono::steady_clock::time_point now,
+             std::chrono::nanoseconds max_age) const {
+    return fresh(deadline_missed_now) && (max_age.count() <= 0 || now - accepted_at <= max_age);
+  }
+  void accept(std::uint64_t deadline_missed_now) {
+    received = true;
+    deadline_missed_seen = deadline_missed_now;
+    accepted_at = std::chrono::steady_clock::now();
+    rejected_since_accepted = 0;
+  }
+  void reject(const std::string& reason) {
+    ++rejected_since_accepted;
+    last_rejection = reason;
   }
 };
 
@@ -35,12 +58,13 @@ class StabilityMonitorNode : public runtime::ServiceNode {
   void on_wake() override;
   void on_tick() override;
   std::chrono::nanoseconds tick_period() const override;
+  void on_stop() override;  // logs the dropped samples by reason
   std::string status() const override;
 
  private:
   void on_wave(const shipauto::WaveEstimate& s);
   void on_own_ship(const shipauto::OwnShipState& s);
-  void drop(const std::string& what);
+  void drop(InputFreshness& input, const check::Rejection& why);
 
   StabilityMonitorConfig config_;
   dds::Participant participant_;
@@ -51,7 +75,7 @@ class StabilityMonitorNode : public runtime::ServiceNode {
   std::optional<shipauto::WaveEstimate> wave_;
   std::optional<shipauto::OwnShipState> own_;
   InputFreshness wave_fresh_, own_fresh_;
-  runtime::RateLimiter dropped_;
+  runtime::DropCounter dropped_;
   shipauto::StabilityStatus last_;
   bool last_fresh_ = true;
 };

@@ -5,6 +5,7 @@
 
 #include "common/core/angles.hpp"
 #include "common/core/finite.hpp"
+#include "services/wave_estimator/validation.hpp"
 
 namespace shipauto::wave_estimator {
 
@@ -29,6 +30,7 @@ WaveEstimatorNode::WaveEstimatorNode(const WaveEstimatorConfig& config, runtime:
       own_reader_(participant_, config.own_ship_topic, [&loop] { loop.wake(); }),
       estimate_writer_(participant_, config.estimate_topic) {
   for (std::size_t i = 0; i < config.sensors.size(); ++i) sensor_index_[config.sensors[i].id] = i;
+  last_stamp_ns_.assign(config.sensors.size(), 0);
   spdlog::info("estimating the wave of '{}' from {} sensor(s), window {:.0f} s; reading {} ({}), {} ({}); "
                "publishing {} ({}) at {:.1f} Hz",
                config.vessel_id, config.sensors.size(), config.estimator.window_s, config.elevation_topic.name,
@@ -41,9 +43,9 @@ std::chrono::nanoseconds WaveEstimatorNode::tick_period() const {
   return std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / config_.publish_rate_hz));
 }
 
-void WaveEstimatorNode::drop(const std::string& what) {
-  if (dropped_.count()) {
-    spdlog::warn("dropped sample: {} ({} dropped in all, {} not logged since the last line)", what,
+void WaveEstimatorNode::drop(const check::Rejection& why) {
+  if (dropped_.count(why.reason)) {
+    spdlog::warn("dropped sample: {} ({} dropped in all, {} not logged since the last line)", why.text(),
                  dropped_.total(), dropped_.suppressed());
   }
 }
@@ -54,28 +56,50 @@ void WaveEstimatorNode::on_wake() {
 }
 
 void WaveEstimatorNode::on_elevation(const shipauto::WaveElevation& s) {
-  if (!s.vessel_id().empty() && s.vessel_id() != config_.vessel_id) return;  // another ship's sensor
+  const auto rejected = [this](const check::Rejection& why) {
+    ++elevation_rejected_since_accepted_;
+    last_elevation_rejection_ = why.reason;
+    drop(why);
+  };
+  // A well-formed vessel_id of another ship: its sensor, ignored without counting.
+  if (!check::id("WaveElevation", "vessel_id", s.vessel_id(), false) && !s.vessel_id().empty() &&
+      s.vessel_id() != config_.vessel_id) {
+    return;
+  }
+  if (auto why = validate(s, utc_now_ns())) return rejected(*why);
   auto it = sensor_index_.find(s.sensor_id());
-  if (it == sensor_index_.end()) return drop(fmt::format("WaveElevation from unknown sensor '{}'", s.sensor_id()));
-  if (!all_finite({s.elevation_m(), s.sensor_x_m(), s.sensor_y_m()}) || std::abs(s.elevation_m()) > 100.0) {
-    return drop(fmt::format("WaveElevation of '{}' with elevation {} m", s.sensor_id(), s.elevation_m()));
+  if (it == sensor_index_.end()) {
+    return rejected({"WaveElevation.sensor_id unknown", "'" + s.sensor_id() + "' is not in sensors:"});
+  }
+  // Time order per sensor and at most one sample per kMinSampleIntervalNs (bounded work).
+  const StampNs last = last_stamp_ns_[it->second];
+  if (last != 0 && s.stamp_ns() < last) {
+    return rejected({"WaveElevation.stamp_ns before the sensor's previous sample",
+                     fmt::format("'{}' {} ns, previous {} ns", s.sensor_id(), s.stamp_ns(), last)});
+  }
+  if (last != 0 && s.stamp_ns() - last < kMinSampleIntervalNs) {
+    return rejected({"WaveElevation.stamp_ns too close to the sensor's previous sample",
+                     fmt::format("'{}' {} ns after the previous one (at least {} ms apart, at most {} samples/s)",
+                                 s.sensor_id(), s.stamp_ns() - last, kMinSampleIntervalNs / 1'000'000,
+                                 kNsPerSecond / kMinSampleIntervalNs)});
   }
   if (!have_epoch_) {
     epoch_ns_ = s.stamp_ns();
     have_epoch_ = true;
   }
   if (!estimator_.add_sample(it->second, to_model_time(s.stamp_ns()), s.elevation_m())) {
-    return drop(fmt::format("WaveElevation of '{}' rejected (time going backwards?)", s.sensor_id()));
+    return rejected({"WaveElevation rejected by the estimator", fmt::format("'{}' at {} ns", s.sensor_id(), s.stamp_ns())});
   }
+  last_stamp_ns_[it->second] = s.stamp_ns();
   newest_sample_ns_ = std::max(newest_sample_ns_, s.stamp_ns());
+  elevation_rejected_since_accepted_ = 0;
   ++accepted_;
 }
 
 void WaveEstimatorNode::on_own_ship(const shipauto::OwnShipState& s) {
-  if (s.vessel_id() != config_.vessel_id) return;
-  if (!std::isfinite(s.speed_mps()) || s.speed_mps() < 0 || s.speed_mps() > 50) {
-    return drop(fmt::format("OwnShipState with speed {} m/s", s.speed_mps()));
-  }
+  // A well-formed vessel_id of another ship is ignored without counting.
+  if (!check::id("OwnShipState", "vessel_id", s.vessel_id(), true) && s.vessel_id() != config_.vessel_id) return;
+  if (auto why = validate(s, utc_now_ns())) return drop(*why);
   speed_mps_ = s.speed_mps();
 }
 
@@ -88,6 +112,10 @@ void WaveEstimatorNode::on_tick() {
   } else {
     e.status = wave::Status::kLost;
     e.reason = "no WaveElevation sample yet";
+  }
+  if (elevation_rejected_since_accepted_ > 0 && e.status != wave::Status::kTracking) {
+    e.reason += fmt::format("; {} WaveElevation sample(s) rejected since the last accepted one (last: {})",
+                            elevation_rejected_since_accepted_, last_elevation_rejection_);
   }
   if (e.status != last_status_) {
     spdlog::info("wave estimate {} -> {}: {}", wave::to_string(last_status_), wave::to_string(e.status), e.reason);
@@ -115,12 +143,19 @@ void WaveEstimatorNode::on_tick() {
   estimate_writer_.write(out);
 }
 
+void WaveEstimatorNode::on_stop() {
+  if (dropped_.total() > 0) spdlog::info("samples dropped by reason: {}", dropped_.breakdown());
+}
+
 std::string WaveEstimatorNode::status() const {
   return fmt::format("{}: A={:.2f} m lambda={:.1f} m Te={:.2f} s q={:.1f} deg quality {:.2f}; samples {} "
-                     "accepted, {} dropped; {} estimates written",
+                     "accepted, {}; {} estimates written",
                      wave::to_string(last_.status), or_zero(last_.amplitude_m), or_zero(last_.wavelength_m),
                      or_zero(last_.encounter_period_s), rad_to_deg(or_zero(last_.relative_heading_rad)),
-                     or_zero(last_.quality), accepted_, dropped_.total(), estimate_writer_.written());
+                     or_zero(last_.quality), accepted_,
+                     dropped_.summary() + runtime::rejected_by_readers(elevation_reader_.counters().samples_rejected +
+                                                                      own_reader_.counters().samples_rejected),
+                     estimate_writer_.written());
 }
 
 }  // namespace shipauto::wave_estimator

@@ -2,6 +2,8 @@
 
 #include <map>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "shipauto_idl/OwnShipStatePubSubTypes.h"
 #include "shipauto_idl/WaveElevationPubSubTypes.h"
@@ -10,6 +12,8 @@
 #include "common/dds/participant.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
+#include "common/core/sample_check.hpp"
+#include "common/runtime/drop_counter.hpp"
 #include "common/runtime/logging.hpp"
 #include "common/runtime/run_loop.hpp"
 #include "common/runtime/service_node.hpp"
@@ -27,12 +31,13 @@ class WaveEstimatorNode : public runtime::ServiceNode {
   void on_wake() override;
   void on_tick() override;
   std::chrono::nanoseconds tick_period() const override;
+  void on_stop() override;  // logs the dropped samples by reason
   std::string status() const override;
 
  private:
   void on_elevation(const shipauto::WaveElevation& sample);
   void on_own_ship(const shipauto::OwnShipState& sample);
-  void drop(const std::string& what);
+  void drop(const check::Rejection& why);
   double to_model_time(StampNs stamp) const { return ns_to_s(stamp - epoch_ns_); }
 
   WaveEstimatorConfig config_;
@@ -48,7 +53,10 @@ class WaveEstimatorNode : public runtime::ServiceNode {
   StampNs newest_sample_ns_ = 0;
   std::optional<double> speed_mps_;
   std::uint64_t accepted_ = 0;
-  runtime::RateLimiter dropped_;
+  runtime::DropCounter dropped_;
+  std::vector<StampNs> last_stamp_ns_;     // per sensor: stamp of its last accepted sample (0: none)
+  std::uint64_t elevation_rejected_since_accepted_ = 0;
+  std::string last_elevation_rejection_;  // reason of the last rejected WaveElevation
   wave::Status last_status_ = wave::Status::kLost;
   wave::Estimate last_;
 };
