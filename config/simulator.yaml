@@ -36,5 +36,6 @@ sensors:                    # hull frame: x forward of midships, y to starboard 
   - {id: aft-port, x_m: -40, y_m: -6}
   - {id: aft-starboard, x_m: -40, y_m: 6}
 targets:
-  - {id: target-1, x_m: 3000, y_m: 3200, course_deg: 250, speed_mps: 6, rate_of_turn_dps: 0}
+  - {id: target-1, x_m: 3000, y_m: 3200, course_deg: 250, speed_mps: 6, rate_of_turn_dps: 0,
+     programmed_track: {x_m: 3000, y_m: 3200, course_deg: 250}}   # on its own track
 programmed_track: {x_m: -600, y_m: 0, course_deg: 0}

@@ -84,6 +84,13 @@ SimulatorConfig load_simulator_config(const std::string& path) {
     tc.course_deg = t.number("course_deg", 0, Range::closed(0, 360), "deg");
     tc.speed_mps = t.number("speed_mps", 0, Range::closed(0, 40), "m/s");
     tc.rate_of_turn_dps = t.number("rate_of_turn_dps", 0, Range::closed(-10, 10), "deg/s");
+    if (t.has("programmed_track")) {
+      auto tt = t.section("programmed_track");
+      tc.has_track = true;
+      tc.track_x_m = tt.required_number("x_m", Range::any(), "m");
+      tc.track_y_m = tt.required_number("y_m", Range::any(), "m");
+      tc.track_course_deg = tt.required_number("course_deg", Range::closed(0, 360), "deg");
+    }
     if (!tc.id.empty() && !ids.insert(tc.id).second) t.error("id", "duplicate target id '" + tc.id + "'");
     c.targets.push_back(tc);
   }

@@ -16,6 +16,10 @@ struct SensorConfig {
 struct TargetConfig {
   std::string id;
   double x_m, y_m, course_deg, speed_mps, rate_of_turn_dps;
+  // The target's own programmed track (published on ProgrammedTrack with vessel_id = id,
+  // so the planner can classify the situation by Table 1); absent: not published.
+  bool has_track = false;
+  double track_x_m = 0, track_y_m = 0, track_course_deg = 0;
 };
 
 struct SimulatorConfig {

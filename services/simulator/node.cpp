@@ -130,6 +130,17 @@ void SimulatorNode::publish_track(StampNs stamp) {
   s.y_m(config_.track_y_m);
   s.course_deg(config_.track_course_deg);
   track_writer_.write(s);
+  // The targets' own programmed tracks, where the scenario gives them (vessel_id = target id).
+  for (const auto& t : config_.targets) {
+    if (!t.has_track) continue;
+    shipauto::ProgrammedTrack ts;
+    ts.vessel_id(t.id);
+    ts.stamp_ns(stamp);
+    ts.x_m(t.track_x_m);
+    ts.y_m(t.track_y_m);
+    ts.course_deg(t.track_course_deg);
+    track_writer_.write(ts);
+  }
 }
 
 std::string SimulatorNode::status() const {

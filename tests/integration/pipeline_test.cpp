@@ -167,6 +167,13 @@ TEST(Pipeline, EveryTopicArrivesWithRealValuesAndIsRecorded) {
   EXPECT_LT(plan.cross_track_m(), 1000.0);
   EXPECT_LE(plan.t_bn_s(), plan.t_bk_s());
   EXPECT_LE(plan.t_kn_s(), plan.t_kk_s());
+  // The simulator publishes target-1's own programmed track (ProgrammedTrack keyed
+  // "target-1"), so the planner evaluates Table 1: no row fits the demo's geometry (the
+  // target is forward of the beam), so the situation is empty and the reason says why.
+  EXPECT_EQ(plan.situation(), "");
+  EXPECT_NE(plan.reason().find("situation with target 'target-1': unclassified, no row of Table 1 for q_v = -1, q_c = 0"),
+            std::string::npos)
+      << plan.reason();
 
   // SIGTERM ends every service within 1 s with exit code 0 (the recorder last, so that
   // it records everything the others wrote).
