@@ -39,6 +39,8 @@ shipauto_test(calc_wave_test unit SOURCES unit/cli/calc_wave_test.cpp LIBS cli_l
 shipauto_test(recording_tools_test unit SOURCES unit/cli/recording_tools_test.cpp LIBS cli_lib)
 shipauto_test(replay_test integration SOURCES integration/replay_test.cpp integration/process.cpp
               LIBS cli_lib TIMEOUT 180)
+shipauto_test(planner_situation_test integration SOURCES integration/planner_situation_test.cpp
+              integration/process.cpp LIBS shipauto_dds shipauto_idl TIMEOUT 120)
 shipauto_test(calc_plan_test unit SOURCES unit/cli/calc_plan_test.cpp LIBS cli_lib)
 shipauto_test(calc_moment_test unit SOURCES unit/cli/calc_moment_test.cpp support/moment_oracle.cpp LIBS cli_lib)
 
@@ -58,13 +60,22 @@ shipauto_bench(bench_restoring_moment SOURCES bench/bench_restoring_moment.cpp s
                LIBS stability_monitor_core benchmark::benchmark)
 shipauto_bench(bench_planner SOURCES bench/bench_planner.cpp LIBS return_planner_core)
 
+# Memory soak of the demo's services at 10x sample rates (10 min): label soak, never in the
+# default run; `ctest -L soak -V` or build/default/bin/soak_memory [--duration S].
+add_executable(soak_memory bench/soak_memory.cpp integration/process.cpp)
+target_link_libraries(soak_memory PRIVATE shipauto_warnings)
+target_compile_definitions(soak_memory PRIVATE SHIPAUTO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_test(NAME soak_memory COMMAND soak_memory)
+set_tests_properties(soak_memory PROPERTIES LABELS soak TIMEOUT 900)
+
 # `shipauto figures` draws every figure with gnuplot (the list of files ends with the last PNG).
 add_test(NAME Figures.WritesEveryFigure COMMAND shipauto figures --out ${CMAKE_BINARY_DIR}/testing/figures)
 set_tests_properties(Figures.WritesEveryFigure PROPERTIES LABELS integration TIMEOUT 120
                      PASS_REGULAR_EXPRESSION "fig8_moment_vs_wavelength.png")
 
 # Deployment, interoperability and security tests each have their own list file.
-foreach(part deploy interop security)
+foreach(part deploy interop security fault)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
