@@ -8,9 +8,9 @@ JOBS ?= 2
 DEBIAN_PACKAGES := cmake g++ make pkg-config libfastrtps-dev fastddsgen fastdds-tools libyaml-cpp-dev \
   libspdlog-dev libeigen3-dev libgtest-dev libsqlite3-dev sqlite3 libsystemd-dev libcli11-dev \
   nlohmann-json3-dev cpp libbenchmark-dev gnuplot-nox cyclonedds-dev cyclonedds-tools openssl iproute2 \
-  systemd util-linux
+  systemd util-linux clang libclang-rt-14-dev
 
-.PHONY: all deps configure build test bench demo clean
+.PHONY: all deps configure build test bench fuzz demo clean
 
 all: build
 
@@ -33,6 +33,14 @@ test: build
 
 bench: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -L bench -V
+
+# libFuzzer targets of tests/fuzz (clang, ASan + UBSan), each run FUZZ_S seconds (default 60);
+# the full libFuzzer output (final stats per target) is in build/fuzz/Testing/Temporary/LastTest.log.
+FUZZ_S ?= 60
+fuzz: deps
+	@cmake --preset fuzz -DSHIPAUTO_FUZZ_SECONDS=$(FUZZ_S) >/dev/null
+	cmake --build build/fuzz -j$(JOBS) --target shipauto_fuzzers
+	cd build/fuzz && ctest --output-on-failure -j$(JOBS) -L fuzz
 
 demo: build
 	@mkdir -p demo-output

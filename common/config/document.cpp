@@ -3,11 +3,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <system_error>
 
 namespace shipauto::config {
 
@@ -89,8 +91,12 @@ struct DocumentState {
   std::vector<Issue> issues;
   std::vector<VisitedMap> maps;
   YAML::Node root;
+  // The file could not be read or parsed: that one issue says it all, and the parsers'
+  // findings on the empty stand-in ("sensors: at least one ... required") are not added.
+  bool unusable = false;
 
   void add(const YAML::Node& node, const std::string& key, const std::string& message) {
+    if (unusable) return;
     Issue issue{file, 0, 0, key, message};
     if (node.IsDefined()) {
       const YAML::Mark mark = node.Mark();
@@ -329,21 +335,25 @@ Document Document::parse(const std::string& text, const std::string& name) {
     state->root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     state->issues.push_back(Issue{name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
+    state->unusable = true;
     state->root = YAML::Node(YAML::NodeType::Map);
     state->visit(state->root, "");
     return Document(state);
   } catch (const YAML::Exception& e) {
     state->issues.push_back(Issue{name, 0, 0, "", std::string("cannot read YAML: ") + e.what()});
+    state->unusable = true;
     state->root = YAML::Node(YAML::NodeType::Map);
     state->visit(state->root, "");
     return Document(state);
   }
   if (state->root.IsNull() || !state->root.IsDefined()) {
     state->issues.push_back(Issue{name, 0, 0, "", "the file is empty; expected a YAML mapping"});
+    state->unusable = true;
     state->root = YAML::Node(YAML::NodeType::Map);
   } else if (!state->root.IsMap()) {
     state->add(state->root, "", "the top level must be a YAML mapping (key: value lines), got " +
                                     scalar_text(state->root));
+    state->unusable = true;
     state->root = YAML::Node(YAML::NodeType::Map);
   }
   state->visit(state->root, "");
@@ -351,34 +361,38 @@ Document Document::parse(const std::string& text, const std::string& name) {
 }
 
 Document Document::load(const std::string& path) {
+  const auto unreadable = [&path](const std::string& message) {
+    auto state = std::make_shared<DocumentState>();
+    state->file = path;
+    state->issues.push_back(Issue{path, 0, 0, "", message});
+    state->unusable = true;
+    state->root = YAML::Node(YAML::NodeType::Map);
+    state->visit(state->root, "");
+    return Document(state);
+  };
+  const auto reason = [](int error) { return error != 0 ? ": " + std::generic_category().message(error) : ""; };
+  if (path.empty()) return unreadable("no file given (the path is empty)");
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
-    auto state = std::make_shared<DocumentState>();
-    state->file = path;
-    state->issues.push_back(Issue{path, 0, 0, "", "file not found"});
-    state->root = YAML::Node(YAML::NodeType::Map);
-    state->visit(state->root, "");
-    return Document(state);
-  }
+  const auto status = std::filesystem::status(path, ec);
+  if (status.type() == std::filesystem::file_type::not_found) return unreadable("file not found");
+  // E.g. a directory on the way that this user may not search: not "not found".
+  if (ec) return unreadable("cannot access the file: " + ec.message());
+  if (std::filesystem::is_directory(status)) return unreadable("is a directory, not a file");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path, ec)) {
-    auto state = std::make_shared<DocumentState>();
-    state->file = path;
-    state->issues.push_back(Issue{path, 0, 0, "", "cannot open the file for reading"});
-    state->root = YAML::Node(YAML::NodeType::Map);
-    state->visit(state->root, "");
-    return Document(state);
+  if (!in) return unreadable("cannot open the file for reading" + reason(errno));
+  // istream::read turns a failing read (EIO, e.g. /proc/self/mem) into badbit; `text <<
+  // in.rdbuf()` would have taken it for the end of an empty file.
+  std::string content;
+  char buffer[1 << 14];
+  errno = 0;
+  while (in) {
+    in.read(buffer, sizeof buffer);
+    content.append(buffer, static_cast<std::size_t>(in.gcount()));
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string content = text.str();
+  if (in.bad()) return unreadable("cannot read the file" + reason(errno));
   if (content.find('\0') != std::string::npos) {
-    auto state = std::make_shared<DocumentState>();
-    state->file = path;
-    state->issues.push_back(Issue{path, 0, 0, "", "not a text file (contains NUL bytes); expected YAML"});
-    state->root = YAML::Node(YAML::NodeType::Map);
-    state->visit(state->root, "");
-    return Document(state);
+    return unreadable("not a text file (contains NUL bytes); expected YAML");
   }
   return parse(content, path);
 }

@@ -15,6 +15,7 @@
 #include "common/runtime/run_loop.hpp"
 #include "common/runtime/signal_watcher.hpp"
 #include "common/runtime/systemd_notifier.hpp"
+#include "services/cli/finite.hpp"
 #include "services/cli/recording_reader.hpp"
 #include "services/cli/sample_fields.hpp"
 #include "services/recorder/raw_type.hpp"
@@ -206,6 +207,7 @@ void add_echo_command(CLI::App& app, Action& action) {
   cmd->add_flag("--json", o->json, "one JSON object per line");
   cmd->add_option("--count", o->count, "stop after N samples")->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 62));
   cmd->add_option("--duration", o->duration_s, "live: stop after S seconds (0: until a signal)")
+      ->check(finite_number())
       ->check(CLI::Range(0.0, 1e9));
   cmd->callback([&action, o] { action = [o] { return echo_command(*o, std::cout, std::cerr); }; });
 }

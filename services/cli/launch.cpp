@@ -30,6 +30,7 @@
 
 #include "common/config/document.hpp"
 #include "common/runtime/exit_codes.hpp"
+#include "services/cli/finite.hpp"
 
 namespace shipauto::cli {
 
@@ -834,6 +835,7 @@ void add_launch_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("launch", "start the processes of a launch file; stop them on Ctrl-C/SIGTERM");
   cmd->add_option("file", o->file, "launch file (YAML)")->required();
   cmd->add_option("--duration", o->duration_s, "stop everything after S seconds (0: on SIGINT/SIGTERM)")
+      ->check(finite_number())
       ->check(CLI::Range(0.0, 1e9));
   cmd->add_flag("--validate", o->validate_only, "check the launch file and every file it names, then exit");
   cmd->callback([&action, o] { action = [o] { return run_launch(*o); }; });

@@ -38,6 +38,13 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // CLI11 checks "a subcommand is required" before unknown words: for `shipauto frobnicate`
+    // or `shipauto calc weather` name the word, not only the missing subcommand.
+    const std::vector<std::string> unknown = app.remaining(true);
+    if (dynamic_cast<const CLI::RequiredError*>(&e) != nullptr && !unknown.empty()) {
+      app.exit(CLI::ExtrasError(unknown));
+      return runtime::kExitBadConfig;
+    }
     return app.exit(e) == 0 ? runtime::kExitOk : runtime::kExitBadConfig;
   }
   return action ? action() : runtime::kExitBadConfig;

@@ -19,6 +19,7 @@
 #include "common/dds/participant.hpp"
 #include "common/runtime/exit_codes.hpp"
 #include "common/runtime/signal_watcher.hpp"
+#include "services/cli/finite.hpp"
 #include "services/cli/recording_reader.hpp"
 #include "services/recorder/raw_type.hpp"
 
@@ -358,8 +359,11 @@ void add_replay_command(CLI::App& app, Action& action) {
   cmd->add_flag("--loop", o->loop, "start again at the end, until SIGINT/SIGTERM");
   cmd->add_option("--domain", o->domain_id, "DDS domain id (default: the recording's)")->check(CLI::Range(0, 232));
   cmd->add_option("--wait", o->wait_s, "longest wait in s for readers to match before the first sample")
+      ->check(finite_number())
       ->check(CLI::Range(0.0, 3600.0));
-  cmd->add_option("--progress", o->progress_s, "seconds between progress lines")->check(CLI::Range(0.1, 3600.0));
+  cmd->add_option("--progress", o->progress_s, "seconds between progress lines")
+      ->check(finite_number())
+      ->check(CLI::Range(0.1, 3600.0));
   cmd->callback([&action, o] { action = [o] { return replay_command(*o, std::cout, std::cerr); }; });
 }
 

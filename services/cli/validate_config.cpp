@@ -39,11 +39,21 @@ const Kind kKinds[] = {
 }  // namespace
 
 int validate_config_command(const std::string& file, const std::vector<std::string>& search_dirs) {
+  // A file that cannot be read or parsed is reported as such, with its position. Only then
+  // yaml-cpp's LoadFile: it leaks its 2 KiB read buffer when the first read throws (a
+  // directory, /proc/self/mem), which a sanitizer build turns into exit code 1.
+  {
+    auto doc = config::Document::load(file);
+    if (!doc.issues().empty()) {
+      std::cerr << "shipauto validate-config: " << config::ConfigError(doc.issues()).what() << std::endl;
+      return runtime::kExitBadConfig;
+    }
+  }
   YAML::Node root;
   try {
     root = YAML::LoadFile(file);
   } catch (const std::exception&) {
-    root = YAML::Node();  // the Document below reports what is wrong, with its position
+    root = YAML::Node();  // read once already: cannot happen but for a file changing under us
   }
   if (root.IsMap() && root["launch"]) {
     LaunchOptions options;
@@ -69,13 +79,8 @@ int validate_config_command(const std::string& file, const std::vector<std::stri
     }
   }
   if (matches.size() != 1) {
-    try {
-      auto doc = config::Document::load(file);
-      doc.finish();  // a syntax or file error is reported here
-    } catch (const config::ConfigError& e) {
-      std::cerr << "shipauto validate-config: " << e.what() << std::endl;
-      return runtime::kExitBadConfig;
-    }
+    // Not Document::finish(): it would call every key of a file nobody read "unknown" and
+    // hide the real problem (which service?).
     std::cerr << "shipauto validate-config: " << file
               << (matches.empty() ? ": cannot tell which service this file configures: expected one of the sections "
                                     "simulation, estimator, monitor, planner, recorder, launch"

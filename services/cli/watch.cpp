@@ -15,6 +15,7 @@
 #include "common/runtime/run_loop.hpp"
 #include "common/runtime/signal_watcher.hpp"
 #include "common/runtime/systemd_notifier.hpp"
+#include "services/cli/finite.hpp"
 #include "shipauto_idl/ReturnPlanPubSubTypes.h"
 #include "shipauto_idl/StabilityStatusPubSubTypes.h"
 #include "shipauto_idl/WaveEstimatePubSubTypes.h"
@@ -193,8 +194,11 @@ void add_watch_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<WatchOptions>();
   auto* cmd = app.add_subcommand("watch", "live one-line summary of stability, wave and plan on a domain");
   cmd->add_option("--domain", o->domain_id, "DDS domain id")->check(CLI::Range(0, 232));
-  cmd->add_option("--period", o->period_s, "seconds between lines")->check(CLI::Range(0.05, 3600.0));
+  cmd->add_option("--period", o->period_s, "seconds between lines")
+      ->check(finite_number())
+      ->check(CLI::Range(0.05, 3600.0));
   cmd->add_option("--duration", o->duration_s, "stop after S seconds (0: on SIGINT/SIGTERM)")
+      ->check(finite_number())
       ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--summary", o->summary_file, "write a text summary to this file at the end");
   cmd->callback([&action, o] { action = [o] { return watch_command(*o); }; });

@@ -1,12 +1,12 @@
 #include "services/cli/wave_csv.hpp"
 
 #include <array>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <istream>
 #include <iterator>
-#include <sstream>
 #include <system_error>
 #include <unordered_map>
 
@@ -218,14 +218,21 @@ WaveCsv parse_wave_csv(std::string_view text) {
 }
 
 WaveCsv read_wave_csv(std::istream& in) {
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
+  // istream::read sets badbit when the stream buffer fails (EIO, e.g. /proc/self/mem);
+  // `buffer << in.rdbuf()` took that for the end of an empty file.
+  std::string text;
+  char buffer[1 << 14];
+  errno = 0;
+  while (in) {
+    in.read(buffer, sizeof buffer);
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) {
     WaveCsv csv;
-    csv.error = WaveCsvError{0, "read error"};
+    csv.error = WaveCsvError{0, errno != 0 ? "read error: " + std::generic_category().message(errno) : "read error"};
     return csv;
   }
-  return parse_wave_csv(buffer.str());
+  return parse_wave_csv(text);
 }
 
 }  // namespace shipauto::cli

@@ -1,0 +1,23 @@
+# deploy/examples/discovery-server: discovery through a Fast DDS discovery server on host-a (192.168.50.11:11811)
+# Install as /etc/shipauto/stability_monitor.yaml on host-a (192.168.50.11).
+# shipauto-stability-monitor: the paper's Table 1 hull (L=100 B=13 H=10 T=4).
+service: {name: stability-monitor, log_level: info}
+dds:
+  domain_id: 42
+  transports: {udp: true, shm: true, interfaces: [192.168.50.11], initial_peers: []}
+  discovery_server: "192.168.50.11:11811"
+topics:
+  wave_estimate: {name: WaveEstimate, reliability: reliable, durability: transient_local, depth: 1, deadline_ms: 1000}
+  own_ship_state: {name: OwnShipState, reliability: reliable, depth: 5, deadline_ms: 500}
+  stability_status: {name: StabilityStatus, reliability: reliable, durability: transient_local, depth: 1,
+                     deadline_ms: 1000, liveliness_lease_ms: 2000}
+monitor:
+  vessel_id: own
+  publish_rate_hz: 10
+  reference_heels_deg: [10, 20, 30]
+  caution_reduction_pct: 10
+  warning_reduction_pct: 20
+  alarm_reduction_pct: 30
+  min_abs_cos_heading: 0.1
+ship: {length_m: 100, beam_m: 13, depth_m: 10, draft_m: 4}
+water: {density_kgpm3: 1025, gravity_mps2: 9.81}
