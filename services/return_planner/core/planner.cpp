@@ -278,23 +278,27 @@ class TargetPositions {
       const ShipState& tg = targets[i];
       vx_[i] = tg.speed_mps * std::sin(tg.course_rad);
       vy_[i] = tg.speed_mps * std::cos(tg.course_rad);
-      if (tg.rate_of_turn_radps != 0.0) {
-        slot_[i] = xy_.size() / (2 * times_.size());
-        for (double tk : times_) {
-          const ShipState at = advance_ship(tg, tk);
-          xy_.push_back(at.x_m);
-          xy_.push_back(at.y_m);
-        }
-      }
+      if (tg.rate_of_turn_radps != 0.0) slot_[i] = kNotTabulated;
+    }
+  }
+  // A turning target's positions are tabulated on its first use (a target the speed bound
+  // always rules out is never tabulated).
+  void prepare(std::size_t i) {
+    if (slot_[i] != kNotTabulated) return;
+    slot_[i] = xy_.size() / (2 * times_.size());
+    for (double tk : times_) {
+      const ShipState at = advance_ship(targets_[i], tk);
+      xy_.push_back(at.x_m);
+      xy_.push_back(at.y_m);
     }
   }
   const std::vector<double>& times() const { return times_; }
   std::size_t size() const { return targets_.size(); }
   const ShipState& target(std::size_t i) const { return targets_[i]; }
-  // Position of target i at step k.
+  // Position of target i at step k (k = 0 always; k > 0 after prepare(i)).
   void at(std::size_t i, std::size_t k, double& x, double& y) const {
-    if (slot_[i] == kStraight) {
-      x = targets_[i].x_m + vx_[i] * times_[k];
+    if (slot_[i] == kStraight || k == 0) {
+      x = targets_[i].x_m + vx_[i] * times_[k];  // times_[0] = 0: the present position
       y = targets_[i].y_m + vy_[i] * times_[k];
     } else {
       const double* p = &xy_[2 * (slot_[i] * times_.size() + k)];
@@ -305,9 +309,10 @@ class TargetPositions {
 
  private:
   static constexpr std::size_t kStraight = static_cast<std::size_t>(-1);
+  static constexpr std::size_t kNotTabulated = static_cast<std::size_t>(-2);
   const std::vector<ShipState>& targets_;
   std::vector<double> times_;
-  std::vector<std::size_t> slot_;  // row in xy_ of a turning target, kStraight otherwise
+  std::vector<std::size_t> slot_;  // row in xy_ of a turning target, kNotTabulated, or kStraight
   std::vector<double> vx_, vy_;
   std::vector<double> xy_;
 };
@@ -321,7 +326,7 @@ class TargetPositions {
 // its time, and is skipped. The result is exactly the unpruned minimum.
 Exposure min_distance_over_horizon(const YawDynamics& dyn, const Schedule& sch,
                                    const ShipState& own, double horizon, double dt,
-                                   const TargetPositions& tp, std::vector<double>& own_xy) {
+                                   TargetPositions& tp, std::vector<double>& own_xy) {
   const std::vector<double>& times = tp.times();
   const std::size_t nk = times.size();
   own_xy.resize(2 * nk);
@@ -348,6 +353,7 @@ Exposure min_distance_over_horizon(const YawDynamics& dyn, const Schedule& sch,
   for (const auto& [range0, i] : order) {
     const double reach = (own.speed_mps + tp.target(i).speed_mps) * horizon;
     if (range0 - reach >= std::sqrt(min_d2)) continue;
+    tp.prepare(i);
     double px = 0.0, py = 0.0;
     tp.at(i, 0, px, py);
     px -= own_xy[0];
@@ -496,7 +502,7 @@ struct Context {
   const PlannerSettings& settings;
   YawDynamics dyn;
   double settle_s;
-  const TargetPositions* positions;
+  TargetPositions* positions;
   TurnCache* turns;
 };
 
@@ -722,7 +728,7 @@ Plan plan_return(const ShipState& own, const Track& programmed,
     return plan;
   }
   const YawDynamics dyn(settings.turn);
-  const TargetPositions positions(targets, settings.horizon_s, settings.dt_s);
+  TargetPositions positions(targets, settings.horizon_s, settings.dt_s);
   TurnCache turns;
   const Context cx{own, programmed, targets, settings, dyn,
                    kSettleTimeConstants * dyn.slow_time_constant_s(), &positions, &turns};
