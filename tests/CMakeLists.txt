@@ -68,6 +68,11 @@ target_compile_definitions(soak_memory PRIVATE SHIPAUTO_SOURCE_DIR="${CMAKE_SOUR
                            SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_test(NAME soak_memory COMMAND soak_memory)
 set_tests_properties(soak_memory PROPERTIES LABELS soak TIMEOUT 900)
+# Recorder throughput against the storage alone and a null reader (issue 6); starts shipauto-recorder.
+shipauto_bench(bench_recorder_throughput SOURCES bench/bench_recorder_throughput.cpp integration/process.cpp
+               LIBS recorder_lib)
+target_compile_definitions(bench_recorder_throughput PRIVATE SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(bench_recorder_throughput shipauto-recorder)
 
 # `shipauto figures` draws every figure with gnuplot (the list of files ends with the last PNG).
 add_test(NAME Figures.WritesEveryFigure COMMAND shipauto figures --out ${CMAKE_BINARY_DIR}/testing/figures)

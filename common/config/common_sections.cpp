@@ -61,6 +61,22 @@ CommonSettings parse_common(Section root, const std::string& default_service_nam
   for (const auto& peer : out.dds.initial_peers) {
     if (!valid_host_port(peer, false)) transports.error("initial_peers", "'" + peer + "' is not host or host:port");
   }
+  // Fast DDS 2.9 requires its largest message (512 KiB over SHM, 65 500 bytes over UDP) to
+  // fit the segment and the socket buffers, hence the lower bounds.
+  out.dds.shm_segment_mb = transports.number("shm_segment_mb", out.dds.shm_segment_mb, Range::closed(0.5, 1024), "MiB");
+  out.dds.shm_port_queue_capacity = static_cast<int>(
+      transports.integer("shm_port_queue_capacity", out.dds.shm_port_queue_capacity, 16, 1048576));
+  auto socket_buffer = [&](const char* key, int fallback) {
+    const auto kb = static_cast<int>(transports.integer(key, fallback, 0, 1048576));
+    if (kb != 0 && kb < 64) {
+      transports.error(key, "must be 0 (the system's default) or at least 64 KiB (a 65 500-byte UDP message must fit), got " +
+                                std::to_string(kb));
+      return fallback;
+    }
+    return kb;
+  };
+  out.dds.udp_send_buffer_kb = socket_buffer("udp_send_buffer_kb", out.dds.udp_send_buffer_kb);
+  out.dds.udp_receive_buffer_kb = socket_buffer("udp_receive_buffer_kb", out.dds.udp_receive_buffer_kb);
   out.dds.discovery_server = dds.string("discovery_server", "");
   if (!out.dds.discovery_server.empty() && !valid_host_port(out.dds.discovery_server, true)) {
     dds.error("discovery_server", "'" + out.dds.discovery_server + "' is not host:port");

@@ -28,6 +28,14 @@ struct DdsSettings {
   bool shm = true;
   std::vector<std::string> interfaces;     // IPv4 addresses to bind UDP to (empty: all)
   std::vector<std::string> initial_peers;  // "host" or "host:port"
+  // Transport sizes, tuned for a reliable stream of tens of thousands of samples/s between
+  // processes (tests/bench/bench_recorder_throughput.cpp; with Fast DDS's own defaults,
+  // 512 KiB and 512 messages, a burst of a few hundred samples overflows them). Both ends
+  // use them: the segment is the sender's, the port queue the receiver's.
+  double shm_segment_mb = 8;               // MiB of shared memory per participant (committed at start)
+  int shm_port_queue_capacity = 8192;      // messages a receiving SHM port holds before dropping
+  int udp_send_buffer_kb = 4096;           // KiB, SO_SNDBUF of the UDP sockets; 0: the system's default
+  int udp_receive_buffer_kb = 4096;        // KiB, SO_RCVBUF; the kernel caps both at net.core.[rw]mem_max
   std::string discovery_server;            // "host:port" of a Fast DDS discovery server (empty: simple discovery)
   double lease_duration_s = 3.0;           // participant lease: a dead process leaves discovery after this
   double announcement_period_s = 1.0;

@@ -6,6 +6,7 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <netdb.h>
@@ -93,6 +94,19 @@ Locator_t make_locator(const std::string& host_port, bool port_required) {
   return locator;
 }
 
+// The kernel silently caps SO_SNDBUF/SO_RCVBUF at net.core.wmem_max/rmem_max: say so (at
+// info level: Debian's default cap, 208 KiB, is below our default, and SHM carries the
+// traffic between processes of one host anyway).
+void log_if_capped(int requested_kb, const char* sysctl, const char* key) {
+  if (requested_kb <= 0) return;
+  std::ifstream in(std::string("/proc/sys/net/core/") + sysctl);
+  long long max_bytes = 0;
+  if (!(in >> max_bytes) || max_bytes >= static_cast<long long>(requested_kb) * 1024) return;
+  spdlog::info("dds.transports.{} is {} KiB but the kernel caps socket buffers at net.core.{} = {} KiB; "
+               "raise it (sysctl -w net.core.{}={}) for the configured size",
+               key, requested_kb, sysctl, max_bytes / 1024, sysctl, static_cast<long long>(requested_kb) * 1024);
+}
+
 eprosima::fastrtps::Duration_t seconds(double s) { return eprosima::fastrtps::Duration_t(s); }
 
 void add_property(fdds::DomainParticipantQos& qos, const std::string& name, const std::string& value) {
@@ -116,11 +130,19 @@ fdds::DomainParticipantQos participant_qos(const config::DdsSettings& settings, 
     // With an initial peer without port, Fast DDS opens this many participant ports per
     // peer; a bridge computer may run all six shipauto processes.
     udp->maxInitialPeersRange = 16;
+    // 0 keeps the system's default (Fast DDS then reads it from a socket).
+    udp->sendBufferSize = static_cast<uint32_t>(settings.udp_send_buffer_kb) * 1024u;
+    udp->receiveBufferSize = static_cast<uint32_t>(settings.udp_receive_buffer_kb) * 1024u;
     qos.transport().user_transports.push_back(udp);
   }
   if (settings.shm) {
-    qos.transport().user_transports.push_back(
-        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    // Fast DDS's defaults (512 KiB, 512 messages) overflow under a reliable stream of a few
+    // thousand samples/s: dropped messages then wait for heartbeats (FASTDDS_NOTES.md).
+    // The largest message stays Fast DDS's default (512 KiB), which the segment (>= 0.5 MiB) holds.
+    shm->segment_size(static_cast<uint32_t>(settings.shm_segment_mb * 1024 * 1024));
+    shm->port_queue_capacity(static_cast<uint32_t>(settings.shm_port_queue_capacity));
+    qos.transport().user_transports.push_back(shm);
   }
   for (const auto& peer : settings.initial_peers) {
     qos.wire_protocol().builtin.initialPeersList.push_back(make_locator(peer, false));
@@ -172,6 +194,10 @@ Participant::Participant(const config::DdsSettings& settings, const std::string&
     const std::string problems = check_security_files(settings.security);
     if (!problems.empty()) throw SecurityError("DDS Security: " + problems);
   }
+  if (settings.udp) {
+    log_if_capped(settings.udp_send_buffer_kb, "wmem_max", "udp_send_buffer_kb");
+    log_if_capped(settings.udp_receive_buffer_kb, "rmem_max", "udp_receive_buffer_kb");
+  }
   participant_ = factory->create_participant(settings.domain_id, participant_qos(settings, name, extra != nullptr), watch_.get(),
                                              fdds::StatusMask::none());
   if (participant_ == nullptr && settings.security.enabled) {
@@ -192,6 +218,10 @@ Participant::Participant(const config::DdsSettings& settings, const std::string&
   }
   std::string transports = std::string(settings.udp ? "UDPv4" : "") + (settings.udp && settings.shm ? "+" : "") +
                            (settings.shm ? "SHM" : "");
+  if (settings.shm) {
+    transports += fmt::format(", SHM segment {:g} MiB, port queue {}", settings.shm_segment_mb,
+                              settings.shm_port_queue_capacity);
+  }
   spdlog::info("DDS participant '{}' on domain {} ({}{}{}{})", name, settings.domain_id, transports,
                settings.initial_peers.empty() ? "" : ", initial peers set",
                settings.discovery_server.empty() ? "" : ", discovery server " + settings.discovery_server,

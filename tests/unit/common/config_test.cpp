@@ -86,6 +86,49 @@ TEST(ConfigReader, DefaultsWhenKeysAreMissing) {
   EXPECT_TRUE(common.dds.shm);
 }
 
+// dds.transports sizes: the tuned defaults, overrides, and each bound named.
+TEST(ConfigReader, TransportSizesDefaultsOverridesAndBounds) {
+  {
+    auto doc = shipauto::config::Document::parse("service: {name: x}\n", "inline.yaml");
+    auto common = shipauto::config::parse_common(doc.root(), "fallback");
+    doc.finish();
+    EXPECT_DOUBLE_EQ(common.dds.shm_segment_mb, 8);
+    EXPECT_EQ(common.dds.shm_port_queue_capacity, 8192);
+    EXPECT_EQ(common.dds.udp_send_buffer_kb, 4096);
+    EXPECT_EQ(common.dds.udp_receive_buffer_kb, 4096);
+  }
+  {
+    auto doc = shipauto::config::Document::parse(
+        "dds:\n  transports: {shm_segment_mb: 2, shm_port_queue_capacity: 1024, udp_send_buffer_kb: 0,\n"
+        "               udp_receive_buffer_kb: 512}\n",
+        "inline.yaml");
+    auto common = shipauto::config::parse_common(doc.root(), "fallback");
+    doc.finish();
+    EXPECT_DOUBLE_EQ(common.dds.shm_segment_mb, 2);
+    EXPECT_EQ(common.dds.shm_port_queue_capacity, 1024);
+    EXPECT_EQ(common.dds.udp_send_buffer_kb, 0);  // the system's default
+    EXPECT_EQ(common.dds.udp_receive_buffer_kb, 512);
+  }
+  auto doc = shipauto::config::Document::parse(
+      "dds:\n  transports: {shm_segment_mb: 0.1, shm_port_queue_capacity: 8, udp_send_buffer_kb: 10,\n"
+      "               udp_receive_buffer_kb: -1}\n",
+      "inline.yaml");
+  shipauto::config::parse_common(doc.root(), "fallback");
+  try {
+    doc.finish();
+    FAIL() << "expected errors";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    ASSERT_EQ(e.issues().size(), 4u) << what;
+    EXPECT_NE(what.find("dds.transports.shm_segment_mb"), std::string::npos) << what;
+    EXPECT_NE(what.find("dds.transports.shm_port_queue_capacity"), std::string::npos) << what;
+    EXPECT_NE(what.find("dds.transports.udp_send_buffer_kb: must be 0 (the system's default) or at least 64 KiB"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("dds.transports.udp_receive_buffer_kb"), std::string::npos) << what;
+  }
+}
+
 TEST(ConfigReader, TopicOverridesAndBadValues) {
   auto doc = shipauto::config::Document::parse(
       "topics:\n  wave: {name: W2, reliability: best_effort, depth: 3, deadline_ms: 250}\n"
