@@ -256,6 +256,18 @@ struct Exposure {
   double min_time = kNaN;
 };
 
+// Relative positions p (previous sample) and r (this one), linear in between: the squared
+// distance of the closest point of the segment p → r to the origin, and its fraction s.
+inline double segment_closest_d2(double px, double py, double rx, double ry, double& s) {
+  const double dx = rx - px;
+  const double dy = ry - py;
+  const double len2 = dx * dx + dy * dy;
+  s = std::clamp(len2 > 0.0 ? -(px * dx + py * dy) / len2 : 0.0, 0.0, 1.0);
+  const double cx = px + s * dx;
+  const double cy = py + s * dy;
+  return cx * cx + cy * cy;
+}
+
 // The targets do not react to own ship, so what the trials need of them is the same in every
 // trial of a plan and prepared once: the time grid t_0 = 0, t_k = t_{k−1} + min(dt,
 // horizon − t_{k−1}) (the times OwnSim reaches), the positions of the turning targets on it
@@ -370,15 +382,8 @@ Exposure min_distance_over_horizon(const YawDynamics& dyn, const Schedule& sch,
       tp.at(i, k, rx, ry);
       rx -= own_xy[2 * k];
       ry -= own_xy[2 * k + 1];
-      // Closest point of the segment prev → now; squared, the root only at the end.
-      const double dx = rx - px;
-      const double dy = ry - py;
-      const double len2 = dx * dx + dy * dy;
-      double s = len2 > 0.0 ? -(px * dx + py * dy) / len2 : 0.0;
-      s = std::clamp(s, 0.0, 1.0);
-      const double cx = px + s * dx;
-      const double cy = py + s * dy;
-      const double d2 = cx * cx + cy * cy;
+      double s = 0.0;
+      const double d2 = segment_closest_d2(px, py, rx, ry, s);
       if (d2 < min_d2) {
         min_d2 = d2;
         ex.min_time = times[k - 1] + s * (times[k] - times[k - 1]);
@@ -428,17 +433,8 @@ Exposure simulate_exposure(const YawDynamics& dyn, const Schedule& sch, const Sh
           ex.min_time = t;
         }
       } else {
-        // Closest point of the segment prev → now.
-        const double px = prev[2 * i];
-        const double py = prev[2 * i + 1];
-        const double dx = rx - px;
-        const double dy = ry - py;
-        const double len2 = dx * dx + dy * dy;
-        double s = len2 > 0.0 ? -(px * dx + py * dy) / len2 : 0.0;
-        s = std::clamp(s, 0.0, 1.0);
-        const double cx = px + s * dx;
-        const double cy = py + s * dy;
-        const double d2 = cx * cx + cy * cy;
+        double s = 0.0;
+        const double d2 = segment_closest_d2(prev[2 * i], prev[2 * i + 1], rx, ry, s);
         if (d2 < min_d2) {
           min_d2 = d2;
           ex.min_time = prev_time + s * (t - prev_time);
