@@ -306,8 +306,11 @@ TEST(Faults, KillEachServiceInTurn) {
     // Settle: every new writer matched with every reader (the recorder's are created on
     // discovery), so that what follows is the kill's effect only.
     std::this_thread::sleep_for(1500ms);
-    const long long rows_before = sql_number(db, "SELECT COUNT(*) FROM samples");
-    const long long max_id_before = sql_number(db, "SELECT MAX(id) FROM samples");
+    // Count and highest id from one statement (one snapshot): the recorder commits meanwhile.
+    const auto before = sql(db, "SELECT COUNT(*), MAX(id) FROM samples", true);
+    ASSERT_TRUE(before && before->size() == 1u && before->front().size() == 2u);
+    const long long rows_before = std::stoll(before->front()[0]);
+    const long long max_id_before = before->front()[1].empty() ? 0 : std::stoll(before->front()[1]);
 
     const auto t_kill = Clock::now();
     procs[name]->kill_hard();
