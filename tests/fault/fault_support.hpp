@@ -18,6 +18,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -351,6 +352,21 @@ inline std::set<std::string> shm_files_held_by_anyone() {
     closedir(d);
   }
   return out;
+}
+
+// The name of the `_el` lock file that guards a segment or port file (the file itself for
+// a lock file; `sem.fastrtps_portN_mutex` -> `fastrtps_portN_el`).
+inline std::string shm_lock_file_of(const std::string& name) {
+  std::string base = name;
+  if (starts_with(base, "sem.") && base.size() > 10 && base.compare(base.size() - 6, 6, "_mutex") == 0) {
+    base = base.substr(4, base.size() - 10);
+  }
+  if (base.size() > 3 && base.compare(base.size() - 3, 3, "_el") == 0) return base;
+  return base + "_el";
+}
+
+inline bool shm_lock_file_exists(const std::string& name) {
+  return std::filesystem::exists(kShmDir + "/" + shm_lock_file_of(name));
 }
 
 // A file "in use": mapped or open by a live process, or its lock file (or itself) locked.

@@ -11,12 +11,16 @@
 // Measured times are printed ("FAULT ..." lines) for the note.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <semaphore.h>
 #include <signal.h>
 #include <sqlite3.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -656,8 +660,19 @@ TEST_P(RestartStorm, LeavesNoShmFilesZombiesOrParticipants) {
       << "files of domain " << domain << " in use before the storm: " << ::testing::PrintToString(shm_files_of_domain(domain));
   const auto may_touch = [&baseline](const std::string& f) { return baseline.count(f) == 0; };
 
+  // What a kill inside Fast DDS's port set-up can leave (seen once on CI): the port's mutex
+  // without its segment and lock file, here even left locked (value 0) as if its owner died
+  // holding it. The first start must take the port anyway and its SIGTERM remove the file
+  // (the check after each SIGTERM: no file of the domain left).
+  const std::string orphan = "fastrtps_port" + std::to_string(7411 + 250 * domain) + "_mutex";
+  {
+    sem_t* sem = sem_open(orphan.c_str(), O_CREAT | O_EXCL, 0666, 0);
+    ASSERT_NE(sem, SEM_FAILED) << orphan << ": " << std::strerror(errno);
+    sem_close(sem);
+  }
+
   int terms = 0, kills = 0, kills_in_startup = 0;
-  std::size_t kill_leftovers_max = 0, kill_leftovers_total = 0, cleaned_total = 0;
+  std::size_t kill_leftovers_max = 0, kill_leftovers_total = 0, kill_orphans = 0, cleaned_total = 0;
   std::set<std::string> previous_leftovers;
   Clock::time_point last_death{};
   const auto t_storm = Clock::now();
@@ -707,13 +722,27 @@ TEST_P(RestartStorm, LeavesNoShmFilesZombiesOrParticipants) {
       p->kill_hard();
       EXPECT_EQ(p->wait(0ms), 128 + SIGKILL);
       // SIGKILL leaves the files by design; the next start's clean must remove them.
+      // Except orphans: a kill inside Fast DDS's port set-up, after it created the port's
+      // mutex (or segment) and before its `_el` lock file, leaves files that `fastdds shm
+      // clean` cannot judge (it goes by lock files, and so does our clean). The port
+      // number is the participant's, so the next start takes the same port, reuses the
+      // files and removes them at its SIGTERM: the SIGTERM check below (no file of the
+      // domain left) covers them.
       previous_leftovers.clear();
+      std::set<std::string> candidates;
       for (const auto& f : held) {
-        if (std::filesystem::exists(kShmDir + "/" + f)) previous_leftovers.insert(f);
+        if (std::filesystem::exists(kShmDir + "/" + f)) candidates.insert(f);
       }
-      for (const auto& f : shm_files_of_domain(domain)) previous_leftovers.insert(f);
-      kill_leftovers_max = std::max(kill_leftovers_max, previous_leftovers.size());
-      kill_leftovers_total += previous_leftovers.size();
+      for (const auto& f : shm_files_of_domain(domain)) candidates.insert(f);
+      for (const auto& f : candidates) {
+        if (shm_lock_file_exists(f)) {
+          previous_leftovers.insert(f);
+        } else {
+          ++kill_orphans;
+        }
+      }
+      kill_leftovers_max = std::max(kill_leftovers_max, candidates.size());
+      kill_leftovers_total += candidates.size();
     }
     last_death = Clock::now();
   }
@@ -786,7 +815,9 @@ TEST_P(RestartStorm, LeavesNoShmFilesZombiesOrParticipants) {
   std::cout << std::fixed << std::setprecision(0) << "FAULT storm " << s.name << ": " << kCycles << " cycles in "
             << storm_ms << " ms (" << terms << " SIGTERM, " << kills << " SIGKILL of which " << kills_in_startup
             << " during start-up); SIGKILL left up to " << kill_leftovers_max << " files (" << kill_leftovers_total
-            << " in all), the next start's clean removed " << cleaned_total << "; /dev/shm Fast DDS files: "
+            << " in all, " << kill_orphans
+            << " orphans without a lock file, reused and removed by the next start), the next start's clean removed "
+            << cleaned_total << "; /dev/shm Fast DDS files: "
             << files_before << " before (" << baseline.size() << " after fastdds shm clean), " << after.size()
             << " after the storm, " << shm_files_of_domain(domain).size() << " of domain " << domain << ", "
             << leaked.size() << " leaked; participants: up to " << max_seen << " seen during the storm, exactly the live one "
