@@ -10,7 +10,7 @@ DEBIAN_PACKAGES := cmake g++ make pkg-config libfastrtps-dev fastddsgen fastdds-
   nlohmann-json3-dev cpp libbenchmark-dev gnuplot-nox cyclonedds-dev cyclonedds-tools openssl iproute2 \
   systemd util-linux clang libclang-rt-14-dev
 
-.PHONY: all deps configure build test bench fuzz demo clean
+.PHONY: all deps configure build test bench fuzz asan demo clean
 
 all: build
 
@@ -41,6 +41,14 @@ fuzz: deps
 	@cmake --preset fuzz -DSHIPAUTO_FUZZ_SECONDS=$(FUZZ_S) >/dev/null
 	cmake --build build/fuzz -j$(JOBS) --target shipauto_fuzzers
 	cd build/fuzz && ctest --output-on-failure -j$(JOBS) -L fuzz
+
+# The unit and integration tests under AddressSanitizer + UBSan (preset asan; the test
+# preset sets ASAN_OPTIONS/LSAN_OPTIONS for Fast DDS's own findings). Not in `make test`:
+# a clean asan build takes 10-20 min on 2 cores, which would more than double CI.
+asan: deps
+	@cmake --preset asan >/dev/null
+	cmake --build build/asan -j$(JOBS)
+	ctest --preset asan -L "unit|integration"
 
 demo: build
 	@mkdir -p demo-output

@@ -123,23 +123,19 @@ void SimulatorNode::publish_targets(StampNs stamp) {
 }
 
 void SimulatorNode::publish_track(StampNs stamp) {
-  shipauto::ProgrammedTrack s;
-  s.vessel_id(config_.vessel_id);
-  s.stamp_ns(stamp);
-  s.x_m(config_.track_x_m);
-  s.y_m(config_.track_y_m);
-  s.course_deg(config_.track_course_deg);
-  track_writer_.write(s);
+  const auto write = [&](const std::string& vessel_id, double x_m, double y_m, double course_deg) {
+    shipauto::ProgrammedTrack s;
+    s.vessel_id(vessel_id);
+    s.stamp_ns(stamp);
+    s.x_m(x_m);
+    s.y_m(y_m);
+    s.course_deg(course_deg);
+    track_writer_.write(s);
+  };
+  write(config_.vessel_id, config_.track_x_m, config_.track_y_m, config_.track_course_deg);
   // The targets' own programmed tracks, where the scenario gives them (vessel_id = target id).
   for (const auto& t : config_.targets) {
-    if (!t.has_track) continue;
-    shipauto::ProgrammedTrack ts;
-    ts.vessel_id(t.id);
-    ts.stamp_ns(stamp);
-    ts.x_m(t.track_x_m);
-    ts.y_m(t.track_y_m);
-    ts.course_deg(t.track_course_deg);
-    track_writer_.write(ts);
+    if (t.has_track) write(t.id, t.track_x_m, t.track_y_m, t.track_course_deg);
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,9 +18,14 @@ Process::Process(std::vector<std::string> argv, const std::string& log_file) : l
   std::vector<char*> args;
   for (auto& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
+  const pid_t parent = getpid();
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {
+    // A test that dies without running destructors (a sanitizer abort, a crash) must not
+    // leave its services running: they would hold its ports and domain for the next test.
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(127);
     // A clean signal mask: the test process may have blocked signals.
     sigset_t none;
     sigemptyset(&none);
