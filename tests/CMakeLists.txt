@@ -25,6 +25,7 @@ shipauto_test(planner_core_test unit SOURCES unit/return_planner/planner_test.cp
               unit/return_planner/situation_test.cpp
               LIBS return_planner_core)
 shipauto_test(recorder_storage_test unit SOURCES unit/recorder/storage_test.cpp LIBS recorder_storage cli_lib)
+shipauto_test(recorder_storage_pages_test unit SOURCES unit/recorder/storage_pages_test.cpp LIBS recorder_storage)
 shipauto_test(recorder_config_test unit SOURCES unit/recorder/config_test.cpp LIBS recorder_lib)
 shipauto_test(recorder_test integration SOURCES integration/recorder_test.cpp integration/process.cpp
               LIBS recorder_lib TIMEOUT 180)

@@ -6,8 +6,13 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <malloc.h>
+
 #include <algorithm>
+#include <chrono>
+#include <functional>
 #include <sstream>
+#include <thread>
 
 #include "common/dds/qos.hpp"
 #include "idl/idl_texts.hpp"
@@ -32,6 +37,18 @@ StorageSettings storage_settings(const RecorderConfig& c) {
   return s;
 }
 
+// The common listener (matches, liveliness and QoS problems logged; those wake the loop)
+// that takes the samples itself, on the thread that delivers them.
+class TakingListener : public dds::ReaderListener {
+ public:
+  TakingListener(std::string topic, std::function<void()> wake, std::function<void(fdds::DataReader*)> on_data)
+      : dds::ReaderListener(std::move(topic), std::move(wake)), on_data_(std::move(on_data)) {}
+  void on_data_available(fdds::DataReader* reader) override { on_data_(reader); }
+
+ private:
+  std::function<void(fdds::DataReader*)> on_data_;
+};
+
 std::string offered(bool reliable, bool transient_local) {
   return std::string(reliable ? "RELIABLE" : "BEST_EFFORT") + ", " + (transient_local ? "TRANSIENT_LOCAL" : "VOLATILE");
 }
@@ -45,6 +62,12 @@ RecorderNode::RecorderNode(const RecorderConfig& config, runtime::RunLoop& loop)
       discovery_([&loop] { loop.wake(); }),
       // The participant forwards discovery to discovery_ from its creation on.
       participant_(std::make_unique<dds::Participant>(config.common.dds, config.common.service.name, &discovery_)) {
+  // Payloads are allocated on the receive threads and freed a batch at a time on the
+  // storage thread; by default glibc then hands the freed heap back to the kernel, and the
+  // next samples fault every page in again, on the receive thread (4 KiB samples: losses
+  // at a lower rate). Keep up to about the buffer limit: memory stays bounded by it.
+  const auto keep = std::min<std::size_t>(2 * static_cast<std::size_t>(config.max_buffer_mb * 1024 * 1024), 1u << 30);
+  if (mallopt(M_TRIM_THRESHOLD, static_cast<int>(keep)) != 1) spdlog::debug("mallopt(M_TRIM_THRESHOLD) failed");
   storage_.set_meta("recorder", config.common.service.name);
   storage_.set_meta("domain_id", std::to_string(config.common.dds.domain_id));
   std::string rules;
@@ -64,10 +87,7 @@ RecorderNode::~RecorderNode() {
   }
 }
 
-void RecorderNode::on_wake() {
-  handle_discoveries();
-  for (auto& kv : readers_) take(*kv.second);
-}
+void RecorderNode::on_wake() { handle_discoveries(); }
 
 void RecorderNode::handle_discoveries() {
   for (const auto& w : discovery_.take()) {
@@ -84,9 +104,12 @@ void RecorderNode::subscribe(const DiscoveredWriter& w) {
   auto existing = readers_.find(key);
   if (existing != readers_.end()) {
     TopicReader& t = *existing->second;
-    auto& ws = t.writers[w.guid];
-    ws.stats = {t.topic_id, w.guid, w.vendor, offered(w.reliable, w.transient_local), ws.stats.samples,
-                ws.stats.first_sequence, ws.stats.last_sequence, ws.stats.gaps};
+    {
+      std::lock_guard<std::mutex> lock(t.mutex);
+      auto& ws = t.writers[w.guid];
+      ws.stats = {t.topic_id, w.guid, w.vendor, offered(w.reliable, w.transient_local), ws.stats.samples,
+                  ws.stats.first_sequence, ws.stats.last_sequence, ws.stats.gaps};
+    }
     if (w.keyed != t.keyed) {
       spdlog::error("{}: writer {} is {} but the topic was first seen {}; it cannot match", t.name, w.guid,
                     w.keyed ? "keyed" : "keyless", t.keyed ? "keyed" : "keyless");
@@ -162,7 +185,9 @@ void RecorderNode::subscribe(const DiscoveredWriter& w) {
   ws.stats.writer_guid = w.guid;
   ws.stats.vendor = w.vendor;
   ws.stats.qos = offered(w.reliable, w.transient_local);
-  t->listener = std::make_unique<dds::ReaderListener>(t->name, [this] { loop_.wake(); });
+  TopicReader* tr = t.get();  // owned by readers_ until the reader is deleted
+  t->listener = std::make_unique<TakingListener>(t->name, [this] { loop_.wake(); },
+                                                 [this, tr](fdds::DataReader* r) { take(*tr, r); });
   t->reader = participant_->subscriber()->create_datareader(topic, qos, t->listener.get(), fdds::StatusMask::all());
   if (t->reader == nullptr) throw std::runtime_error("cannot create a reader on " + t->name);
   spdlog::info("recording {} ({}, {}, {}{}; first writer {} from {} offers {})", t->name, t->type_name,
@@ -171,61 +196,111 @@ void RecorderNode::subscribe(const DiscoveredWriter& w) {
   readers_.emplace(key, std::move(t));
 }
 
-void RecorderNode::take(TopicReader& t) {
-  fdds::SampleInfo info;
-  // Samples come instance by instance, not in sequence order: gaps are counted over the
-  // sorted batch (everything received so far is in it).
-  std::vector<std::pair<std::string, std::int64_t>> seen;
-  while (t.reader->take_next_sample(&scratch_, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
-    RecordedSample s;
-    s.topic_id = t.topic_id;
-    std::ostringstream guid;
-    guid << info.sample_identity.writer_guid();
-    s.writer_guid = guid.str();
-    s.sequence_number = info.sample_identity.sequence_number().to64long();
-    s.source_timestamp_ns = info.source_timestamp.to_ns();
-    s.reception_timestamp_ns = info.reception_timestamp.to_ns();
-    if (info.instance_handle.isDefined()) {
-      const auto* h = static_cast<const std::uint8_t*>(info.instance_handle.value);
-      s.instance_handle.assign(h, h + 16);
-    }
-    s.payload = std::move(scratch_.payload);
-    scratch_.payload.clear();
-    seen.emplace_back(s.writer_guid, s.sequence_number);
-    ++t.received;
-    storage_.push(std::move(s));
+// Exactly one thread takes from a reader at a time, so batches are accounted and queued in
+// the order they were taken: two interleaved batches of one writer would count a false gap
+// (and log it) and put rows out of arrival order. Neither side may wait for the other: the
+// listener runs with the reader's lock held, which the loop's take needs. So a caller that
+// finds the reader busy marks it `missed` and the busy one takes once more before it lets
+// go; whichever way the two race, one of them takes what arrived.
+void RecorderNode::take(TopicReader& t, fdds::DataReader* reader) {
+  const auto acquire = [&t] {
+    bool expected = false;
+    return t.taking.compare_exchange_strong(expected, true);
+  };
+  if (!acquire()) {
+    t.missed = true;
+    if (!acquire()) return;  // still busy: it sees `missed` after letting go
   }
-  std::sort(seen.begin(), seen.end());
-  for (const auto& [guid, seq] : seen) {
-    auto& w = t.writers[guid];
-    if (w.stats.writer_guid.empty()) {
-      w.stats.topic_id = t.topic_id;
-      w.stats.writer_guid = guid;
-    }
-    ++w.stats.samples;
-    if (!w.seen) {
-      w.seen = true;
-      w.stats.first_sequence = seq;
-      w.stats.last_sequence = seq;
-      continue;
-    }
-    if (seq > w.stats.last_sequence + 1) {
-      const auto missing = static_cast<std::uint64_t>(seq - w.stats.last_sequence - 1);
-      t.gaps += missing;
-      w.stats.gaps += missing;
-      spdlog::warn("{}: {} sample(s) missing from writer {} (sequence {} after {})", t.name, missing, guid, seq,
-                   w.stats.last_sequence);
-    } else if (seq < w.stats.last_sequence && w.stats.gaps > 0) {
-      // A late sample (best effort, out of order) fills a gap counted before.
-      --w.stats.gaps;
-      --t.gaps;
-    }
-    w.stats.last_sequence = std::max(w.stats.last_sequence, seq);
+  for (;;) {
+    t.missed = false;
+    if (!t.closing.load()) take_batch(t, reader);
+    t.taking = false;
+    if (!t.missed.load() || !acquire()) return;
   }
 }
 
+void RecorderNode::take_batch(TopicReader& t, fdds::DataReader* reader) {
+  // Taken outside t.mutex (the listener runs with the reader's lock held; the loop must not
+  // hold t.mutex while it waits for that lock).
+  std::vector<std::pair<eprosima::fastrtps::rtps::GUID_t, RecordedSample>> batch;
+  try {
+    RawSample raw;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&raw, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      batch.emplace_back();
+      RecordedSample& s = batch.back().second;
+      batch.back().first = info.sample_identity.writer_guid();
+      s.topic_id = t.topic_id;
+      s.sequence_number = info.sample_identity.sequence_number().to64long();
+      s.source_timestamp_ns = info.source_timestamp.to_ns();
+      s.reception_timestamp_ns = info.reception_timestamp.to_ns();
+      if (info.instance_handle.isDefined()) {
+        const auto* h = static_cast<const std::uint8_t*>(info.instance_handle.value);
+        s.instance_handle.assign(h, h + 16);
+      }
+      s.payload = std::move(raw.payload);
+      raw.payload = std::vector<std::uint8_t>();
+    }
+    if (!batch.empty()) {
+      std::lock_guard<std::mutex> lock(t.mutex);
+      // Samples come instance by instance, not in sequence order: gaps are counted over the
+      // sorted batch (everything received so far is in it).
+      t.seen.clear();
+      for (auto& [guid, s] : batch) {
+        WriterState& w = writer_state(t, guid);
+        s.writer_guid = w.stats.writer_guid;
+        t.seen.emplace_back(&w, s.sequence_number);
+      }
+      std::sort(t.seen.begin(), t.seen.end());
+      for (const auto& [wp, seq] : t.seen) {
+        WriterState& w = *wp;
+        ++w.stats.samples;
+        if (!w.seen) {
+          w.seen = true;
+          w.stats.first_sequence = seq;
+          w.stats.last_sequence = seq;
+          continue;
+        }
+        if (seq > w.stats.last_sequence + 1) {
+          const auto missing = static_cast<std::uint64_t>(seq - w.stats.last_sequence - 1);
+          t.gaps += missing;
+          w.stats.gaps += missing;
+          spdlog::warn("{}: {} sample(s) missing from writer {} (sequence {} after {})", t.name, missing,
+                       w.stats.writer_guid, seq, w.stats.last_sequence);
+        } else if (seq < w.stats.last_sequence && w.stats.gaps > 0) {
+          // A late sample (best effort, out of order) fills a gap counted before.
+          --w.stats.gaps;
+          --t.gaps;
+        }
+        w.stats.last_sequence = std::max(w.stats.last_sequence, seq);
+      }
+      t.received += batch.size();
+      for (auto& entry : batch) storage_.push(std::move(entry.second));
+    }
+  } catch (const std::exception& e) {
+    // Out of memory: what was taken is lost, and counted as missing by sequence later.
+    spdlog::error("{}: cannot take samples: {}", t.name, e.what());
+  }
+}
+
+RecorderNode::WriterState& RecorderNode::writer_state(TopicReader& t, const eprosima::fastrtps::rtps::GUID_t& guid) {
+  auto known = t.by_guid.find(guid);
+  if (known != t.by_guid.end()) return *known->second;
+  std::ostringstream text;
+  text << guid;
+  WriterState& w = t.writers[text.str()];
+  if (w.stats.writer_guid.empty()) {
+    w.stats.topic_id = t.topic_id;
+    w.stats.writer_guid = text.str();
+  }
+  t.by_guid.emplace(guid, &w);
+  return w;
+}
+
 void RecorderNode::on_tick() {
+  // The listeners take every sample; this only catches one a listener might have left.
+  for (auto& kv : readers_) take(*kv.second, kv.second->reader);
   const std::string failure = storage_.failure();
   if (!failure.empty()) {
     spdlog::critical("recording failed: {}", failure);
@@ -236,20 +311,33 @@ void RecorderNode::on_tick() {
 void RecorderNode::on_stop() {
   if (stopped_) return;
   stopped_ = true;
-  on_wake();  // what is already in the readers' histories
+  handle_discoveries();
+  // What is already in the readers' histories; then no listener queues anything more, so
+  // the totals below match the rows.
+  for (auto& kv : readers_) {
+    TopicReader& t = *kv.second;
+    take(t, t.reader);  // if a listener is taking, it takes once more for us
+    t.closing = true;
+    // A listener inside take() (on a receive thread) finishes queuing what it took.
+    const auto t0 = std::chrono::steady_clock::now();
+    while (t.taking.load() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(2)) {
+      std::this_thread::yield();
+    }
+  }
   std::vector<WriterStats> writers;
   std::uint64_t gaps = 0;
   for (const auto& kv : readers_) {
-    const auto& t = *kv.second;
-    storage_.set_meta("sequence_gaps." + t.name, std::to_string(t.gaps));
+    auto& t = *kv.second;
+    std::lock_guard<std::mutex> lock(t.mutex);
+    storage_.set_meta("sequence_gaps." + t.name, std::to_string(t.gaps.load()));
     gaps += t.gaps;
     std::size_t with_samples = 0;
     for (const auto& w : t.writers) {
       writers.push_back(w.second.stats);
       if (w.second.seen) ++with_samples;
     }
-    spdlog::info("{}: {} sample(s) from {} writer(s), {} missing by sequence number", t.name, t.received,
-                 with_samples, t.gaps);
+    spdlog::info("{}: {} sample(s) from {} writer(s), {} missing by sequence number", t.name, t.received.load(),
+                 with_samples, t.gaps.load());
   }
   storage_.set_writer_stats(writers);
   storage_.set_meta("dropped_samples", std::to_string(storage_.dropped()));

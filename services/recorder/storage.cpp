@@ -81,6 +81,13 @@ void Storage::open_file(const std::string& file) {
   db_ = db;
   try {
     sqlite3_busy_timeout(db_, 2000);
+    // Only takes effect on a new file (before its first table; an existing one keeps its
+    // size). 16 KiB pages hold rows of a few KiB without overflow pages: fewer WAL frames,
+    // write() calls and checkpoint copies per row. Measured here (README "Design and
+    // schema"): a 4 KiB row ~16 us of CPU instead of ~27 us with 4 KiB pages; 100 B rows
+    // about the same. 32 KiB pages (~10 us) make an empty file ~300 KiB, too coarse for
+    // rotation by size, and small commits write more.
+    exec("PRAGMA page_size=16384");
     exec("PRAGMA journal_mode=WAL");
     exec("PRAGMA synchronous=NORMAL");
     exec(kSchema);
@@ -332,6 +339,9 @@ void Storage::run() {
         error = e.what();
         dropped_ += n;
       }
+      // Freed before the lock is taken again: thousands of payloads take a while (longer if
+      // this thread is preempted), and push() on a DDS receive thread must not wait for it.
+      std::deque<RecordedSample>().swap(batch);
       lock.lock();
       if (!error.empty() && failure_.empty()) failure_ = error;
       committed_ += n;

@@ -48,6 +48,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -298,11 +299,19 @@ class RecordingProbe {
     query("SELECT IFNULL(MAX(id), 0) FROM samples", 0, [&](sqlite3_stmt* s) { v = sqlite3_column_int64(s, 0); });
     return v;
   }
-  // Rows with id > after: count, sequence range, reception span.
+  // This writer's rows with id > after (a previous step's rows committed late are not
+  // counted): count, sequence range, reception span.
+  std::int64_t count_after(std::int64_t after, const std::string& guid) {
+    std::int64_t v = 0;
+    query("SELECT COUNT(*) FROM samples WHERE id > ? AND writer_guid = ?", after, guid,
+          [&](sqlite3_stmt* s) { v = sqlite3_column_int64(s, 0); });
+    return v;
+  }
   void rows_after(std::int64_t after, Step& step) {
     query("SELECT COUNT(*), IFNULL(MIN(sequence_number), 0), IFNULL(MAX(sequence_number), 0), "
-          "IFNULL(MIN(reception_timestamp_ns), 0), IFNULL(MAX(reception_timestamp_ns), 0) FROM samples WHERE id > ?",
-          after, [&](sqlite3_stmt* s) {
+          "IFNULL(MIN(reception_timestamp_ns), 0), IFNULL(MAX(reception_timestamp_ns), 0) FROM samples "
+          "WHERE id > ? AND writer_guid = ?",
+          after, step.guid, [&](sqlite3_stmt* s) {
             const auto n = sqlite3_column_int64(s, 0);
             const auto lo = sqlite3_column_int64(s, 1), hi = sqlite3_column_int64(s, 2);
             step.received = static_cast<std::uint64_t>(n);
@@ -314,9 +323,14 @@ class RecordingProbe {
  private:
   template <typename F>
   void query(const char* sql, std::int64_t arg, F&& row) {
+    query(sql, arg, std::string(), std::forward<F>(row));
+  }
+  template <typename F>
+  void query(const char* sql, std::int64_t arg, const std::string& text, F&& row) {
     sqlite3_stmt* s = nullptr;
     if (sqlite3_prepare_v2(db_, sql, -1, &s, nullptr) != SQLITE_OK) return;
     if (std::strchr(sql, '?')) sqlite3_bind_int64(s, 1, arg);
+    if (sqlite3_bind_parameter_count(s) >= 2) sqlite3_bind_text(s, 2, text.c_str(), -1, SQLITE_TRANSIENT);
     if (sqlite3_step(s) == SQLITE_ROW) row(s);
     sqlite3_finalize(s);
   }
@@ -473,15 +487,15 @@ class Bench {
     Step step = stream(p, "recorder", size, rate, seconds);
     const auto t_end = Clock::now();
     // Until every row is committed, or nothing more comes for 1 s (flush interval 200 ms).
-    std::int64_t last = before;
+    std::int64_t last = 0;
     auto last_change = Clock::now();
     while (probe.open()) {
-      const std::int64_t now = probe.max_id();
+      const std::int64_t now = probe.count_after(before, step.guid);
       if (now != last) {
         last = now;
         last_change = Clock::now();
       }
-      if (static_cast<std::uint64_t>(now - before) >= step.written) {
+      if (static_cast<std::uint64_t>(now) >= step.written) {
         step.tail_ms = seconds_since(t_end) * 1e3;
         break;
       }
@@ -633,6 +647,7 @@ class Bench {
     std::optional<Step> at20k;
     std::string recorder_log;
     std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> writers_table;  // guid -> samples, gaps
+    std::uint64_t storage_dropped = 0;  // the recorder's meta dropped_samples (buffer full)
     if (part("recorder")) {
       const int domain = o_.domain + 1;
       const std::string config = dir_ + "/recorder.yaml";
@@ -680,22 +695,60 @@ class Bench {
               static_cast<std::uint64_t>(sqlite3_column_int64(st, 2))};
         }
         sqlite3_finalize(st);
+        st = nullptr;
+        sqlite3_prepare_v2(db, "SELECT value FROM meta WHERE key = 'dropped_samples'", -1, &st, nullptr);
+        if (st != nullptr && sqlite3_step(st) == SQLITE_ROW) {
+          storage_dropped = static_cast<std::uint64_t>(std::strtoull(
+              reinterpret_cast<const char*>(sqlite3_column_text(st, 0)), nullptr, 10));
+        }
+        sqlite3_finalize(st);
       }
       sqlite3_close(db);
     }
 
     // Cross-check the per-step counts against the recorder's `writers` table.
+    // A sample the recorder received but its storage dropped (buffer full, counted in
+    // meta dropped_samples) is in the writers table's count but not in the file, and shows
+    // in the file as a gap, or not at all when it was at either end of the writer's run.
+    // So: a step whose rows and gaps match the table agrees; one with fewer rows than the
+    // table received is explained by storage drops, and all such differences must add up to
+    // dropped_samples exactly (those steps lost samples: they failed anyway); anything else
+    // (more rows than received, or a lossless step that disagrees) is a mismatch.
     int mismatches = 0;
-    for (auto& s : steps_) {
-      if (s.consumer != "recorder") continue;
+    std::uint64_t explained = 0;
+    std::vector<std::string> explained_steps;
+    std::vector<Step> checked = steps_;
+    for (const auto& kv : rec_flat) checked.push_back(kv.second);  // the flat-out steps too
+    for (auto& s : checked) {
+      if (s.consumer != "recorder" || s.guid.empty()) continue;
       auto it = writers_table.find(s.guid);
       const std::uint64_t samples = it == writers_table.end() ? 0 : it->second.first;
       const std::uint64_t gaps = it == writers_table.end() ? 0 : it->second.second;
-      if (samples != s.received || gaps != s.gaps) {
+      if (samples == s.received && gaps == s.gaps) continue;
+      if (samples > s.received && !s.lossless()) {
+        explained += samples - s.received;
+        explained_steps.push_back(s.guid + " (" + std::to_string(samples - s.received) + ")");
+        continue;
+      }
+      ++mismatches;
+      std::printf("  writers table disagrees for %s: %llu samples, %llu gaps (file rows: %llu, %llu)\n",
+                  s.guid.c_str(), static_cast<unsigned long long>(samples), static_cast<unsigned long long>(gaps),
+                  static_cast<unsigned long long>(s.received), static_cast<unsigned long long>(s.gaps));
+    }
+    if (explained > 0) {
+      std::string list;
+      for (const auto& e : explained_steps) list += (list.empty() ? "" : ", ") + e;
+      if (explained == storage_dropped) {
+        std::printf("  writers table: %llu received sample(s) not in the file, all dropped by the recorder's storage "
+                    "(dropped_samples %llu): %s\n",
+                    static_cast<unsigned long long>(explained), static_cast<unsigned long long>(storage_dropped),
+                    list.c_str());
+      } else {
         ++mismatches;
-        std::printf("  writers table disagrees for %s: %llu samples, %llu gaps (file rows: %llu, %llu)\n",
-                    s.guid.c_str(), static_cast<unsigned long long>(samples), static_cast<unsigned long long>(gaps),
-                    static_cast<unsigned long long>(s.received), static_cast<unsigned long long>(s.gaps));
+        std::printf("  writers table disagrees: %llu received sample(s) not in the file, but dropped_samples is %llu: "
+                    "%s\n",
+                    static_cast<unsigned long long>(explained), static_cast<unsigned long long>(storage_dropped),
+                    list.c_str());
       }
     }
 
@@ -734,6 +787,7 @@ class Bench {
     }
     const bool at20k_ok = at20k && at20k->passed() && mismatches == 0;
     const char* verdict = at20k_ok                       ? "zero loss"
+                          : at20k && at20k->passed()   ? "zero loss in the step, but the writers table disagrees (above)"
                           : at20k && at20k->lossless() ? "nothing lost, but the rate was not held (see the step)"
                                                        : "LOSS";
     std::printf("\nrecorder at 20 000 samples/s of 100 B: %s (%llu written, %llu stored, %llu gaps)\n", verdict,
