@@ -15,11 +15,14 @@ function(shipauto_test name label)
 endfunction()
 
 shipauto_test(config_test unit SOURCES unit/common/config_test.cpp LIBS stability_monitor_lib)
+target_link_libraries(config_test PRIVATE wave_estimator_lib return_planner_lib)
 shipauto_test(stability_core_test unit SOURCES unit/stability_monitor/restoring_moment_test.cpp
               unit/stability_monitor/assessment_test.cpp support/moment_oracle.cpp
               LIBS stability_monitor_core)
 shipauto_test(wave_core_test unit SOURCES unit/wave_estimator/wave_estimator_test.cpp
               unit/simulator/wave_field_test.cpp LIBS wave_estimator_core simulator_core)
+shipauto_test(wave_phase_advance_test unit SOURCES unit/wave_estimator/wave_phase_advance_test.cpp
+              LIBS wave_estimator_core)
 shipauto_test(planner_core_test unit SOURCES unit/return_planner/planner_test.cpp
               unit/return_planner/relative_motion_test.cpp unit/return_planner/turn_model_test.cpp
               unit/return_planner/situation_test.cpp
@@ -42,6 +45,9 @@ shipauto_test(replay_test integration SOURCES integration/replay_test.cpp integr
               LIBS cli_lib TIMEOUT 180)
 shipauto_test(planner_situation_test integration SOURCES integration/planner_situation_test.cpp
               integration/process.cpp LIBS shipauto_dds shipauto_idl TIMEOUT 120)
+shipauto_test(input_driven_test integration SOURCES integration/input_driven_test.cpp
+              integration/process.cpp LIBS shipauto_dds shipauto_idl TIMEOUT 180)
+add_dependencies(input_driven_test shipauto-wave-estimator shipauto-stability-monitor shipauto-return-planner)
 shipauto_test(calc_plan_test unit SOURCES unit/cli/calc_plan_test.cpp LIBS cli_lib)
 shipauto_test(calc_moment_test unit SOURCES unit/cli/calc_moment_test.cpp support/moment_oracle.cpp LIBS cli_lib)
 

@@ -39,6 +39,8 @@ ReturnPlannerConfig load_return_planner_config(const std::string& path) {
   c.replan_course_change_deg = p.number("replan_course_change_deg", 5, Range::closed(0, 180), "deg");
   c.replan_speed_change_mps = p.number("replan_speed_change_mps", 0.5, Range::non_negative(), "m/s");
   c.max_target_age_s = p.number("max_target_age_s", 30, Range::positive(), "s");
+  c.replan_on_input = p.boolean("replan_on_input", false);
+  c.min_input_interval_ms = p.number("min_input_interval_ms", 0, Range::closed(0, 10000), "ms");
   c.planner = parse_planner_settings(p, root.section("turn_model"));
   doc.finish();
   return c;

@@ -16,6 +16,10 @@ struct ReturnPlannerConfig {
   double replan_course_change_deg = 5; // ... or when own ship's course changed by more
   double replan_speed_change_mps = 0.5;
   double max_target_age_s = 30;        // targets whose last track is older are dropped
+  // Input-driven mode: every accepted OwnShipState also triggers a replan and a ReturnPlan
+  // at once, at most one per min_input_interval_ms (0: no limit).
+  bool replan_on_input = false;
+  double min_input_interval_ms = 0;
   planner::PlannerSettings planner;
 };
 

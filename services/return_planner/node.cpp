@@ -22,6 +22,19 @@ ReturnPlannerNode::ReturnPlannerNode(const ReturnPlannerConfig& config, runtime:
                config.planner.horizon_s, config.own_ship_topic.name, dds::describe(config.own_ship_topic),
                config.target_topic.name, dds::describe(config.target_topic), config.track_topic.name,
                dds::describe(config.track_topic), config.plan_topic.name, dds::describe(config.plan_topic));
+  if (config.replan_on_input) {
+    spdlog::info("mode: input-driven (planner.replan_on_input): a replan and ReturnPlan for every accepted {} once a "
+                 "ProgrammedTrack is known ({}), in addition to replanning on changes and every {} s and "
+                 "republishing at {} Hz",
+                 config.own_ship_topic.name,
+                 config.min_input_interval_ms > 0
+                     ? fmt::format("at most one per {} ms, the others counted as skipped", config.min_input_interval_ms)
+                     : std::string("no rate limit"),
+                 config.replan_period_s, config.publish_rate_hz);
+  } else {
+    spdlog::info("mode: periodic: replan on changes and every {} s, republish at {} Hz (planner.replan_on_input: false)",
+                 config.replan_period_s, config.publish_rate_hz);
+  }
 }
 
 std::chrono::nanoseconds ReturnPlannerNode::tick_period() const {
@@ -36,9 +49,15 @@ void ReturnPlannerNode::drop(const check::Rejection& why) {
 }
 
 void ReturnPlannerNode::on_wake() {
-  own_reader_.take([this](const shipauto::OwnShipState& s, const auto&) { on_own_ship(s); });
+  const auto take_own = [this] {
+    own_reader_.take([this](const shipauto::OwnShipState& s, const auto&) { on_own_ship(s); });
+  };
+  // Input-driven: OwnShipState last, so that its replan uses the targets and track that arrived
+  // with it. Periodic: the order of old (it decides which rejection the rate-limited log names first).
+  if (!config_.replan_on_input) take_own();
   target_reader_.take([this](const shipauto::TargetTrack& s, const auto&) { on_target(s); });
   track_reader_.take([this](const shipauto::ProgrammedTrack& s, const auto&) { on_track(s); });
+  if (config_.replan_on_input) take_own();
   if (own_ && track_ && replan_due(utc_now_ns())) replan(utc_now_ns());
 }
 
@@ -47,6 +66,22 @@ void ReturnPlannerNode::on_own_ship(const shipauto::OwnShipState& s) {
   if (!check::id("OwnShipState", "vessel_id", s.vessel_id(), true) && s.vessel_id() != config_.vessel_id) return;
   if (auto why = validate(s, utc_now_ns())) return drop(*why);
   own_ = s;
+  if (config_.replan_on_input) on_input();
+}
+
+void ReturnPlannerNode::on_input() {
+  if (!track_) return;  // as the periodic path: no plan without the programmed track
+  const auto now = std::chrono::steady_clock::now();
+  const auto interval = std::chrono::nanoseconds(static_cast<std::int64_t>(config_.min_input_interval_ms * 1e6));
+  if (input_plan_written_ && interval.count() > 0 && now - last_input_plan_at_ < interval) {
+    ++input_skipped_;  // the next due replan (or the next input after the interval) uses this sample
+    return;
+  }
+  last_input_plan_at_ = now;
+  input_plan_written_ = true;
+  replan(utc_now_ns());
+  plan_writer_.write(*plan_);
+  ++input_plans_;
 }
 
 void ReturnPlannerNode::on_target(const shipauto::TargetTrack& s) {
@@ -204,6 +239,10 @@ void ReturnPlannerNode::on_tick() {
 
 void ReturnPlannerNode::on_stop() {
   if (dropped_.total() > 0) spdlog::info("samples dropped by reason: {}", dropped_.breakdown());
+  if (config_.replan_on_input) {
+    spdlog::info("input-driven plans: {} written, {} skipped (planner.min_input_interval_ms {} ms)", input_plans_,
+                 input_skipped_, config_.min_input_interval_ms);
+  }
 }
 
 std::string ReturnPlannerNode::status() const {
@@ -214,10 +253,15 @@ std::string ReturnPlannerNode::status() const {
                        track_ ? "" : "ProgrammedTrack", targets_.size(), dropped_.summary() + runtime::rejected_by_readers(dds_rejected));
   }
   return fmt::format("plan type {} {} K_b {:.1f} deg, on track at +{:.0f} s, min distance {:.0f} m; cross-track "
-                     "{:.0f} m; {} target(s); {} plans made, {} written, {}",
+                     "{:.0f} m; {} target(s); {} plans made{}, {} written, {}",
                      plan_->trajectory_type(), plan_->admissible() ? "admissible" : "NOT admissible",
                      plan_->return_course_deg(), plan_->t_kk_s(), plan_->min_distance_m(), plan_->cross_track_m(),
-                     planned_targets_, plans_made_, plan_writer_.written(), dropped_.summary() + runtime::rejected_by_readers(dds_rejected));
+                     planned_targets_, plans_made_,
+                     config_.replan_on_input
+                         ? fmt::format(" ({} on input, {} skipped by min_input_interval_ms)", input_plans_,
+                                       input_skipped_)
+                         : std::string(),
+                     plan_writer_.written(), dropped_.summary() + runtime::rejected_by_readers(dds_rejected));
 }
 
 }  // namespace shipauto::return_planner

@@ -21,7 +21,8 @@
 namespace shipauto::return_planner {
 
 // Plans the return to the programmed track from own ship, the targets and the track,
-// and publishes the latest ReturnPlan.
+// and publishes the latest ReturnPlan; with planner.replan_on_input also replans and
+// publishes once per accepted OwnShipState (at most one per planner.min_input_interval_ms).
 class ReturnPlannerNode : public runtime::ServiceNode {
  public:
   ReturnPlannerNode(const ReturnPlannerConfig& config, runtime::RunLoop& loop);
@@ -44,6 +45,9 @@ class ReturnPlannerNode : public runtime::ServiceNode {
   void drop(const check::Rejection& why);
   bool replan_due(StampNs now) const;
   void replan(StampNs now);
+  // Input-driven mode: an accepted OwnShipState; replanned and published now unless within
+  // the interval (or there is no ProgrammedTrack yet).
+  void on_input();
 
   ReturnPlannerConfig config_;
   dds::Participant participant_;
@@ -67,6 +71,10 @@ class ReturnPlannerNode : public runtime::ServiceNode {
   std::size_t planned_targets_ = 0;
   bool inputs_changed_ = false;
   std::uint64_t plans_made_ = 0;
+  std::chrono::steady_clock::time_point last_input_plan_at_{};
+  bool input_plan_written_ = false;
+  std::uint64_t input_plans_ = 0;    // input-driven plans written
+  std::uint64_t input_skipped_ = 0;  // input-driven plans skipped (min_input_interval_ms)
 };
 
 }  // namespace shipauto::return_planner

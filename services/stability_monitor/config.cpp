@@ -37,6 +37,8 @@ StabilityMonitorConfig load_stability_monitor_config(const std::string& path) {
   if (c.status_topic.deadline_ms > 0 && 1000.0 / c.publish_rate_hz > c.status_topic.deadline_ms) {
     m.error("publish_rate_hz", "publishing slower than the offered deadline topics.stability_status.deadline_ms");
   }
+  c.publish_on_input = m.boolean("publish_on_input", false);
+  c.min_input_interval_ms = m.number("min_input_interval_ms", 0, Range::closed(0, 10000), "ms");
   auto& a = c.assessment;
   std::vector<double> heels_deg = m.numbers("reference_heels_deg", {10, 20, 30}, Range{0, 90, true, true}, "deg");
   a.reference_heels_rad.clear();

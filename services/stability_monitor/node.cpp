@@ -48,6 +48,18 @@ StabilityMonitorNode::StabilityMonitorNode(const StabilityMonitorConfig& config,
                config.wave_topic.name, dds::describe(config.wave_topic), config.own_ship_topic.name,
                dds::describe(config.own_ship_topic), config.status_topic.name, dds::describe(config.status_topic),
                config.publish_rate_hz);
+  if (config.publish_on_input) {
+    spdlog::info("mode: input-driven (monitor.publish_on_input): an assessment and StabilityStatus for every accepted "
+                 "{} ({}), in addition to the periodic one at {} Hz",
+                 config.wave_topic.name,
+                 config.min_input_interval_ms > 0
+                     ? fmt::format("at most one per {} ms, the others counted as skipped", config.min_input_interval_ms)
+                     : std::string("no rate limit"),
+                 config.publish_rate_hz);
+  } else {
+    spdlog::info("mode: periodic: assess and publish at {} Hz (monitor.publish_on_input: false)",
+                 config.publish_rate_hz);
+  }
 }
 
 std::chrono::nanoseconds StabilityMonitorNode::tick_period() const {
@@ -63,8 +75,21 @@ void StabilityMonitorNode::drop(InputFreshness& input, const check::Rejection& w
 }
 
 void StabilityMonitorNode::on_wake() {
-  wave_reader_.take([this](const shipauto::WaveEstimate& s, const auto&) { on_wave(s); });
-  own_reader_.take([this](const shipauto::OwnShipState& s, const auto&) { on_own_ship(s); });
+  const auto take_wave = [this] {
+    wave_reader_.take([this](const shipauto::WaveEstimate& s, const auto&) { on_wave(s); });
+  };
+  const auto take_own = [this] {
+    own_reader_.take([this](const shipauto::OwnShipState& s, const auto&) { on_own_ship(s); });
+  };
+  // Input-driven: OwnShipState first, so that the assessment of a WaveEstimate uses the newest
+  // heel. Periodic: the order of old (it decides which rejection the rate-limited log names first).
+  if (config_.publish_on_input) {
+    take_own();
+    take_wave();
+  } else {
+    take_wave();
+    take_own();
+  }
 }
 
 void StabilityMonitorNode::on_wave(const shipauto::WaveEstimate& s) {
@@ -73,6 +98,20 @@ void StabilityMonitorNode::on_wave(const shipauto::WaveEstimate& s) {
   if (auto why = validate(s, utc_now_ns())) return drop(wave_fresh_, *why);
   wave_ = s;
   wave_fresh_.accept(wave_reader_.counters().deadline_missed.load());
+  if (config_.publish_on_input) on_input();
+}
+
+void StabilityMonitorNode::on_input() {
+  const auto now = std::chrono::steady_clock::now();
+  const auto interval = std::chrono::nanoseconds(static_cast<std::int64_t>(config_.min_input_interval_ms * 1e6));
+  if (input_status_written_ && interval.count() > 0 && now - last_input_status_at_ < interval) {
+    ++input_skipped_;  // the periodic status (or the next input after the interval) uses this sample
+    return;
+  }
+  last_input_status_at_ = now;
+  input_status_written_ = true;
+  ++input_statuses_;
+  assess_and_publish();
 }
 
 void StabilityMonitorNode::on_own_ship(const shipauto::OwnShipState& s) {
@@ -82,7 +121,9 @@ void StabilityMonitorNode::on_own_ship(const shipauto::OwnShipState& s) {
   own_fresh_.accept(own_reader_.counters().deadline_missed.load());
 }
 
-void StabilityMonitorNode::on_tick() {
+void StabilityMonitorNode::on_tick() { assess_and_publish(); }
+
+void StabilityMonitorNode::assess_and_publish() {
   const StampNs now = utc_now_ns();
   const auto steady_now = std::chrono::steady_clock::now();
   const auto max_age = [](const config::TopicSettings& t) {
@@ -168,15 +209,23 @@ void StabilityMonitorNode::on_tick() {
 
 void StabilityMonitorNode::on_stop() {
   if (dropped_.total() > 0) spdlog::info("samples dropped by reason: {}", dropped_.breakdown());
+  if (config_.publish_on_input) {
+    spdlog::info("input-driven statuses: {} written, {} skipped (monitor.min_input_interval_ms {} ms)", input_statuses_,
+                 input_skipped_, config_.min_input_interval_ms);
+  }
 }
 
 std::string StabilityMonitorNode::status() const {
   if (status_writer_.written() == 0) return "starting: no status published yet";
   return fmt::format("{} heel {:.1f} deg: M_x {:.4g} N·m, min {:.4g}, calm {:.4g} ({:.1f} % reduction), inputs {}; "
-                     "{} statuses written, {}",
+                     "{} statuses written{}, {}",
                      level_name(last_.level()), last_.heel_deg(), last_.restoring_moment_Nm(),
                      last_.restoring_moment_min_Nm(), last_.restoring_moment_calm_Nm(), last_.reduction_pct(),
                      last_.inputs_fresh() ? "fresh" : "STALE", status_writer_.written(),
+                     config_.publish_on_input
+                         ? fmt::format(" ({} on input, {} skipped by min_input_interval_ms)", input_statuses_,
+                                       input_skipped_)
+                         : std::string(),
                      dropped_.summary() + runtime::rejected_by_readers(wave_reader_.counters().samples_rejected +
                                                                       own_reader_.counters().samples_rejected));
 }

@@ -50,7 +50,8 @@ struct InputFreshness {
 };
 
 // Assesses the restoring moment on the estimated wave at the ship's heel and publishes
-// StabilityStatus at the configured rate.
+// StabilityStatus at the configured rate; with monitor.publish_on_input also once per
+// accepted WaveEstimate (at most one per monitor.min_input_interval_ms).
 class StabilityMonitorNode : public runtime::ServiceNode {
  public:
   StabilityMonitorNode(const StabilityMonitorConfig& config, runtime::RunLoop& loop);
@@ -65,6 +66,10 @@ class StabilityMonitorNode : public runtime::ServiceNode {
   void on_wave(const shipauto::WaveEstimate& s);
   void on_own_ship(const shipauto::OwnShipState& s);
   void drop(InputFreshness& input, const check::Rejection& why);
+  // One assessment of the latest inputs, published: the periodic and the input-driven path.
+  void assess_and_publish();
+  // Input-driven mode: an accepted WaveEstimate; assessed now unless within the interval.
+  void on_input();
 
   StabilityMonitorConfig config_;
   dds::Participant participant_;
@@ -78,6 +83,10 @@ class StabilityMonitorNode : public runtime::ServiceNode {
   runtime::DropCounter dropped_;
   shipauto::StabilityStatus last_;
   bool last_fresh_ = true;
+  std::chrono::steady_clock::time_point last_input_status_at_{};
+  bool input_status_written_ = false;
+  std::uint64_t input_statuses_ = 0;  // input-driven statuses written
+  std::uint64_t input_skipped_ = 0;   // input-driven statuses skipped (min_input_interval_ms)
 };
 
 }  // namespace shipauto::stability_monitor

@@ -1,4 +1,4 @@
-shipauto_core_library(wave_estimator_core core/wave_estimator.cpp core/tone_fit.cpp core/wave_vector.cpp
+shipauto_core_library(wave_estimator_core core/wave_estimator.cpp core/tone_fit.cpp core/wave_vector.cpp core/phase_advance.cpp
                       core/dispersion.cpp)
 
 # The checks of incoming samples: pure functions of the IDL structs (unit tests, fuzz targets).

@@ -33,6 +33,7 @@ WaveEstimatorConfig load_wave_estimator_config(const std::string& path) {
   c.vessel_id = e.string("vessel_id", "own");
   if (c.vessel_id.empty()) e.error("vessel_id", "must not be empty");
   c.publish_rate_hz = e.number("publish_rate_hz", 2, Range::closed(0.1, 100), "Hz");
+  c.publish_on_sample = e.boolean("publish_on_sample", false);
   auto& s = c.estimator;
   s.window_s = e.number("window_s", s.window_s, Range::closed(5, 3600), "s");
   s.min_cycles = e.number("min_cycles", s.min_cycles, Range::closed(1, 1000), "encounter cycles");

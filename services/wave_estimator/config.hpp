@@ -13,6 +13,9 @@ struct WaveEstimatorConfig {
   config::TopicSettings elevation_topic, own_ship_topic, estimate_topic;
   std::string vessel_id = "own";
   double publish_rate_hz = 2;
+  // Input-driven mode: every accepted WaveElevation sample also gives a WaveEstimate at once,
+  // from the latest fit with its phase carried to the sample's stamp (no refit).
+  bool publish_on_sample = false;
   wave::EstimatorSettings estimator;
   std::vector<wave::SensorGeometry> sensors;
 };

@@ -5,6 +5,7 @@
 
 #include "common/core/angles.hpp"
 #include "common/core/finite.hpp"
+#include "services/wave_estimator/core/phase_advance.hpp"
 #include "services/wave_estimator/validation.hpp"
 
 namespace shipauto::wave_estimator {
@@ -37,6 +38,15 @@ WaveEstimatorNode::WaveEstimatorNode(const WaveEstimatorConfig& config, runtime:
                dds::describe(config.elevation_topic), config.own_ship_topic.name,
                dds::describe(config.own_ship_topic), config.estimate_topic.name,
                dds::describe(config.estimate_topic), config.publish_rate_hz);
+  if (config.publish_on_sample) {
+    spdlog::info("mode: input-driven (estimator.publish_on_sample): a WaveEstimate for every accepted WaveElevation "
+                 "sample, from the latest fit with the phase carried to the sample's stamp (no refit; nothing extra "
+                 "until a fit is TRACKING), in addition to the fit and publish at {:.1f} Hz",
+                 config.publish_rate_hz);
+  } else {
+    spdlog::info("mode: periodic: fit and publish at {:.1f} Hz (estimator.publish_on_sample: false)",
+                 config.publish_rate_hz);
+  }
 }
 
 std::chrono::nanoseconds WaveEstimatorNode::tick_period() const {
@@ -94,6 +104,17 @@ void WaveEstimatorNode::on_elevation(const shipauto::WaveElevation& s) {
   newest_sample_ns_ = std::max(newest_sample_ns_, s.stamp_ns());
   elevation_rejected_since_accepted_ = 0;
   ++accepted_;
+  if (config_.publish_on_sample) publish_on_sample(s.stamp_ns());
+}
+
+void WaveEstimatorNode::publish_on_sample(StampNs sample_stamp_ns) {
+  // Before the first fit, or while the latest one is not TRACKING, the phase is unknown: the
+  // periodic estimate alone reports the status and why.
+  if (last_fit_ns_ == 0) return;
+  const auto e = wave::advance_estimate(last_, ns_to_s(sample_stamp_ns - last_fit_ns_));
+  if (!e) return;
+  write_estimate(*e, sample_stamp_ns, sample_stamp_ns);
+  ++on_sample_written_;
 }
 
 void WaveEstimatorNode::on_own_ship(const shipauto::OwnShipState& s) {
@@ -125,10 +146,15 @@ void WaveEstimatorNode::on_tick() {
     last_status_ = e.status;
   }
   last_ = e;
+  last_fit_ns_ = now;
+  write_estimate(e, now, newest_sample_ns_);
+}
+
+void WaveEstimatorNode::write_estimate(const wave::Estimate& e, StampNs stamp_ns, StampNs source_stamp_ns) {
   shipauto::WaveEstimate out;
   out.vessel_id(config_.vessel_id);
-  out.stamp_ns(now);
-  out.source_stamp_ns(newest_sample_ns_);
+  out.stamp_ns(stamp_ns);
+  out.source_stamp_ns(source_stamp_ns);
   out.amplitude_m(or_zero(e.amplitude_m));
   out.wavelength_m(or_zero(e.wavelength_m));
   out.wave_period_s(or_zero(e.wave_period_s));
@@ -149,13 +175,14 @@ void WaveEstimatorNode::on_stop() {
 
 std::string WaveEstimatorNode::status() const {
   return fmt::format("{}: A={:.2f} m lambda={:.1f} m Te={:.2f} s q={:.1f} deg quality {:.2f}; samples {} "
-                     "accepted, {}; {} estimates written",
+                     "accepted, {}; {} estimates written{}",
                      wave::to_string(last_.status), or_zero(last_.amplitude_m), or_zero(last_.wavelength_m),
                      or_zero(last_.encounter_period_s), rad_to_deg(or_zero(last_.relative_heading_rad)),
                      or_zero(last_.quality), accepted_,
                      dropped_.summary() + runtime::rejected_by_readers(elevation_reader_.counters().samples_rejected +
                                                                       own_reader_.counters().samples_rejected),
-                     estimate_writer_.written());
+                     estimate_writer_.written(),
+                     config_.publish_on_sample ? fmt::format(" ({} of them on samples)", on_sample_written_) : "");
 }
 
 }  // namespace shipauto::wave_estimator

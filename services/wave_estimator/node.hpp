@@ -23,7 +23,8 @@
 namespace shipauto::wave_estimator {
 
 // Feeds WaveElevation samples of the configured sensors (and own ship's speed) to the
-// estimator and publishes WaveEstimate at the configured rate.
+// estimator and publishes WaveEstimate at the configured rate; with
+// estimator.publish_on_sample also one per accepted sample, from the latest fit.
 class WaveEstimatorNode : public runtime::ServiceNode {
  public:
   WaveEstimatorNode(const WaveEstimatorConfig& config, runtime::RunLoop& loop);
@@ -38,6 +39,9 @@ class WaveEstimatorNode : public runtime::ServiceNode {
   void on_elevation(const shipauto::WaveElevation& sample);
   void on_own_ship(const shipauto::OwnShipState& sample);
   void drop(const check::Rejection& why);
+  // Input-driven mode: the latest fit carried to the accepted sample's stamp, written now.
+  void publish_on_sample(StampNs sample_stamp_ns);
+  void write_estimate(const wave::Estimate& e, StampNs stamp_ns, StampNs source_stamp_ns);
   double to_model_time(StampNs stamp) const { return ns_to_s(stamp - epoch_ns_); }
 
   WaveEstimatorConfig config_;
@@ -59,6 +63,8 @@ class WaveEstimatorNode : public runtime::ServiceNode {
   std::string last_elevation_rejection_;  // reason of the last rejected WaveElevation
   wave::Status last_status_ = wave::Status::kLost;
   wave::Estimate last_;
+  StampNs last_fit_ns_ = 0;               // the time last_ (the latest fit) refers to
+  std::uint64_t on_sample_written_ = 0;   // input-driven estimates written
 };
 
 }  // namespace shipauto::wave_estimator

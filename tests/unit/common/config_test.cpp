@@ -2,11 +2,15 @@
 // the dotted key, and every problem of a file is reported in one run.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "common/config/common_sections.hpp"
 #include "common/config/document.hpp"
+#include "services/return_planner/config.hpp"
 #include "services/stability_monitor/config.hpp"
+#include "services/wave_estimator/config.hpp"
 
 namespace {
 
@@ -166,6 +170,124 @@ TEST(ConfigReader, SecurityNeedsItsFilesWhenEnabled) {
     cert_reported = cert_reported || (issue.key == "dds.security.cert" && issue.message == "cannot read /etc/x/c.pem");
   }
   EXPECT_TRUE(cert_reported);
+}
+
+// The input-driven keys (estimator.publish_on_sample, monitor.publish_on_input and
+// min_input_interval_ms, planner.replan_on_input and min_input_interval_ms): defaults off,
+// read when set, and type, range and typo errors named file:line:col and the dotted key.
+
+// Writes `text` to a fresh file named `name` under the build tree and returns its path.
+std::string write_config(const std::string& name, const std::string& text) {
+  const std::string dir = std::string(SHIPAUTO_BINARY_DIR) + "/testing/config_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+template <typename Load>
+std::string error_of(Load load, const std::string& file) {
+  try {
+    load(file);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const auto load_estimator = [](const std::string& f) { return shipauto::wave_estimator::load_wave_estimator_config(f); };
+const auto load_planner = [](const std::string& f) { return shipauto::return_planner::load_return_planner_config(f); };
+const auto load_monitor = [](const std::string& f) {
+  return shipauto::stability_monitor::load_stability_monitor_config(f);
+};
+
+TEST(InputDrivenConfig, OffByDefaultAndInTheShippedFiles) {
+  const std::string cfg = std::string(SHIPAUTO_SOURCE_DIR) + "/config/";
+  EXPECT_FALSE(load_estimator(cfg + "wave_estimator.yaml").publish_on_sample);
+  const auto m = load_monitor(cfg + "stability_monitor.yaml");
+  EXPECT_FALSE(m.publish_on_input);
+  EXPECT_DOUBLE_EQ(m.min_input_interval_ms, 0);
+  const auto p = load_planner(cfg + "return_planner.yaml");
+  EXPECT_FALSE(p.replan_on_input);
+  EXPECT_DOUBLE_EQ(p.min_input_interval_ms, 0);
+
+  EXPECT_FALSE(load_estimator(write_config("est_default.yaml", "sensors: [{id: a}]\n")).publish_on_sample);
+  const auto m2 = load_monitor(write_config("mon_default.yaml", "monitor: {vessel_id: own}\n"));
+  EXPECT_FALSE(m2.publish_on_input);
+  EXPECT_DOUBLE_EQ(m2.min_input_interval_ms, 0);
+  const auto p2 = load_planner(write_config("plan_default.yaml", "planner: {vessel_id: own}\n"));
+  EXPECT_FALSE(p2.replan_on_input);
+  EXPECT_DOUBLE_EQ(p2.min_input_interval_ms, 0);
+}
+
+TEST(InputDrivenConfig, ReadWhenSet) {
+  EXPECT_TRUE(load_estimator(write_config("est_on.yaml", "estimator:\n  publish_on_sample: true\nsensors: [{id: a}]\n"))
+                  .publish_on_sample);
+  const auto m = load_monitor(
+      write_config("mon_on.yaml", "monitor:\n  publish_on_input: true\n  min_input_interval_ms: 25\n"));
+  EXPECT_TRUE(m.publish_on_input);
+  EXPECT_DOUBLE_EQ(m.min_input_interval_ms, 25);
+  const auto p = load_planner(
+      write_config("plan_on.yaml", "planner:\n  replan_on_input: true\n  min_input_interval_ms: 10000\n"));
+  EXPECT_TRUE(p.replan_on_input);
+  EXPECT_DOUBLE_EQ(p.min_input_interval_ms, 10000);
+  // The interval alone (mode off) is accepted and changes nothing else.
+  const auto m0 = load_monitor(write_config("mon_interval_only.yaml", "monitor:\n  min_input_interval_ms: 0.5\n"));
+  EXPECT_FALSE(m0.publish_on_input);
+  EXPECT_DOUBLE_EQ(m0.min_input_interval_ms, 0.5);
+}
+
+TEST(InputDrivenConfig, WrongTypeNamesFileLineColumnAndKey) {
+  const std::string fe = write_config("est_bad_type.yaml", "estimator:\n  publish_on_sample: sometimes\nsensors: [{id: a}]\n");
+  const std::string ee = error_of(load_estimator, fe);
+  EXPECT_NE(ee.find(fe + ":2:22: estimator.publish_on_sample: expected true or false, got 'sometimes'"),
+            std::string::npos)
+      << ee;
+  const std::string fm =
+      write_config("mon_bad_type.yaml", "monitor:\n  publish_on_input: [yes]\n  min_input_interval_ms: soon\n");
+  const std::string em = error_of(load_monitor, fm);
+  EXPECT_NE(em.find(fm + ":2:21: monitor.publish_on_input: expected true or false, got a list"), std::string::npos)
+      << em;
+  EXPECT_NE(em.find(fm + ":3:26: monitor.min_input_interval_ms: expected a number (in [0, 10000] ms), got 'soon'"),
+            std::string::npos)
+      << em;
+  EXPECT_NE(em.find("2 configuration problem(s)"), std::string::npos) << em;
+  const std::string fp = write_config("plan_bad_type.yaml", "planner:\n  replan_on_input: 1.5\n");
+  const std::string ep = error_of(load_planner, fp);
+  EXPECT_NE(ep.find(fp + ":2:20: planner.replan_on_input: expected true or false, got '1.5'"), std::string::npos)
+      << ep;
+}
+
+TEST(InputDrivenConfig, IntervalOutOfRangeNamesTheRangeAndUnit) {
+  const std::string fm = write_config("mon_range.yaml", "monitor:\n  min_input_interval_ms: -1\n");
+  const std::string em = error_of(load_monitor, fm);
+  EXPECT_NE(em.find(fm + ":2:26: monitor.min_input_interval_ms: must be in [0, 10000] ms, got -1"), std::string::npos)
+      << em;
+  const std::string fp = write_config("plan_range.yaml", "planner:\n  min_input_interval_ms: 10001\n");
+  const std::string ep = error_of(load_planner, fp);
+  EXPECT_NE(ep.find(fp + ":2:26: planner.min_input_interval_ms: must be in [0, 10000] ms, got 10001"),
+            std::string::npos)
+      << ep;
+  const std::string fn = write_config("plan_nan.yaml", "planner:\n  min_input_interval_ms: .nan\n");
+  EXPECT_NE(error_of(load_planner, fn).find("planner.min_input_interval_ms"), std::string::npos);
+}
+
+TEST(InputDrivenConfig, MisspelledKeyIsUnknownAndListsTheRightOne) {
+  const std::string fe = write_config("est_typo.yaml", "estimator:\n  publish_on_samples: true\nsensors: [{id: a}]\n");
+  const std::string ee = error_of(load_estimator, fe);
+  EXPECT_NE(ee.find(fe + ":2:3: estimator.publish_on_samples: unknown key"), std::string::npos) << ee;
+  EXPECT_NE(ee.find("publish_on_sample,"), std::string::npos) << "lists the known keys: " << ee;
+  const std::string fm = write_config("mon_typo.yaml", "monitor:\n  publish_on_inputs: true\n");
+  const std::string em = error_of(load_monitor, fm);
+  EXPECT_NE(em.find(fm + ":2:3: monitor.publish_on_inputs: unknown key"), std::string::npos) << em;
+  EXPECT_NE(em.find("min_input_interval_ms"), std::string::npos) << em;
+  const std::string fp = write_config("plan_typo.yaml", "planner:\n  replan_on_inputs: true\n");
+  const std::string ep = error_of(load_planner, fp);
+  EXPECT_NE(ep.find(fp + ":2:3: planner.replan_on_inputs: unknown key"), std::string::npos) << ep;
+  EXPECT_NE(ep.find("replan_on_input,"), std::string::npos) << ep;
+  // The keys belong to their service's section only.
+  const std::string fx = write_config("mon_wrong_section.yaml", "monitor:\n  replan_on_input: true\n");
+  EXPECT_NE(error_of(load_monitor, fx).find("monitor.replan_on_input: unknown key"), std::string::npos);
 }
 
 }  // namespace
