@@ -92,3 +92,11 @@ foreach(part deploy interop security fuzz badinput fault)
     add_subdirectory(${part})
   endif()
 endforeach()
+# End-to-end latency (issue 8): raw Fast DDS hop (defaults, ours, tuning levers), Cyclone's
+# ddsperf and the input-driven pipeline in one run; bench/LATENCY.md has the figures.
+shipauto_bench(bench_latency SOURCES bench/bench_latency.cpp integration/process.cpp
+               LIBS shipauto_dds shipauto_idl)
+target_compile_definitions(bench_latency PRIVATE SHIPAUTO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(bench_latency shipauto-wave-estimator shipauto-stability-monitor shipauto-return-planner)
+set_tests_properties(bench_latency PROPERTIES TIMEOUT 1800)

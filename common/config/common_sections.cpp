@@ -86,6 +86,9 @@ CommonSettings parse_common(Section root, const std::string& default_service_nam
   if (out.dds.announcement_period_s >= out.dds.lease_duration_s) {
     dds.error("announcement_period_s", "must be shorter than dds.lease_duration_s");
   }
+  out.dds.heartbeat_piggyback = dds.boolean("heartbeat_piggyback", out.dds.heartbeat_piggyback);
+  out.dds.heartbeat_period_ms =
+      dds.number("heartbeat_period_ms", out.dds.heartbeat_period_ms, Range::closed(1, 60000), "ms");
   out.dds.security = parse_security(dds.section("security"), root.file());
   return out;
 }

@@ -39,6 +39,12 @@ struct DdsSettings {
   std::string discovery_server;            // "host:port" of a Fast DDS discovery server (empty: simple discovery)
   double lease_duration_s = 3.0;           // participant lease: a dead process leaves discovery after this
   double announcement_period_s = 1.0;
+  // Reliable writers, at Fast DDS's defaults (tests/bench/LATENCY.md): without the HEARTBEAT
+  // piggybacked on DATA a reader does less timer work per sample (Fast DDS wakes its event
+  // thread per heartbeat); one-hop latency fell by a quarter in some runs here and not in
+  // others, so it is a setting to measure on the target machine, not a shipped default.
+  bool heartbeat_piggyback = true;         // a HEARTBEAT piggybacked on DATA
+  double heartbeat_period_ms = 3000;       // periodic HEARTBEAT of reliable writers: bounds repairs and acks when not piggybacked
   SecuritySettings security;
 };
 

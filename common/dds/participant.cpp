@@ -188,7 +188,7 @@ std::string check_security_files(const config::SecuritySettings& s) {
 
 Participant::Participant(const config::DdsSettings& settings, const std::string& name,
                          fdds::DomainParticipantListener* extra)
-    : watch_(std::make_unique<ParticipantWatch>(extra)), domain_id_(settings.domain_id) {
+    : watch_(std::make_unique<ParticipantWatch>(extra)), domain_id_(settings.domain_id), settings_(settings) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (settings.security.enabled) {
     const std::string problems = check_security_files(settings.security);

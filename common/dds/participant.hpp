@@ -50,6 +50,7 @@ class Participant {
   fdds::Publisher* publisher() const { return publisher_; }
   fdds::Subscriber* subscriber() const { return subscriber_; }
   int domain_id() const { return domain_id_; }
+  const config::DdsSettings& settings() const { return settings_; }
   // Remote participants that failed DDS Security authentication (Fast DDS logs nothing).
   std::uint64_t refused_participants() const;
 
@@ -61,6 +62,7 @@ class Participant {
   std::map<std::string, fdds::Topic*> topics_;
   std::mutex mutex_;
   int domain_id_ = 0;
+  config::DdsSettings settings_;
 };
 
 // Problems with the security files that can be seen before Fast DDS reads them (missing,

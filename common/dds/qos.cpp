@@ -39,6 +39,11 @@ fdds::DataWriterQos writer_qos(const config::TopicSettings& topic) {
   return qos;
 }
 
+void apply_writer_settings(const config::DdsSettings& dds, fdds::DataWriterQos& qos) {
+  qos.reliable_writer_qos().disable_heartbeat_piggyback = !dds.heartbeat_piggyback;
+  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(dds.heartbeat_period_ms * 1e-3);
+}
+
 fdds::DataReaderQos reader_qos(const config::TopicSettings& topic) {
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
   apply(topic, qos);

@@ -14,6 +14,10 @@ namespace shipauto::dds {
 eprosima::fastdds::dds::DataWriterQos writer_qos(const config::TopicSettings& topic);
 eprosima::fastdds::dds::DataReaderQos reader_qos(const config::TopicSettings& topic);
 
+// The participant-wide settings of reliable writers (`dds.heartbeat_piggyback`,
+// `dds.heartbeat_period_ms`) applied to a writer's QoS; dds::Writer does it for every writer.
+void apply_writer_settings(const config::DdsSettings& dds, eprosima::fastdds::dds::DataWriterQos& qos);
+
 // "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1, deadline 1000 ms" for logs and READMEs.
 std::string describe(const config::TopicSettings& topic);
 

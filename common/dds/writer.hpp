@@ -21,8 +21,9 @@ class Writer {
       : participant_(participant), name_(settings.name), listener_(settings.name) {
     // GuardedType: a 1 MB key or a garbage payload must not throw out of Fast DDS (guarded_type.hpp).
     fdds::Topic* topic = participant.topic(settings.name, fdds::TypeSupport(new GuardedType<PubSubType>()));
-    writer_ = participant.publisher()->create_datawriter(topic, writer_qos(settings), &listener_,
-                                                         fdds::StatusMask::all());
+    fdds::DataWriterQos qos = writer_qos(settings);
+    apply_writer_settings(participant.settings(), qos);
+    writer_ = participant.publisher()->create_datawriter(topic, qos, &listener_, fdds::StatusMask::all());
     if (writer_ == nullptr) throw std::runtime_error("dds: cannot create a writer on " + settings.name);
   }
 

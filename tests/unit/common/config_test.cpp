@@ -90,6 +90,37 @@ TEST(ConfigReader, DefaultsWhenKeysAreMissing) {
   EXPECT_TRUE(common.dds.shm);
 }
 
+// dds.heartbeat_*: Fast DDS's own values by default, overrides, bounds and types named.
+TEST(ConfigReader, HeartbeatSettingsDefaultsOverridesAndBounds) {
+  {
+    auto doc = shipauto::config::Document::parse("service: {name: x}\n", "inline.yaml");
+    auto common = shipauto::config::parse_common(doc.root(), "fallback");
+    doc.finish();
+    EXPECT_TRUE(common.dds.heartbeat_piggyback);
+    EXPECT_DOUBLE_EQ(common.dds.heartbeat_period_ms, 3000);
+  }
+  {
+    auto doc = shipauto::config::Document::parse("dds: {heartbeat_piggyback: false, heartbeat_period_ms: 100}\n",
+                                                 "inline.yaml");
+    auto common = shipauto::config::parse_common(doc.root(), "fallback");
+    doc.finish();
+    EXPECT_FALSE(common.dds.heartbeat_piggyback);
+    EXPECT_DOUBLE_EQ(common.dds.heartbeat_period_ms, 100);
+  }
+  auto doc = shipauto::config::Document::parse("dds:\n  heartbeat_piggyback: sometimes\n  heartbeat_period_ms: 0\n",
+                                               "inline.yaml");
+  shipauto::config::parse_common(doc.root(), "fallback");
+  try {
+    doc.finish();
+    FAIL() << "expected errors";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    ASSERT_EQ(e.issues().size(), 2u) << what;
+    EXPECT_NE(what.find("inline.yaml:2:24: dds.heartbeat_piggyback"), std::string::npos) << what;
+    EXPECT_NE(what.find("inline.yaml:3:24: dds.heartbeat_period_ms"), std::string::npos) << what;
+  }
+}
+
 // dds.transports sizes: the tuned defaults, overrides, and each bound named.
 TEST(ConfigReader, TransportSizesDefaultsOverridesAndBounds) {
   {
