@@ -22,15 +22,12 @@ ReturnPlannerNode::ReturnPlannerNode(const ReturnPlannerConfig& config, runtime:
                config.planner.horizon_s, config.own_ship_topic.name, dds::describe(config.own_ship_topic),
                config.target_topic.name, dds::describe(config.target_topic), config.track_topic.name,
                dds::describe(config.track_topic), config.plan_topic.name, dds::describe(config.plan_topic));
+  input_gate_ = runtime::InputGate(config.min_input_interval_ms);
   if (config.replan_on_input) {
     spdlog::info("mode: input-driven (planner.replan_on_input): a replan and ReturnPlan for every accepted {} once a "
                  "ProgrammedTrack is known ({}), in addition to replanning on changes and every {} s and "
                  "republishing at {} Hz",
-                 config.own_ship_topic.name,
-                 config.min_input_interval_ms > 0
-                     ? fmt::format("at most one per {} ms, the others counted as skipped", config.min_input_interval_ms)
-                     : std::string("no rate limit"),
-                 config.replan_period_s, config.publish_rate_hz);
+                 config.own_ship_topic.name, input_gate_.describe(), config.replan_period_s, config.publish_rate_hz);
   } else {
     spdlog::info("mode: periodic: replan on changes and every {} s, republish at {} Hz (planner.replan_on_input: false)",
                  config.replan_period_s, config.publish_rate_hz);
@@ -71,17 +68,10 @@ void ReturnPlannerNode::on_own_ship(const shipauto::OwnShipState& s) {
 
 void ReturnPlannerNode::on_input() {
   if (!track_) return;  // as the periodic path: no plan without the programmed track
-  const auto now = std::chrono::steady_clock::now();
-  const auto interval = std::chrono::nanoseconds(static_cast<std::int64_t>(config_.min_input_interval_ms * 1e6));
-  if (input_plan_written_ && interval.count() > 0 && now - last_input_plan_at_ < interval) {
-    ++input_skipped_;  // the next due replan (or the next input after the interval) uses this sample
-    return;
-  }
-  last_input_plan_at_ = now;
-  input_plan_written_ = true;
+  // A skipped one: the next due replan (or the next input after the interval) uses this sample.
+  if (!input_gate_.pass(std::chrono::steady_clock::now())) return;
   replan(utc_now_ns());
   plan_writer_.write(*plan_);
-  ++input_plans_;
 }
 
 void ReturnPlannerNode::on_target(const shipauto::TargetTrack& s) {
@@ -240,8 +230,8 @@ void ReturnPlannerNode::on_tick() {
 void ReturnPlannerNode::on_stop() {
   if (dropped_.total() > 0) spdlog::info("samples dropped by reason: {}", dropped_.breakdown());
   if (config_.replan_on_input) {
-    spdlog::info("input-driven plans: {} written, {} skipped (planner.min_input_interval_ms {} ms)", input_plans_,
-                 input_skipped_, config_.min_input_interval_ms);
+    spdlog::info("input-driven plans: {} written, {} skipped (planner.min_input_interval_ms {} ms)",
+                 input_gate_.passed(), input_gate_.skipped(), config_.min_input_interval_ms);
   }
 }
 
@@ -258,8 +248,8 @@ std::string ReturnPlannerNode::status() const {
                      plan_->return_course_deg(), plan_->t_kk_s(), plan_->min_distance_m(), plan_->cross_track_m(),
                      planned_targets_, plans_made_,
                      config_.replan_on_input
-                         ? fmt::format(" ({} on input, {} skipped by min_input_interval_ms)", input_plans_,
-                                       input_skipped_)
+                         ? fmt::format(" ({} on input, {} skipped by min_input_interval_ms)", input_gate_.passed(),
+                                       input_gate_.skipped())
                          : std::string(),
                      plan_writer_.written(), dropped_.summary() + runtime::rejected_by_readers(dds_rejected));
 }

@@ -13,6 +13,7 @@
 #include "common/dds/writer.hpp"
 #include "common/core/sample_check.hpp"
 #include "common/runtime/drop_counter.hpp"
+#include "common/runtime/input_gate.hpp"
 #include "common/runtime/logging.hpp"
 #include "common/runtime/run_loop.hpp"
 #include "common/runtime/service_node.hpp"
@@ -71,10 +72,7 @@ class ReturnPlannerNode : public runtime::ServiceNode {
   std::size_t planned_targets_ = 0;
   bool inputs_changed_ = false;
   std::uint64_t plans_made_ = 0;
-  std::chrono::steady_clock::time_point last_input_plan_at_{};
-  bool input_plan_written_ = false;
-  std::uint64_t input_plans_ = 0;    // input-driven plans written
-  std::uint64_t input_skipped_ = 0;  // input-driven plans skipped (min_input_interval_ms)
+  runtime::InputGate input_gate_{0};  // input-driven plans: planner.min_input_interval_ms
 };
 
 }  // namespace shipauto::return_planner

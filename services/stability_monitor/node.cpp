@@ -48,14 +48,11 @@ StabilityMonitorNode::StabilityMonitorNode(const StabilityMonitorConfig& config,
                config.wave_topic.name, dds::describe(config.wave_topic), config.own_ship_topic.name,
                dds::describe(config.own_ship_topic), config.status_topic.name, dds::describe(config.status_topic),
                config.publish_rate_hz);
+  input_gate_ = runtime::InputGate(config.min_input_interval_ms);
   if (config.publish_on_input) {
     spdlog::info("mode: input-driven (monitor.publish_on_input): an assessment and StabilityStatus for every accepted "
                  "{} ({}), in addition to the periodic one at {} Hz",
-                 config.wave_topic.name,
-                 config.min_input_interval_ms > 0
-                     ? fmt::format("at most one per {} ms, the others counted as skipped", config.min_input_interval_ms)
-                     : std::string("no rate limit"),
-                 config.publish_rate_hz);
+                 config.wave_topic.name, input_gate_.describe(), config.publish_rate_hz);
   } else {
     spdlog::info("mode: periodic: assess and publish at {} Hz (monitor.publish_on_input: false)",
                  config.publish_rate_hz);
@@ -102,16 +99,8 @@ void StabilityMonitorNode::on_wave(const shipauto::WaveEstimate& s) {
 }
 
 void StabilityMonitorNode::on_input() {
-  const auto now = std::chrono::steady_clock::now();
-  const auto interval = std::chrono::nanoseconds(static_cast<std::int64_t>(config_.min_input_interval_ms * 1e6));
-  if (input_status_written_ && interval.count() > 0 && now - last_input_status_at_ < interval) {
-    ++input_skipped_;  // the periodic status (or the next input after the interval) uses this sample
-    return;
-  }
-  last_input_status_at_ = now;
-  input_status_written_ = true;
-  ++input_statuses_;
-  assess_and_publish();
+  // A skipped one: the periodic status (or the next input after the interval) uses this sample.
+  if (input_gate_.pass(std::chrono::steady_clock::now())) assess_and_publish();
 }
 
 void StabilityMonitorNode::on_own_ship(const shipauto::OwnShipState& s) {
@@ -210,8 +199,8 @@ void StabilityMonitorNode::assess_and_publish() {
 void StabilityMonitorNode::on_stop() {
   if (dropped_.total() > 0) spdlog::info("samples dropped by reason: {}", dropped_.breakdown());
   if (config_.publish_on_input) {
-    spdlog::info("input-driven statuses: {} written, {} skipped (monitor.min_input_interval_ms {} ms)", input_statuses_,
-                 input_skipped_, config_.min_input_interval_ms);
+    spdlog::info("input-driven statuses: {} written, {} skipped (monitor.min_input_interval_ms {} ms)",
+                 input_gate_.passed(), input_gate_.skipped(), config_.min_input_interval_ms);
   }
 }
 
@@ -223,8 +212,8 @@ std::string StabilityMonitorNode::status() const {
                      last_.restoring_moment_min_Nm(), last_.restoring_moment_calm_Nm(), last_.reduction_pct(),
                      last_.inputs_fresh() ? "fresh" : "STALE", status_writer_.written(),
                      config_.publish_on_input
-                         ? fmt::format(" ({} on input, {} skipped by min_input_interval_ms)", input_statuses_,
-                                       input_skipped_)
+                         ? fmt::format(" ({} on input, {} skipped by min_input_interval_ms)", input_gate_.passed(),
+                                       input_gate_.skipped())
                          : std::string(),
                      dropped_.summary() + runtime::rejected_by_readers(wave_reader_.counters().samples_rejected +
                                                                       own_reader_.counters().samples_rejected));

@@ -13,6 +13,7 @@
 #include "common/dds/writer.hpp"
 #include "common/core/sample_check.hpp"
 #include "common/runtime/drop_counter.hpp"
+#include "common/runtime/input_gate.hpp"
 #include "common/runtime/logging.hpp"
 #include "common/runtime/run_loop.hpp"
 #include "common/runtime/service_node.hpp"
@@ -83,10 +84,7 @@ class StabilityMonitorNode : public runtime::ServiceNode {
   runtime::DropCounter dropped_;
   shipauto::StabilityStatus last_;
   bool last_fresh_ = true;
-  std::chrono::steady_clock::time_point last_input_status_at_{};
-  bool input_status_written_ = false;
-  std::uint64_t input_statuses_ = 0;  // input-driven statuses written
-  std::uint64_t input_skipped_ = 0;   // input-driven statuses skipped (min_input_interval_ms)
+  runtime::InputGate input_gate_{0};  // input-driven statuses: monitor.min_input_interval_ms
 };
 
 }  // namespace shipauto::stability_monitor
