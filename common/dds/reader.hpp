@@ -14,6 +14,10 @@
 
 namespace shipauto::dds {
 
+// When Fast DDS's receive thread got the sample (system clock, ns since the epoch, as
+// utc_now_ns()): the start of a service's processing time (runtime::ProcessingTime).
+inline std::int64_t reception_ns(const fdds::SampleInfo& info) { return info.reception_timestamp.to_ns(); }
+
 // RAII DataReader of a generated type. The listener wakes the service loop; the loop
 // calls take() to process the samples on its own thread.
 template <typename PubSubType>

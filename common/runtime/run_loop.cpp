@@ -14,6 +14,36 @@ void RunLoop::wake() {
   cv_.notify_one();
 }
 
+namespace {
+// True on a thread while it runs a handler: a listener called from inside a handler (e.g. a
+// write delivered to a reader of the same process) must not try the node lock it holds.
+thread_local bool in_handler = false;
+struct InHandler {
+  InHandler() { in_handler = true; }
+  ~InHandler() { in_handler = false; }
+};
+}  // namespace
+
+void RunLoop::process_or_wake() {
+  // The loop thread waiting for the node has priority: a burst of samples on a listener
+  // must not starve the ticks (and the watchdog pings that follow them).
+  if (!in_handler && !stop_ && !loop_wants_node_) {
+    std::unique_lock<std::mutex> node(node_mutex_, std::try_to_lock);
+    if (node.owns_lock() && handlers_ != nullptr && handlers_->on_wake && !stop_) {
+      try {
+        InHandler guard;
+        handlers_->on_wake();
+      } catch (const std::exception& e) {
+        spdlog::critical("stopping after an unexpected error while processing a sample: {}", e.what());
+        node.unlock();
+        request_stop(e.what(), true);
+      }
+      return;
+    }
+  }
+  wake();
+}
+
 void RunLoop::request_stop(const std::string& reason, bool failure) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -35,6 +65,10 @@ void RunLoop::run(const Handlers& handlers, SystemdNotifier& notifier) {
   auto next_tick = Clock::now();
   auto next_watchdog = Clock::now();
   const auto watchdog = notifier.watchdog_interval();
+  {
+    std::lock_guard<std::mutex> node(node_mutex_);
+    handlers_ = &handlers;
+  }
   while (!stop_) {
     try {
       const auto now = Clock::now();
@@ -42,6 +76,10 @@ void RunLoop::run(const Handlers& handlers, SystemdNotifier& notifier) {
         notifier.watchdog();
         next_watchdog = now + watchdog;
       }
+      loop_wants_node_ = true;
+      std::lock_guard<std::mutex> node(node_mutex_);
+      loop_wants_node_ = false;
+      InHandler guard;
       if (handlers.on_wake) handlers.on_wake();
       if (now >= next_tick) {
         if (handlers.on_tick) handlers.on_tick();
@@ -60,6 +98,9 @@ void RunLoop::run(const Handlers& handlers, SystemdNotifier& notifier) {
     cv_.wait_until(lock, until, [this] { return woken_; });
     woken_ = false;
   }
+  // From here on no handler runs on a listener's thread: the caller stops and deletes the node.
+  std::lock_guard<std::mutex> node(node_mutex_);
+  handlers_ = nullptr;
 }
 
 }  // namespace shipauto::runtime

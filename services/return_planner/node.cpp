@@ -12,9 +12,9 @@ namespace shipauto::return_planner {
 ReturnPlannerNode::ReturnPlannerNode(const ReturnPlannerConfig& config, runtime::RunLoop& loop)
     : config_(config),
       participant_(config.common.dds, config.common.service.name),
-      own_reader_(participant_, config.own_ship_topic, [&loop] { loop.wake(); }),
-      target_reader_(participant_, config.target_topic, [&loop] { loop.wake(); }),
-      track_reader_(participant_, config.track_topic, [&loop] { loop.wake(); }),
+      own_reader_(participant_, config.own_ship_topic, runtime::reader_callback(loop, config.replan_on_input)),
+      target_reader_(participant_, config.target_topic, runtime::reader_callback(loop, config.replan_on_input)),
+      track_reader_(participant_, config.track_topic, runtime::reader_callback(loop, config.replan_on_input)),
       plan_writer_(participant_, config.plan_topic) {
   spdlog::info("planning returns for '{}' (safe distance {:.0f} m, intercept {:.0f} deg, horizon {:.0f} s); "
                "reading {} ({}), {} ({}), {} ({}); publishing {} ({})",
@@ -47,7 +47,8 @@ void ReturnPlannerNode::drop(const check::Rejection& why) {
 
 void ReturnPlannerNode::on_wake() {
   const auto take_own = [this] {
-    own_reader_.take([this](const shipauto::OwnShipState& s, const auto&) { on_own_ship(s); });
+    own_reader_.take(
+        [this](const shipauto::OwnShipState& s, const auto& info) { on_own_ship(s, dds::reception_ns(info)); });
   };
   // Input-driven: OwnShipState last, so that its replan uses the targets and track that arrived
   // with it. Periodic: the order of old (it decides which rejection the rate-limited log names first).
@@ -58,20 +59,21 @@ void ReturnPlannerNode::on_wake() {
   if (own_ && track_ && replan_due(utc_now_ns())) replan(utc_now_ns());
 }
 
-void ReturnPlannerNode::on_own_ship(const shipauto::OwnShipState& s) {
+void ReturnPlannerNode::on_own_ship(const shipauto::OwnShipState& s, StampNs received_ns) {
   // A well-formed vessel_id of another ship is ignored without counting.
   if (!check::id("OwnShipState", "vessel_id", s.vessel_id(), true) && s.vessel_id() != config_.vessel_id) return;
   if (auto why = validate(s, utc_now_ns())) return drop(*why);
   own_ = s;
-  if (config_.replan_on_input) on_input();
+  if (config_.replan_on_input) on_input(received_ns);
 }
 
-void ReturnPlannerNode::on_input() {
+void ReturnPlannerNode::on_input(StampNs received_ns) {
   if (!track_) return;  // as the periodic path: no plan without the programmed track
   // A skipped one: the next due replan (or the next input after the interval) uses this sample.
   if (!input_gate_.pass(std::chrono::steady_clock::now())) return;
   replan(utc_now_ns());
   plan_writer_.write(*plan_);
+  processing_.record(utc_now_ns() - received_ns);
 }
 
 void ReturnPlannerNode::on_target(const shipauto::TargetTrack& s) {
@@ -230,8 +232,9 @@ void ReturnPlannerNode::on_tick() {
 void ReturnPlannerNode::on_stop() {
   if (dropped_.total() > 0) spdlog::info("samples dropped by reason: {}", dropped_.breakdown());
   if (config_.replan_on_input) {
-    spdlog::info("input-driven plans: {} written, {} skipped (planner.min_input_interval_ms {} ms)",
-                 input_gate_.passed(), input_gate_.skipped(), config_.min_input_interval_ms);
+    spdlog::info("input-driven plans: {} written, {} skipped (planner.min_input_interval_ms {} ms); OwnShipState "
+                 "received -> plan written: {}",
+                 input_gate_.passed(), input_gate_.skipped(), config_.min_input_interval_ms, processing_.describe());
   }
 }
 
@@ -248,8 +251,9 @@ std::string ReturnPlannerNode::status() const {
                      plan_->return_course_deg(), plan_->t_kk_s(), plan_->min_distance_m(), plan_->cross_track_m(),
                      planned_targets_, plans_made_,
                      config_.replan_on_input
-                         ? fmt::format(" ({} on input, {} skipped by min_input_interval_ms)", input_gate_.passed(),
-                                       input_gate_.skipped())
+                         ? fmt::format(" ({} on input, {} skipped by min_input_interval_ms; OwnShipState received "
+                                       "-> plan written: {})",
+                                       input_gate_.passed(), input_gate_.skipped(), processing_.describe())
                          : std::string(),
                      plan_writer_.written(), dropped_.summary() + runtime::rejected_by_readers(dds_rejected));
 }

@@ -15,6 +15,7 @@
 #include "common/runtime/drop_counter.hpp"
 #include "common/runtime/input_gate.hpp"
 #include "common/runtime/logging.hpp"
+#include "common/runtime/processing_time.hpp"
 #include "common/runtime/run_loop.hpp"
 #include "common/runtime/service_node.hpp"
 #include "services/return_planner/config.hpp"
@@ -39,7 +40,7 @@ class ReturnPlannerNode : public runtime::ServiceNode {
     planner::ShipState state;
     StampNs stamp_ns;
   };
-  void on_own_ship(const shipauto::OwnShipState& s);
+  void on_own_ship(const shipauto::OwnShipState& s, StampNs received_ns);
   void on_target(const shipauto::TargetTrack& s);
   void on_track(const shipauto::ProgrammedTrack& s);
   void on_other_track(const shipauto::ProgrammedTrack& s);
@@ -48,7 +49,7 @@ class ReturnPlannerNode : public runtime::ServiceNode {
   void replan(StampNs now);
   // Input-driven mode: an accepted OwnShipState; replanned and published now unless within
   // the interval (or there is no ProgrammedTrack yet).
-  void on_input();
+  void on_input(StampNs received_ns);
 
   ReturnPlannerConfig config_;
   dds::Participant participant_;
@@ -73,6 +74,7 @@ class ReturnPlannerNode : public runtime::ServiceNode {
   bool inputs_changed_ = false;
   std::uint64_t plans_made_ = 0;
   runtime::InputGate input_gate_{0};  // input-driven plans: planner.min_input_interval_ms
+  runtime::ProcessingTime processing_;  // input-driven: OwnShipState received -> plan written
 };
 
 }  // namespace shipauto::return_planner

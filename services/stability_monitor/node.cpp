@@ -40,8 +40,8 @@ bool usable(const shipauto::WaveEstimate& w) {
 StabilityMonitorNode::StabilityMonitorNode(const StabilityMonitorConfig& config, runtime::RunLoop& loop)
     : config_(config),
       participant_(config.common.dds, config.common.service.name),
-      wave_reader_(participant_, config.wave_topic, [&loop] { loop.wake(); }),
-      own_reader_(participant_, config.own_ship_topic, [&loop] { loop.wake(); }),
+      wave_reader_(participant_, config.wave_topic, runtime::reader_callback(loop, config.publish_on_input)),
+      own_reader_(participant_, config.own_ship_topic, runtime::reader_callback(loop, config.publish_on_input)),
       status_writer_(participant_, config.status_topic) {
   spdlog::info("monitoring '{}': hull L={} B={} H={} m; reading {} ({}), {} ({}); publishing {} ({}) at {} Hz",
                config.vessel_id, config.hull.length_m, config.hull.beam_m, config.hull.depth_m,
@@ -73,7 +73,8 @@ void StabilityMonitorNode::drop(InputFreshness& input, const check::Rejection& w
 
 void StabilityMonitorNode::on_wake() {
   const auto take_wave = [this] {
-    wave_reader_.take([this](const shipauto::WaveEstimate& s, const auto&) { on_wave(s); });
+    wave_reader_.take(
+        [this](const shipauto::WaveEstimate& s, const auto& info) { on_wave(s, dds::reception_ns(info)); });
   };
   const auto take_own = [this] {
     own_reader_.take([this](const shipauto::OwnShipState& s, const auto&) { on_own_ship(s); });
@@ -89,18 +90,20 @@ void StabilityMonitorNode::on_wake() {
   }
 }
 
-void StabilityMonitorNode::on_wave(const shipauto::WaveEstimate& s) {
+void StabilityMonitorNode::on_wave(const shipauto::WaveEstimate& s, StampNs received_ns) {
   // A well-formed vessel_id of another ship is ignored without counting.
   if (!check::id("WaveEstimate", "vessel_id", s.vessel_id(), true) && s.vessel_id() != config_.vessel_id) return;
   if (auto why = validate(s, utc_now_ns())) return drop(wave_fresh_, *why);
   wave_ = s;
   wave_fresh_.accept(wave_reader_.counters().deadline_missed.load());
-  if (config_.publish_on_input) on_input();
+  if (config_.publish_on_input) on_input(received_ns);
 }
 
-void StabilityMonitorNode::on_input() {
+void StabilityMonitorNode::on_input(StampNs received_ns) {
   // A skipped one: the periodic status (or the next input after the interval) uses this sample.
-  if (input_gate_.pass(std::chrono::steady_clock::now())) assess_and_publish();
+  if (!input_gate_.pass(std::chrono::steady_clock::now())) return;
+  assess_and_publish();
+  processing_.record(utc_now_ns() - received_ns);
 }
 
 void StabilityMonitorNode::on_own_ship(const shipauto::OwnShipState& s) {
@@ -199,8 +202,9 @@ void StabilityMonitorNode::assess_and_publish() {
 void StabilityMonitorNode::on_stop() {
   if (dropped_.total() > 0) spdlog::info("samples dropped by reason: {}", dropped_.breakdown());
   if (config_.publish_on_input) {
-    spdlog::info("input-driven statuses: {} written, {} skipped (monitor.min_input_interval_ms {} ms)",
-                 input_gate_.passed(), input_gate_.skipped(), config_.min_input_interval_ms);
+    spdlog::info("input-driven statuses: {} written, {} skipped (monitor.min_input_interval_ms {} ms); WaveEstimate "
+                 "received -> status written: {}",
+                 input_gate_.passed(), input_gate_.skipped(), config_.min_input_interval_ms, processing_.describe());
   }
 }
 
@@ -212,8 +216,9 @@ std::string StabilityMonitorNode::status() const {
                      last_.restoring_moment_min_Nm(), last_.restoring_moment_calm_Nm(), last_.reduction_pct(),
                      last_.inputs_fresh() ? "fresh" : "STALE", status_writer_.written(),
                      config_.publish_on_input
-                         ? fmt::format(" ({} on input, {} skipped by min_input_interval_ms)", input_gate_.passed(),
-                                       input_gate_.skipped())
+                         ? fmt::format(" ({} on input, {} skipped by min_input_interval_ms; WaveEstimate received "
+                                       "-> status written: {})",
+                                       input_gate_.passed(), input_gate_.skipped(), processing_.describe())
                          : std::string(),
                      dropped_.summary() + runtime::rejected_by_readers(wave_reader_.counters().samples_rejected +
                                                                       own_reader_.counters().samples_rejected));

@@ -15,6 +15,7 @@
 #include "common/runtime/drop_counter.hpp"
 #include "common/runtime/input_gate.hpp"
 #include "common/runtime/logging.hpp"
+#include "common/runtime/processing_time.hpp"
 #include "common/runtime/run_loop.hpp"
 #include "common/runtime/service_node.hpp"
 #include "services/stability_monitor/config.hpp"
@@ -64,13 +65,13 @@ class StabilityMonitorNode : public runtime::ServiceNode {
   std::string status() const override;
 
  private:
-  void on_wave(const shipauto::WaveEstimate& s);
+  void on_wave(const shipauto::WaveEstimate& s, StampNs received_ns);
   void on_own_ship(const shipauto::OwnShipState& s);
   void drop(InputFreshness& input, const check::Rejection& why);
   // One assessment of the latest inputs, published: the periodic and the input-driven path.
   void assess_and_publish();
   // Input-driven mode: an accepted WaveEstimate; assessed now unless within the interval.
-  void on_input();
+  void on_input(StampNs received_ns);
 
   StabilityMonitorConfig config_;
   dds::Participant participant_;
@@ -85,6 +86,7 @@ class StabilityMonitorNode : public runtime::ServiceNode {
   shipauto::StabilityStatus last_;
   bool last_fresh_ = true;
   runtime::InputGate input_gate_{0};  // input-driven statuses: monitor.min_input_interval_ms
+  runtime::ProcessingTime processing_;  // input-driven: WaveEstimate received -> status written
 };
 
 }  // namespace shipauto::stability_monitor

@@ -27,8 +27,8 @@ WaveEstimatorNode::WaveEstimatorNode(const WaveEstimatorConfig& config, runtime:
     : config_(config),
       estimator_(config.estimator, config.sensors),
       participant_(config.common.dds, config.common.service.name),
-      elevation_reader_(participant_, config.elevation_topic, [&loop] { loop.wake(); }),
-      own_reader_(participant_, config.own_ship_topic, [&loop] { loop.wake(); }),
+      elevation_reader_(participant_, config.elevation_topic, runtime::reader_callback(loop, config.publish_on_sample)),
+      own_reader_(participant_, config.own_ship_topic, runtime::reader_callback(loop, config.publish_on_sample)),
       estimate_writer_(participant_, config.estimate_topic) {
   for (std::size_t i = 0; i < config.sensors.size(); ++i) sensor_index_[config.sensors[i].id] = i;
   last_stamp_ns_.assign(config.sensors.size(), 0);
@@ -61,11 +61,12 @@ void WaveEstimatorNode::drop(const check::Rejection& why) {
 }
 
 void WaveEstimatorNode::on_wake() {
-  elevation_reader_.take([this](const shipauto::WaveElevation& s, const auto&) { on_elevation(s); });
+  elevation_reader_.take(
+      [this](const shipauto::WaveElevation& s, const auto& info) { on_elevation(s, dds::reception_ns(info)); });
   own_reader_.take([this](const shipauto::OwnShipState& s, const auto&) { on_own_ship(s); });
 }
 
-void WaveEstimatorNode::on_elevation(const shipauto::WaveElevation& s) {
+void WaveEstimatorNode::on_elevation(const shipauto::WaveElevation& s, StampNs received_ns) {
   const auto rejected = [this](const check::Rejection& why) {
     ++elevation_rejected_since_accepted_;
     last_elevation_rejection_ = why.reason;
@@ -104,10 +105,10 @@ void WaveEstimatorNode::on_elevation(const shipauto::WaveElevation& s) {
   newest_sample_ns_ = std::max(newest_sample_ns_, s.stamp_ns());
   elevation_rejected_since_accepted_ = 0;
   ++accepted_;
-  if (config_.publish_on_sample) publish_on_sample(s.stamp_ns());
+  if (config_.publish_on_sample) publish_on_sample(s.stamp_ns(), received_ns);
 }
 
-void WaveEstimatorNode::publish_on_sample(StampNs sample_stamp_ns) {
+void WaveEstimatorNode::publish_on_sample(StampNs sample_stamp_ns, StampNs received_ns) {
   // Before the first fit, or while the latest one is not TRACKING, the phase is unknown: the
   // periodic estimate alone reports the status and why.
   if (last_fit_ns_ == 0) return;
@@ -115,6 +116,7 @@ void WaveEstimatorNode::publish_on_sample(StampNs sample_stamp_ns) {
   if (!e) return;
   write_estimate(*e, sample_stamp_ns, sample_stamp_ns);
   ++on_sample_written_;
+  processing_.record(utc_now_ns() - received_ns);
 }
 
 void WaveEstimatorNode::on_own_ship(const shipauto::OwnShipState& s) {
@@ -171,6 +173,10 @@ void WaveEstimatorNode::write_estimate(const wave::Estimate& e, StampNs stamp_ns
 
 void WaveEstimatorNode::on_stop() {
   if (dropped_.total() > 0) spdlog::info("samples dropped by reason: {}", dropped_.breakdown());
+  if (config_.publish_on_sample) {
+    spdlog::info("input-driven estimates: {} written; WaveElevation received -> estimate written: {}",
+                 on_sample_written_, processing_.describe());
+  }
 }
 
 std::string WaveEstimatorNode::status() const {
@@ -182,7 +188,9 @@ std::string WaveEstimatorNode::status() const {
                      dropped_.summary() + runtime::rejected_by_readers(elevation_reader_.counters().samples_rejected +
                                                                       own_reader_.counters().samples_rejected),
                      estimate_writer_.written(),
-                     config_.publish_on_sample ? fmt::format(" ({} of them on samples)", on_sample_written_) : "");
+                     config_.publish_on_sample ? fmt::format(" ({} of them on samples; WaveElevation received -> estimate written: {})",
+                                                     on_sample_written_, processing_.describe())
+                                       : "");
 }
 
 }  // namespace shipauto::wave_estimator

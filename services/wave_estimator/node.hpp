@@ -15,6 +15,7 @@
 #include "common/core/sample_check.hpp"
 #include "common/runtime/drop_counter.hpp"
 #include "common/runtime/logging.hpp"
+#include "common/runtime/processing_time.hpp"
 #include "common/runtime/run_loop.hpp"
 #include "common/runtime/service_node.hpp"
 #include "services/wave_estimator/config.hpp"
@@ -36,11 +37,11 @@ class WaveEstimatorNode : public runtime::ServiceNode {
   std::string status() const override;
 
  private:
-  void on_elevation(const shipauto::WaveElevation& sample);
+  void on_elevation(const shipauto::WaveElevation& sample, StampNs received_ns);
   void on_own_ship(const shipauto::OwnShipState& sample);
   void drop(const check::Rejection& why);
   // Input-driven mode: the latest fit carried to the accepted sample's stamp, written now.
-  void publish_on_sample(StampNs sample_stamp_ns);
+  void publish_on_sample(StampNs sample_stamp_ns, StampNs received_ns);
   void write_estimate(const wave::Estimate& e, StampNs stamp_ns, StampNs source_stamp_ns);
   double to_model_time(StampNs stamp) const { return ns_to_s(stamp - epoch_ns_); }
 
@@ -65,6 +66,7 @@ class WaveEstimatorNode : public runtime::ServiceNode {
   wave::Estimate last_;
   StampNs last_fit_ns_ = 0;               // the time last_ (the latest fit) refers to
   std::uint64_t on_sample_written_ = 0;   // input-driven estimates written
+  runtime::ProcessingTime processing_;    // input-driven: WaveElevation received -> estimate written
 };
 
 }  // namespace shipauto::wave_estimator
