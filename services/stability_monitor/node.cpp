@@ -149,7 +149,7 @@ void StabilityMonitorNode::assess_and_publish() {
                                     wave_->reason().empty() ? "estimator not tracking" : wave_->reason())
                       : "no wave estimate yet: assessed in calm water";
   }
-  const stability::Assessment a = stability::assess(hull, heel_rad, wave, since_stamp_s, config_.assessment, config_.water);
+  const stability::Assessment a = stability::assess(hull, heel_rad, wave, since_stamp_s, config_.assessment, config_.water, &assess_cache_);
 
   shipauto::StabilityStatus out;
   out.vessel_id(config_.vessel_id);
@@ -203,8 +203,9 @@ void StabilityMonitorNode::on_stop() {
   if (dropped_.total() > 0) spdlog::info("samples dropped by reason: {}", dropped_.breakdown());
   if (config_.publish_on_input) {
     spdlog::info("input-driven statuses: {} written, {} skipped (monitor.min_input_interval_ms {} ms); WaveEstimate "
-                 "received -> status written: {}",
-                 input_gate_.passed(), input_gate_.skipped(), config_.min_input_interval_ms, processing_.describe());
+                 "received -> status written: {}; sweeps over phase: {} computed, {} reused",
+                 input_gate_.passed(), input_gate_.skipped(), config_.min_input_interval_ms, processing_.describe(),
+                 assess_cache_.misses(), assess_cache_.hits());
   }
 }
 

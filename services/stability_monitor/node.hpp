@@ -86,6 +86,7 @@ class StabilityMonitorNode : public runtime::ServiceNode {
   shipauto::StabilityStatus last_;
   bool last_fresh_ = true;
   runtime::InputGate input_gate_{0};  // input-driven statuses: monitor.min_input_interval_ms
+  stability::AssessmentCache assess_cache_;  // sweeps over phase of an unchanged sea state, reused
   runtime::ProcessingTime processing_;  // input-driven: WaveEstimate received -> status written
 };
 

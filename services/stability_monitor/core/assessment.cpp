@@ -146,9 +146,28 @@ Level level_for(double reduction_pct, double moment_min_Nm, const AssessmentSett
   return Level::kNormal;
 }
 
+double AssessmentCache::minimum_over_phase(const Hull& hull, double heel_rad, double amplitude_m,
+                                           double wavelength_m, const Water& water) {
+  const std::array<double, 9> key{hull.length_m, hull.beam_m,   hull.depth_m,        hull.draft_m,       heel_rad,
+                                  amplitude_m,   wavelength_m, water.density_kgpm3, water.gravity_mps2};
+  for (const Entry& e : entries_) {
+    if (e.used && e.key == key) {
+      ++hits_;
+      return e.moment_Nm;
+    }
+  }
+  ++misses_;
+  Entry& slot = entries_[next_];
+  next_ = (next_ + 1) % kSlots;
+  slot.key = key;
+  slot.moment_Nm = stability::minimum_over_phase(hull, heel_rad, amplitude_m, wavelength_m, water).moment_Nm;
+  slot.used = true;
+  return slot.moment_Nm;
+}
+
 Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
                   double seconds_since_wave_stamp, const AssessmentSettings& settings,
-                  const Water& water) {
+                  const Water& water, AssessmentCache* cache) {
   if (auto e = validate(hull)) return invalid_assessment(*e);
   if (auto e = validate_heel(heel_rad)) return invalid_assessment(*e);
   if (auto e = validate(wave)) return invalid_assessment(*e);
@@ -181,7 +200,11 @@ Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
   const double lam = out.effective_wavelength_m;
   out.moment_now_Nm = restoring_moment(hull, abs_heel, {amp, lam, out.effective_phase_rad}, water);
   out.moment_calm_Nm = calm_water_moment(hull, abs_heel, water);
-  out.moment_min_Nm = minimum_over_phase(hull, abs_heel, amp, lam, water).moment_Nm;
+  const auto min_over_phase = [&](double heel) {
+    return cache != nullptr ? cache->minimum_over_phase(hull, heel, amp, lam, water)
+                            : minimum_over_phase(hull, heel, amp, lam, water).moment_Nm;
+  };
+  out.moment_min_Nm = min_over_phase(abs_heel);
   out.current_heel_judged = abs_heel >= settings.min_current_heel_rad && out.moment_calm_Nm > 0.0;
   out.reduction_pct =
       out.current_heel_judged ? reduction(out.moment_calm_Nm, out.moment_min_Nm) : kNaN;
@@ -198,7 +221,7 @@ Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
     HeelAssessment h{};
     h.heel_rad = ref;
     h.moment_calm_Nm = calm_water_moment(hull, ref, water);
-    h.moment_min_Nm = minimum_over_phase(hull, ref, amp, lam, water).moment_Nm;
+    h.moment_min_Nm = min_over_phase(ref);
     h.reduction_pct = reduction(h.moment_calm_Nm, h.moment_min_Nm);
     h.level = level_for(h.reduction_pct, h.moment_min_Nm, settings);
     out.reference.push_back(h);

@@ -38,8 +38,11 @@
 // starts with "invalid input:".
 //
 // Cost: 2 + 2 × (number of heels) model sweeps of ~150 evaluations, i.e. well under a
-// millisecond for the default three reference heels.
+// millisecond for the default three reference heels (about 93 us measured); with an
+// AssessmentCache and an unchanged sea state, draft and heel, a few microseconds.
 
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -127,8 +130,37 @@ Level level_for(double reduction_pct, double moment_min_Nm, const AssessmentSett
 double encounter_frequency(double wavelength_m, double speed_mps, double relative_heading_rad,
                            double gravity_mps2 = 9.81);
 
+// Memo of assess()'s expensive part, the sweeps of M_x over phase (minimum_over_phase, ~24 us
+// each, one per judged heel), for a caller that assesses the same sea state again and again:
+// the monitor's input-driven statuses, one per WaveEstimate, where consecutive estimates
+// carry the same A and λ from one fit and only a new phase, and the reference heels do not
+// change. A sweep is reused only when all its arguments (hull with draft, heel, A, λ_eff,
+// water) are equal to those of a stored one, bit for bit, so assess() with a cache returns
+// exactly what it returns without one. Fixed size (16 sweeps, the oldest replaced), no
+// allocation; not thread-safe (one per caller).
+class AssessmentCache {
+ public:
+  double minimum_over_phase(const Hull& hull, double heel_rad, double amplitude_m, double wavelength_m,
+                            const Water& water);
+  std::uint64_t hits() const { return hits_; }
+  std::uint64_t misses() const { return misses_; }
+
+ private:
+  static constexpr std::size_t kSlots = 16;
+  struct Entry {
+    std::array<double, 9> key{};
+    double moment_Nm = 0.0;
+    bool used = false;
+  };
+  std::array<Entry, kSlots> entries_{};
+  std::size_t next_ = 0;
+  std::uint64_t hits_ = 0;
+  std::uint64_t misses_ = 0;
+};
+
+// `cache` (optional): see AssessmentCache; the result does not depend on it.
 Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
                   double seconds_since_wave_stamp, const AssessmentSettings& settings,
-                  const Water& water = {});
+                  const Water& water = {}, AssessmentCache* cache = nullptr);
 
 }  // namespace shipauto::stability

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 namespace shipauto::stability {
@@ -284,6 +285,86 @@ TEST(EncounterFrequency, DeepWaterDispersionEquationsThreeAndFour) {
   EXPECT_NEAR(encounter_frequency(150.0, 7.5, M_PI / 2), k * c, 1e-12);                    // beam seas
   EXPECT_NEAR(encounter_frequency(150.0, 7.5, M_PI), k * (c - 7.5), 1e-12);                // following
   EXPECT_LT(encounter_frequency(150.0, 20.0, M_PI), 0.0);                                  // overtaking the waves
+}
+
+// The cache must not change a single bit of the result; it only skips a sweep whose
+// arguments equal a stored one's. A sequence as the input-driven monitor sees it: the same
+// fit with new phases, a heel that changes now and then, a new fit, a new draft, beam seas.
+TEST(AssessmentCache, ResultsAreBitIdenticalToAssessWithoutACache) {
+  const auto same_bits = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  const auto expect_identical = [&](const Assessment& a, const Assessment& b, int step) {
+    SCOPED_TRACE("step " + std::to_string(step));
+    EXPECT_TRUE(same_bits(a.moment_now_Nm, b.moment_now_Nm));
+    EXPECT_TRUE(same_bits(a.moment_min_Nm, b.moment_min_Nm));
+    EXPECT_TRUE(same_bits(a.moment_calm_Nm, b.moment_calm_Nm));
+    EXPECT_TRUE(same_bits(a.reduction_pct, b.reduction_pct));
+    EXPECT_TRUE(same_bits(a.phase_now_rad, b.phase_now_rad));
+    EXPECT_TRUE(same_bits(a.effective_wavelength_m, b.effective_wavelength_m));
+    EXPECT_TRUE(same_bits(a.effective_phase_rad, b.effective_phase_rad));
+    ASSERT_EQ(a.reference.size(), b.reference.size());
+    for (std::size_t i = 0; i < a.reference.size(); ++i) {
+      EXPECT_TRUE(same_bits(a.reference[i].moment_min_Nm, b.reference[i].moment_min_Nm));
+      EXPECT_TRUE(same_bits(a.reference[i].moment_calm_Nm, b.reference[i].moment_calm_Nm));
+      EXPECT_TRUE(same_bits(a.reference[i].reduction_pct, b.reference[i].reduction_pct));
+      EXPECT_EQ(a.reference[i].level, b.reference[i].level);
+    }
+    EXPECT_EQ(a.level, b.level);
+    EXPECT_EQ(a.reason, b.reason);
+    EXPECT_EQ(a.valid, b.valid);
+  };
+  const AssessmentSettings settings;  // three reference heels
+  AssessmentCache cache;
+  Hull hull = kShip;
+  double heel = deg(12);
+  WaveState wave{3.0, 150.0, deg(30), 0.0, 0.5};
+  std::uint64_t expected_misses = 0;
+  for (int step = 0; step < 200; ++step) {
+    wave.phase_rad = 0.137 * step;  // a new phase every time: never a reason to recompute
+    std::uint64_t new_sweeps = 0;
+    if (step == 0) new_sweeps = 4;  // current heel + 3 reference heels
+    if (step % 10 == 5) {           // only the current heel's sweep
+      heel += deg(0.5);
+      new_sweeps = 1;
+    }
+    if (step == 50) {  // a new fit
+      wave.amplitude_m = 3.5;
+      new_sweeps = 4;
+    }
+    if (step == 100) {  // a new draft
+      hull.draft_m = 4.2;
+      new_sweeps = 4;
+    }
+    if (step == 150) {  // near beam seas: a capped λ_eff
+      wave.relative_heading_rad = deg(89);
+      new_sweeps = 4;
+    }
+    const double since = 0.01 * (step % 7);
+    const Assessment with = assess(hull, heel, wave, since, settings, {}, &cache);
+    const Assessment without = assess(hull, heel, wave, since, settings, {});
+    expect_identical(with, without, step);
+    expected_misses += new_sweeps;
+    EXPECT_EQ(cache.misses(), expected_misses) << "step " << step;
+  }
+  EXPECT_EQ(cache.hits() + cache.misses(), 200u * 4u);
+  EXPECT_GT(cache.hits(), 700u);
+}
+
+// More distinct sweeps than slots: the oldest are replaced and recomputed, still exact.
+TEST(AssessmentCache, MoreSweepsThanSlotsStayExact) {
+  AssessmentCache cache;
+  const Water water;
+  for (int round = 0; round < 3; ++round) {
+    for (int i = 0; i < 40; ++i) {
+      const double heel = deg(1.0 + i);
+      const double direct = minimum_over_phase(kShip, heel, 2.0, 120.0, water).moment_Nm;
+      EXPECT_EQ(cache.minimum_over_phase(kShip, heel, 2.0, 120.0, water), direct);
+    }
+  }
+  EXPECT_EQ(cache.misses(), 120u);  // 40 distinct keys cycled through 16 slots: never a hit
+  EXPECT_EQ(cache.hits(), 0u);
+  EXPECT_EQ(cache.minimum_over_phase(kShip, deg(40.0), 2.0, 120.0, water),
+            minimum_over_phase(kShip, deg(40.0), 2.0, 120.0, water).moment_Nm);
+  EXPECT_EQ(cache.hits(), 1u);  // the newest key is still there
 }
 
 }  // namespace shipauto::stability
