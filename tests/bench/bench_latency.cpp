@@ -38,6 +38,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <signal.h>
@@ -94,6 +95,7 @@ constexpr int kCycloneDomain = 227;
 constexpr int kWaveDomain = 228;
 constexpr int kPlanDomain = 229;
 constexpr int kWarmupRoundTrips = 200;
+constexpr int kPacedWarmupRoundTrips = 10;
 
 // Children (pong side, ddsperf, services) are killed when the bench is interrupted: their pids
 // are registered here and SIGINT/SIGTERM kill them (kill() is async-signal-safe). Normal exits
@@ -230,6 +232,11 @@ struct Variant {
   std::optional<bool> hb_piggyback;  // forced on/off (unset: what the QoS says)
   double hb_period_ms = 0;         // writer heartbeatPeriod (0: the QoS's)
   bool best_effort = false;        // reference only: the issue asks for RELIABLE
+  // The services' output topics (WaveEstimate, StabilityStatus, ReturnPlan) carry a deadline,
+  // a liveliness lease and TRANSIENT_LOCAL durability; the inputs measured above do not.
+  double deadline_ms = 0;          // both sides (0: none)
+  double lease_ms = 0;             // AUTOMATIC liveliness lease, both sides (0: infinite)
+  bool transient_local = false;
 };
 
 std::vector<Variant> all_variants() {
@@ -272,6 +279,14 @@ std::vector<Variant> all_variants() {
   add("best-effort", "ours, BEST_EFFORT (reference only: not reliable)", [](Variant& x) { x.best_effort = true; });
   add("no-intraprocess", "ours, library intraprocess delivery off", [](Variant& x) { x.no_intraprocess = true; });
   add("max-blocking-0", "ours, reliability max_blocking_time 0", [](Variant& x) { x.zero_blocking = true; });
+  add("deadline", "ours, deadline 1000 ms (as WaveEstimate)", [](Variant& x) { x.deadline_ms = 1000; });
+  add("lease", "ours, liveliness lease 2000 ms (as WaveEstimate)", [](Variant& x) { x.lease_ms = 2000; });
+  add("transient-local", "ours, TRANSIENT_LOCAL (as WaveEstimate)", [](Variant& x) { x.transient_local = true; });
+  add("output-topic", "ours, deadline 1000 ms + lease 2000 ms + TRANSIENT_LOCAL (a service output)", [](Variant& x) {
+    x.deadline_ms = 1000;
+    x.lease_ms = 2000;
+    x.transient_local = true;
+  });
   add("bounded", "ours, bounded raw type of the same size, data-sharing off", [](Variant& x) { x.fixed_type = true; });
   add("bounded-datasharing", "ours, bounded raw type, data-sharing AUTO (on)", [](Variant& x) {
     x.fixed_type = true;
@@ -365,10 +380,19 @@ void apply_common(const Variant& v, Qos& qos) {
   }
 }
 
+// The kind's topic settings with the variant's deadline, lease and durability.
+config::TopicSettings variant_topic(const Variant& v, const Kind& k) {
+  config::TopicSettings t = k.topic;
+  if (v.deadline_ms > 0) t.deadline_ms = v.deadline_ms;
+  if (v.lease_ms > 0) t.liveliness_lease_ms = v.lease_ms;
+  if (v.transient_local) t.durability = config::Durability::kTransientLocal;
+  return t;
+}
+
 fdds::DataWriterQos variant_writer_qos(const Variant& v, const Kind& k) {
   fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
   if (!v.fastdds_defaults) {
-    qos = shipauto::dds::writer_qos(k.topic);
+    qos = shipauto::dds::writer_qos(variant_topic(v, k));
     shipauto::dds::apply_writer_settings(config::DdsSettings{}, qos);  // as dds::Writer does
   }
   qos.reliability().kind = v.best_effort ? fdds::BEST_EFFORT_RELIABILITY_QOS : fdds::RELIABLE_RELIABILITY_QOS;
@@ -393,7 +417,7 @@ fdds::DataWriterQos variant_writer_qos(const Variant& v, const Kind& k) {
 }
 
 fdds::DataReaderQos variant_reader_qos(const Variant& v, const Kind& k) {
-  fdds::DataReaderQos qos = v.fastdds_defaults ? fdds::DATAREADER_QOS_DEFAULT : shipauto::dds::reader_qos(k.topic);
+  fdds::DataReaderQos qos = v.fastdds_defaults ? fdds::DATAREADER_QOS_DEFAULT : shipauto::dds::reader_qos(variant_topic(v, k));
   qos.reliability().kind = v.best_effort ? fdds::BEST_EFFORT_RELIABILITY_QOS : fdds::RELIABLE_RELIABILITY_QOS;
   if (v.fastdds_defaults) return qos;
   apply_common(v, qos);
@@ -579,6 +603,7 @@ struct HopResult {
   Stats rtt;
   int resends = 0;
   bool data_sharing_seen = false;
+  double paced_hz = 0;  // 0: back to back
   std::string error;
 };
 
@@ -593,8 +618,14 @@ int count_datasharing_segments() {
 
 class PingRun {
  public:
-  PingRun(const Variant& v, const Kind& k, PingParticipant& part, int round_trips)
-      : v_(v), k_(k), total_(round_trips + kWarmupRoundTrips) {
+  // paced_hz > 0: one ping per period (as the pipeline's inputs come) instead of the next
+  // ping on each pong; a hop then includes waking an idle process, as in the pipeline.
+  PingRun(const Variant& v, const Kind& k, PingParticipant& part, int round_trips, double paced_hz = 0)
+      : v_(v),
+        k_(k),
+        total_(round_trips + (paced_hz > 0 ? kPacedWarmupRoundTrips : kWarmupRoundTrips)),
+        warmup_(paced_hz > 0 ? kPacedWarmupRoundTrips : kWarmupRoundTrips),
+        paced_hz_(paced_hz) {
     rtts_.reserve(static_cast<std::size_t>(total_));
     type_ = type_for(v, k);
     endpoint_ = std::make_unique<Endpoint>(
@@ -624,13 +655,27 @@ class PingRun {
     }
     std::this_thread::sleep_for(300ms);  // "matched" here is not yet "matched" on the pong side
     const int ds_before = count_datasharing_segments();
-    {
+    if (paced_hz_ > 0) {
+      const auto period = std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / paced_hz_));
+      auto next = Clock::now();
+      for (int i = 0; i < total_; ++i) {
+        next += period;
+        std::this_thread::sleep_until(next);
+        std::unique_lock<std::mutex> lock(mutex_);
+        const std::size_t before = rtts_.size();
+        send_locked();
+        if (!done_.wait_for(lock, 500ms, [&] { return rtts_.size() != before; }) && ++r.resends > 20) {
+          r.error = "stalled (" + std::to_string(rtts_.size()) + " round trips)";
+          break;
+        }
+      }
+    } else {
       std::lock_guard<std::mutex> lock(mutex_);
       send_locked();
     }
     std::unique_lock<std::mutex> lock(mutex_);
     const auto start = Clock::now();
-    while (static_cast<int>(rtts_.size()) < total_) {
+    while (paced_hz_ <= 0 && static_cast<int>(rtts_.size()) < total_) {
       const std::size_t before = rtts_.size();
       done_.wait_for(lock, 500ms, [&] { return static_cast<int>(rtts_.size()) >= total_ || rtts_.size() != before; });
       if (rtts_.size() == before && static_cast<int>(rtts_.size()) < total_) {
@@ -643,7 +688,7 @@ class PingRun {
       }
     }
     r.data_sharing_seen = count_datasharing_segments() > ds_before || (v_.data_sharing && ds_before > 0);
-    std::vector<double> measured(rtts_.begin() + std::min<std::ptrdiff_t>(kWarmupRoundTrips, rtts_.size()), rtts_.end());
+    std::vector<double> measured(rtts_.begin() + std::min<std::ptrdiff_t>(warmup_, rtts_.size()), rtts_.end());
     r.rtt = stats_of(std::move(measured));
     stopped_ = true;
     return r;
@@ -670,13 +715,15 @@ class PingRun {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stopped_ || get_stamp(v_, k_, sample) != outstanding_) return;  // a late answer to a resent ping
     rtts_.push_back(static_cast<double>(now - outstanding_) * 1e-3);
-    if (static_cast<int>(rtts_.size()) < total_) send_locked();
+    if (paced_hz_ <= 0 && static_cast<int>(rtts_.size()) < total_) send_locked();
     done_.notify_one();
   }
 
   Variant v_;
   Kind k_;
   int total_;
+  int warmup_;
+  double paced_hz_;
   fdds::TypeSupport type_;
   std::unique_ptr<Endpoint> endpoint_;
   std::unique_ptr<FixedSample> fixed_;
@@ -709,7 +756,9 @@ struct Options {
   std::string dir;
 };
 
-std::vector<HopResult> measure_variant(const Options& o, const Variant& v) {
+// Each sample kind back to back, or (paces non-empty) at each (rate, round trips) of paces.
+std::vector<HopResult> measure_variant(const Options& o, const Variant& v,
+                                       const std::vector<std::pair<double, int>>& paces = {}) {
   std::vector<HopResult> out;
   const std::string log = o.dir + "/pong-" + v.name + ".log";
   auto pong_process = spawn({o.self, "--pong", v.name}, log);
@@ -717,8 +766,16 @@ std::vector<HopResult> measure_variant(const Options& o, const Variant& v) {
   try {
     PingParticipant part(v, "bench-latency-ping");
     for (const auto& k : kinds()) {
-      PingRun run(v, k, part, o.round_trips);
-      out.push_back(run.run());
+      if (paces.empty()) {
+        PingRun run(v, k, part, o.round_trips);
+        out.push_back(run.run());
+      }
+      for (const auto& [hz, n] : paces) {
+        PingRun run(v, k, part, n, hz);
+        HopResult r = run.run();
+        r.paced_hz = hz;
+        out.push_back(r);
+      }
     }
   } catch (const std::exception& e) {
     HopResult r;
@@ -742,6 +799,7 @@ void print_hops(const std::vector<HopResult>& results) {
     std::string notes;
     if (r.resends > 0) notes += std::to_string(r.resends) + " resent ";
     if (r.data_sharing_seen) notes += "data-sharing segment seen";
+    if (r.paced_hz > 0) notes += fmt::format("paced {:g} Hz, {} round trips ", r.paced_hz, r.rtt.n);
     std::printf("  %-20s %-14s %5u %7.1f us %7.1f us %7.0f us %8.1f us %8.1f us %s\n", r.variant.c_str(),
                 r.kind.c_str(), r.bytes, r.rtt.p50, r.rtt.p99, r.rtt.max, r.rtt.p50 / 2, r.rtt.p99 / 2, notes.c_str());
   }
@@ -753,13 +811,16 @@ void print_hops(const std::vector<HopResult>& results) {
 
 struct CycloneResult {
   std::uint32_t size = 0;
+  double rate_hz = 0;  // 0: back to back
   Stats rtt;
   std::string error;
 };
 
-CycloneResult run_ddsperf(const Options& o, std::uint32_t size, int seconds) {
+// rate_hz > 0: "ping R Hz" (one ping per period) instead of a ping per pong.
+CycloneResult run_ddsperf(const Options& o, std::uint32_t size, int seconds, double rate_hz = 0) {
   CycloneResult r;
   r.size = size;
+  r.rate_hz = rate_hz;
   const std::string ddsperf = "/usr/bin/ddsperf";
   if (access(ddsperf.c_str(), X_OK) != 0) {
     r.error = "/usr/bin/ddsperf missing (apt-get install cyclonedds-tools)";
@@ -770,7 +831,11 @@ CycloneResult run_ddsperf(const Options& o, std::uint32_t size, int seconds) {
   auto pong_process = spawn({ddsperf, "-i", dom, "-D", std::to_string(seconds + 10), "pong"}, pong_log);
   Process& pong = *pong_process;
   std::this_thread::sleep_for(300ms);
-  auto ping_process = spawn({ddsperf, "-i", dom, "-D", std::to_string(seconds), "ping", "size", std::to_string(size)}, ping_log);
+  std::vector<std::string> ping_args{ddsperf, "-i", dom, "-D", std::to_string(seconds), "ping"};
+  if (rate_hz > 0) ping_args.push_back(fmt::format("{:g}Hz", rate_hz));
+  ping_args.push_back("size");
+  ping_args.push_back(std::to_string(size));
+  auto ping_process = spawn(ping_args, ping_log);
   Process& ping = *ping_process;
   if (!ping.wait(std::chrono::seconds(seconds + 15))) {
     ping.kill_hard();
@@ -929,6 +994,18 @@ shipauto::OwnShipState own_at(std::int64_t stamp) {
   return s;
 }
 
+// The services' own share (runtime::ProcessingTime, their stop lines), over a whole section.
+std::vector<std::string> g_processing_lines;
+void keep_processing_lines(const std::string& service, const Process& p) {
+  std::istringstream in(p.log());
+  for (std::string line; std::getline(in, line);) {
+    const auto at = line.find("input-driven ");
+    if (at != std::string::npos && line.find("received ->") != std::string::npos) {
+      g_processing_lines.push_back(service + ": " + line.substr(at));
+    }
+  }
+}
+
 std::vector<PipelineResult> run_wave_pipeline(const Options& o, const std::vector<std::pair<double, int>>& runs) {
   std::vector<PipelineResult> out;
   auto fail = [&](const std::string& note) {
@@ -965,7 +1042,7 @@ std::vector<PipelineResult> run_wave_pipeline(const Options& o, const std::vecto
   config::TopicSettings own_topic = topic("OwnShipState", false, 5);
   own_topic.deadline_ms = 500;
   shipauto::dds::Writer<shipauto::OwnShipStatePubSubType> own_writer(participant, own_topic);
-  Arrivals arrivals;
+  Arrivals arrivals, estimate_arrivals;  // StabilityStatus and, the first stage, WaveEstimate
   std::atomic<int> tracking{0};
   std::unique_ptr<shipauto::dds::Reader<shipauto::StabilityStatusPubSubType>> status_reader;
   std::unique_ptr<shipauto::dds::Reader<shipauto::WaveEstimatePubSubType>> estimate_reader;
@@ -981,6 +1058,7 @@ std::vector<PipelineResult> run_wave_pipeline(const Options& o, const std::vecto
         if (!readers_ready) return;
         estimate_reader->take([&](const shipauto::WaveEstimate& e, const auto&) {
           tracking = e.status() == shipauto::WAVE_TRACKING ? 1 : 0;
+          estimate_arrivals.arrive(e.source_stamp_ns());
         });
       });
   readers_ready = true;
@@ -1006,7 +1084,11 @@ std::vector<PipelineResult> run_wave_pipeline(const Options& o, const std::vecto
     e.elevation_m(elevation(s, static_cast<double>(stamp - t0) * 1e-9));
     e.sensor_x_m(s.x_m);
     e.sensor_y_m(s.y_m);
-    if (timed) arrivals.write(stamp, steady_ns());
+    if (timed) {
+      const std::int64_t t = steady_ns();
+      arrivals.write(stamp, t);
+      estimate_arrivals.write(stamp, t);
+    }
     elevation_writer.write(e);
     last_stamp = stamp;
   };
@@ -1036,6 +1118,7 @@ std::vector<PipelineResult> run_wave_pipeline(const Options& o, const std::vecto
     r.transfers = 3;
     r.brief_hops = 2;
     arrivals.clear();
+    estimate_arrivals.clear();
     const auto period = std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / rate));
     auto next = Clock::now();
     int own_every = std::max(1, static_cast<int>(rate / 10));  // OwnShipState at 10 Hz (the monitor's deadline is 500 ms)
@@ -1051,7 +1134,15 @@ std::vector<PipelineResult> run_wave_pipeline(const Options& o, const std::vecto
     r.latency = stats_of(arrivals.latencies_us());
     if (static_cast<int>(r.latency.n) < n) r.note = std::to_string(n - static_cast<int>(r.latency.n)) + " without a status";
     if (!monitor->running() || !estimator->running()) r.note += " (a service died)";
+    // The first stage alone: bench -> estimator -> bench.
+    PipelineResult stage = r;
+    stage.path = "  of which WaveElevation -> WaveEstimate";
+    stage.transfers = 2;
+    stage.brief_hops = 1;
+    stage.latency = stats_of(estimate_arrivals.latencies_us());
+    stage.note = static_cast<int>(stage.latency.n) < n ? std::to_string(n - static_cast<int>(stage.latency.n)) + " without an estimate" : "";
     out.push_back(r);
+    out.push_back(stage);
   }
   status_reader.reset();
   estimate_reader.reset();
@@ -1059,6 +1150,8 @@ std::vector<PipelineResult> run_wave_pipeline(const Options& o, const std::vecto
     if (!p->terminate(5s)) p->kill_hard();
     forget(*p);
   }
+  keep_processing_lines("estimator", *estimator);
+  keep_processing_lines("monitor", *monitor);
   return out;
 }
 
@@ -1168,36 +1261,41 @@ std::vector<PipelineResult> run_plan_pipeline(const Options& o, const std::vecto
   plan_reader.reset();
   if (!planner->terminate(5s)) planner->kill_hard();
   forget(*planner);
+  keep_processing_lines("planner", *planner);
   return out;
 }
 
-// `hop`: sample kind -> RTT of the raw hop (section a), listener ("ours") and hand-off.
+// `hop`: sample kind -> RTT of the raw hop back to back (section a); `paced`: "kind@rate" ->
+// RTT of the raw hop paced at the pipeline's input rate (section a2), which the verdict uses.
 void print_pipeline(const std::vector<PipelineResult>& results, const std::map<std::string, Stats>& hop,
-                    const std::map<std::string, Stats>& handoff) {
-  std::printf("  %-34s %6s %6s %9s %9s %9s %5s %13s %13s %13s\n", "path", "rate", "n", "p50", "p99", "max", "hops",
-              "p99-hops", "p99-hops(ho)", "p99-hops(br)");
+                    const std::map<std::string, Stats>& paced) {
+  std::printf("  %-40s %6s %6s %9s %9s %9s %5s %13s %13s %13s\n", "path", "rate", "n", "p50", "p99", "max", "hops",
+              "p99-hops(b2b)", "p99-hops", "p99-hops(br)");
   auto hop99 = [](const std::map<std::string, Stats>& m, const std::string& k) {
     const auto it = m.find(k);
     return it != m.end() ? it->second.p99 / 2 : NAN;
   };
-  std::vector<std::string> verdicts;
   for (const auto& r : results) {
     if (r.latency.n == 0) {
-      std::printf("  %-34s %4.0f Hz %6d  %s\n", r.path.c_str(), r.rate_hz, r.written, r.note.empty() ? "no data" : r.note.c_str());
+      std::printf("  %-40s %4.0f Hz %6d  %s\n", r.path.c_str(), r.rate_hz, r.written, r.note.empty() ? "no data" : r.note.c_str());
       continue;
     }
-    const std::string input = r.path.substr(0, r.path.find(' '));
-    const double minus = r.latency.p99 - r.transfers * hop99(hop, input);
-    const double minus_handoff = r.latency.p99 - r.transfers * hop99(handoff, input);
-    const double minus_brief = r.latency.p99 - r.brief_hops * hop99(hop, input);
-    std::printf("  %-34s %4.0f Hz %6zu %7.0f us %7.0f us %7.0f us %5d %10.0f us %10.0f us %10.0f us  %s %s\n",
-                r.path.c_str(), r.rate_hz, r.latency.n, r.latency.p50, r.latency.p99, r.latency.max, r.transfers, minus,
-                minus_handoff, minus_brief, std::isnan(minus) ? "(no hop figure)" : (minus <= 200 ? "goal met" : "goal NOT met"),
-                r.note.c_str());
+    const std::string input = r.path.find("WaveElevation") != std::string::npos ? "WaveElevation" : "OwnShipState";
+    const std::string at_rate = fmt::format("{}@{:g}", input, r.rate_hz);
+    const double minus_b2b = r.latency.p99 - r.transfers * hop99(hop, input);
+    const double minus = r.latency.p99 - r.transfers * hop99(paced, at_rate);
+    const double minus_brief = r.latency.p99 - r.brief_hops * hop99(paced, at_rate);
+    std::printf("  %-40s %4.0f Hz %6zu %7.0f us %7.0f us %7.0f us %5d %10.0f us %10.0f us %10.0f us  %s %s\n",
+                r.path.c_str(), r.rate_hz, r.latency.n, r.latency.p50, r.latency.p99, r.latency.max, r.transfers,
+                minus_b2b, minus, minus_brief,
+                std::isnan(minus) ? "(no hop figure)" : (minus <= 200 ? "goal met" : "goal NOT met"), r.note.c_str());
   }
   std::printf("  hops: DDS transfers on the measured path, bench -> service(s) -> bench; p99-hops charges each at the\n"
-              "  one-hop p99 of 'ours' (listener), (ho) at that of 'ours-handoff' (the services' listener -> loop\n"
-              "  thread pattern), (br) charges only the brief's count (2 and 1). Goal: <= 200 us at p99.\n");
+              "  one-hop p99 of 'ours' paced at the same rate (a2), (b2b) at the back-to-back one (a), (br) charges\n"
+              "  only the brief's count (2 and 1) at the paced one. Goal: p99-hops <= 200 us.\n");
+  std::printf("  the services' own time, from Fast DDS receiving the input to the output written (both rates and\n"
+              "  the warm-up; their stop lines):\n");
+  for (const auto& line : g_processing_lines) std::printf("    %s\n", line.c_str());
   std::fflush(stdout);
 }
 
@@ -1324,6 +1422,33 @@ int main(int argc, char** argv) {
     }
   }
 
+  // a2) one hop at the pipeline's input rates: an idle process woken per sample, as in c).
+  std::map<std::string, Stats> paced_hop;  // "kind@rate" -> RTT
+  if (want("pipeline") || want("raw")) {
+    const int n10 = o.quick ? 50 : 300, n100 = o.quick ? 300 : 2000;
+    std::printf("\na2) one hop paced at the pipeline's input rates (ours, Fast DDS; Cyclone ddsperf ping R Hz)\n");
+    std::vector<HopResult> paced = measure_variant(o, *find_variant("ours"), {{10.0, n10}, {100.0, n100}});
+    print_hops(paced);
+    for (const auto& r : paced) {
+      if (r.error.empty()) paced_hop[fmt::format("{}@{:g}", r.kind, r.paced_hz)] = r.rtt;
+    }
+    std::printf("  %-20s %5s %9s %9s %9s %10s %10s %s\n", "ddsperf", "bytes", "RTT p50", "RTT p99", "RTT max", "hop p50",
+                "hop p99", "round trips (per-second statistics, count-weighted)");
+    for (const double hz : {10.0, 100.0}) {
+      for (std::uint32_t size : {cdr_size<shipauto::WaveElevationPubSubType>(wave_sample()),
+                                 cdr_size<shipauto::OwnShipStatePubSubType>(own_sample())}) {
+        const CycloneResult c = run_ddsperf(o, size, hz < 50 ? (o.quick ? 6 : 31) : (o.quick ? 4 : 21), hz);
+        if (!c.error.empty()) {
+          std::printf("  ping %-4g Hz %9u  FAILED: %s\n", hz, c.size, c.error.c_str());
+          continue;
+        }
+        std::printf("  ping %4g Hz %9u %7.1f us %7.1f us %7.0f us %8.1f us %8.1f us %zu\n", hz, c.size, c.rtt.p50,
+                    c.rtt.p99, c.rtt.max, c.rtt.p50 / 2, c.rtt.p99 / 2, c.rtt.n);
+      }
+    }
+    std::fflush(stdout);
+  }
+
   // c) pipeline
   if (want("pipeline")) {
     std::printf("\nc) pipeline, real services in input-driven mode (domains %d, %d)\n", kWaveDomain, kPlanDomain);
@@ -1332,7 +1457,7 @@ int main(int argc, char** argv) {
         {100.0, std::max(100, static_cast<int>(10000 * o.pipeline_scale))}};
     std::vector<PipelineResult> results = run_wave_pipeline(o, runs);
     for (auto& r : run_plan_pipeline(o, runs)) results.push_back(r);
-    print_pipeline(results, ours_hop, handoff_hop);
+    print_pipeline(results, ours_hop, paced_hop);
   }
   std::printf("\nwall time %.0f s, load %s\n", seconds_since(t_start), load_average().c_str());
   return 0;
