@@ -26,6 +26,7 @@ shipauto_test(wave_core_test unit SOURCES unit/wave_estimator/wave_estimator_tes
               unit/simulator/wave_field_test.cpp LIBS wave_estimator_core simulator_core)
 shipauto_test(wave_phase_advance_test unit SOURCES unit/wave_estimator/wave_phase_advance_test.cpp
               LIBS wave_estimator_core)
+shipauto_test(wave_fit_worker_test unit SOURCES unit/wave_estimator/fit_worker_test.cpp LIBS wave_estimator_lib)
 shipauto_test(planner_core_test unit SOURCES unit/return_planner/planner_test.cpp
               unit/return_planner/relative_motion_test.cpp unit/return_planner/turn_model_test.cpp
               unit/return_planner/situation_test.cpp

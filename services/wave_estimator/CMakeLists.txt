@@ -5,7 +5,7 @@ shipauto_core_library(wave_estimator_core core/wave_estimator.cpp core/tone_fit.
 add_library(wave_estimator_validation STATIC validation.cpp)
 target_link_libraries(wave_estimator_validation PUBLIC shipauto_core shipauto_idl PRIVATE shipauto_warnings)
 
-add_library(wave_estimator_lib STATIC config.cpp node.cpp)
+add_library(wave_estimator_lib STATIC config.cpp fit_worker.cpp node.cpp)
 target_link_libraries(wave_estimator_lib PUBLIC wave_estimator_core wave_estimator_validation shipauto_config shipauto_dds shipauto_runtime
                       shipauto_idl PRIVATE shipauto_warnings)
 shipauto_service(shipauto-wave-estimator wave_estimator_lib)

@@ -29,7 +29,8 @@ WaveEstimatorNode::WaveEstimatorNode(const WaveEstimatorConfig& config, runtime:
       participant_(config.common.dds, config.common.service.name),
       elevation_reader_(participant_, config.elevation_topic, runtime::reader_callback(loop, config.publish_on_sample)),
       own_reader_(participant_, config.own_ship_topic, runtime::reader_callback(loop, config.publish_on_sample)),
-      estimate_writer_(participant_, config.estimate_topic) {
+      estimate_writer_(participant_, config.estimate_topic),
+      fit_worker_([&loop] { loop.wake(); }) {
   for (std::size_t i = 0; i < config.sensors.size(); ++i) sensor_index_[config.sensors[i].id] = i;
   last_stamp_ns_.assign(config.sensors.size(), 0);
   spdlog::info("estimating the wave of '{}' from {} sensor(s), window {:.0f} s; reading {} ({}), {} ({}); "
@@ -61,6 +62,11 @@ void WaveEstimatorNode::drop(const check::Rejection& why) {
 }
 
 void WaveEstimatorNode::on_wake() {
+  // A finished fit first, so that the samples taken below are carried from it.
+  if (auto fit = fit_worker_.take_result()) {
+    if (!fit->speed_known) fit->estimate.reason += "; no OwnShipState yet: speed 0 m/s assumed";
+    publish_fit(std::move(fit->estimate), fit->now_ns);
+  }
   elevation_reader_.take(
       [this](const shipauto::WaveElevation& s, const auto& info) { on_elevation(s, dds::reception_ns(info)); });
   own_reader_.take([this](const shipauto::OwnShipState& s, const auto&) { on_own_ship(s); });
@@ -128,14 +134,18 @@ void WaveEstimatorNode::on_own_ship(const shipauto::OwnShipState& s) {
 
 void WaveEstimatorNode::on_tick() {
   const StampNs now = utc_now_ns();
-  wave::Estimate e;
-  if (have_epoch_) {
-    e = estimator_.estimate(to_model_time(now), speed_mps_.value_or(0.0));
-    if (!speed_mps_) e.reason += "; no OwnShipState yet: speed 0 m/s assumed";
-  } else {
+  if (!have_epoch_) {
+    wave::Estimate e;
     e.status = wave::Status::kLost;
     e.reason = "no WaveElevation sample yet";
+    return publish_fit(std::move(e), now);
   }
+  // The fit (a few ms) runs on the worker, on the samples as they are now; its result is
+  // published by the on_wake it triggers. A fit still running at the next tick: skipped.
+  if (!fit_worker_.submit({estimator_, to_model_time(now), speed_mps_.value_or(0.0), speed_mps_.has_value(), now})) ++fits_skipped_;
+}
+
+void WaveEstimatorNode::publish_fit(wave::Estimate e, StampNs now) {
   if (elevation_rejected_since_accepted_ > 0 && e.status != wave::Status::kTracking) {
     e.reason += fmt::format("; {} WaveElevation sample(s) rejected since the last accepted one (last: {})",
                             elevation_rejected_since_accepted_, last_elevation_rejection_);
@@ -173,6 +183,11 @@ void WaveEstimatorNode::write_estimate(const wave::Estimate& e, StampNs stamp_ns
 
 void WaveEstimatorNode::on_stop() {
   if (dropped_.total() > 0) spdlog::info("samples dropped by reason: {}", dropped_.breakdown());
+  if (fits_skipped_ > 0) {
+    spdlog::warn("{} periodic fit(s) skipped: the previous one was still running (lower estimator.publish_rate_hz "
+                 "or estimator.window_s)",
+                 fits_skipped_);
+  }
   if (config_.publish_on_sample) {
     spdlog::info("input-driven estimates: {} written; WaveElevation received -> estimate written: {}",
                  on_sample_written_, processing_.describe());

@@ -20,6 +20,7 @@
 #include "common/runtime/service_node.hpp"
 #include "services/wave_estimator/config.hpp"
 #include "services/wave_estimator/core/wave_estimator.hpp"
+#include "services/wave_estimator/fit_worker.hpp"
 
 namespace shipauto::wave_estimator {
 
@@ -43,6 +44,8 @@ class WaveEstimatorNode : public runtime::ServiceNode {
   // Input-driven mode: the latest fit carried to the accepted sample's stamp, written now.
   void publish_on_sample(StampNs sample_stamp_ns, StampNs received_ns);
   void write_estimate(const wave::Estimate& e, StampNs stamp_ns, StampNs source_stamp_ns);
+  // A periodic estimate (from the fit worker, or "no sample yet"): status log, last_, written.
+  void publish_fit(wave::Estimate e, StampNs now);
   double to_model_time(StampNs stamp) const { return ns_to_s(stamp - epoch_ns_); }
 
   WaveEstimatorConfig config_;
@@ -67,6 +70,8 @@ class WaveEstimatorNode : public runtime::ServiceNode {
   StampNs last_fit_ns_ = 0;               // the time last_ (the latest fit) refers to
   std::uint64_t on_sample_written_ = 0;   // input-driven estimates written
   runtime::ProcessingTime processing_;    // input-driven: WaveElevation received -> estimate written
+  std::uint64_t fits_skipped_ = 0;        // ticks that found the previous fit still running
+  FitWorker fit_worker_;                  // last: its thread stops first
 };
 
 }  // namespace shipauto::wave_estimator
