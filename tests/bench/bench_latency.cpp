@@ -1006,21 +1006,64 @@ void keep_processing_lines(const std::string& service, const Process& p) {
   }
 }
 
+// A measured path: its name, the DDS transfers it crosses (bench -> ... -> bench) and the
+// issue's count of service-to-service hops, and what a sample without an output is called.
+struct PathSpec {
+  const char* path;
+  int transfers;
+  int brief_hops;
+  const char* missing;  // "a status"
+};
+constexpr PathSpec kWavePath{"WaveElevation -> StabilityStatus", 3, 2, "a status"};
+constexpr PathSpec kEstimateStage{"  of which WaveElevation -> WaveEstimate", 2, 1, "an estimate"};
+constexpr PathSpec kPlanPath{"OwnShipState -> ReturnPlan", 2, 1, "a plan"};
+
+PipelineResult result_of(const PathSpec& spec, double rate_hz, int written, const std::vector<double>& latencies_us) {
+  PipelineResult r;
+  r.path = spec.path;
+  r.rate_hz = rate_hz;
+  r.written = written;
+  r.transfers = spec.transfers;
+  r.brief_hops = spec.brief_hops;
+  r.latency = stats_of(latencies_us);
+  if (static_cast<int>(r.latency.n) < written) {
+    r.note = std::to_string(written - static_cast<int>(r.latency.n)) + " without " + spec.missing;
+  }
+  return r;
+}
+
+// Every run of `spec` as failed with `note` (the services did not start, match or warm up).
+std::vector<PipelineResult> failed_runs(const PathSpec& spec, const std::vector<std::pair<double, int>>& runs,
+                                        const std::string& note) {
+  std::vector<PipelineResult> out;
+  for (const auto& [rate, n] : runs) {
+    PipelineResult r = result_of(spec, rate, n, {});
+    r.note = note;
+    out.push_back(r);
+  }
+  return out;
+}
+
+// n inputs, one per period of rate_hz: write(i, stamp) with a UTC stamp strictly after
+// `last_stamp` (updated); then 1 s for the last outputs to arrive.
+void paced_inputs(double rate_hz, int n, std::int64_t& last_stamp,
+                  const std::function<void(int i, std::int64_t stamp)>& write) {
+  const auto period = std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / rate_hz));
+  auto next = Clock::now();
+  for (int i = 0; i < n; ++i) {
+    next += period;
+    std::this_thread::sleep_until(next);
+    std::int64_t stamp = utc_ns();
+    if (stamp <= last_stamp) stamp = last_stamp + 1;
+    last_stamp = stamp;
+    write(i, stamp);
+  }
+  std::this_thread::sleep_for(1s);
+}
+
 std::vector<PipelineResult> run_wave_pipeline(const Options& o, const std::vector<std::pair<double, int>>& runs) {
   std::vector<PipelineResult> out;
-  auto fail = [&](const std::string& note) {
-    for (const auto& [rate, n] : runs) {
-      PipelineResult r;
-      r.path = "WaveElevation -> StabilityStatus";
-      r.rate_hz = rate;
-      r.written = n;
-      r.transfers = 3;
-      r.brief_hops = 2;
-      r.note = note;
-      out.push_back(r);
-    }
-    return out;
-  };
+  auto fail = [&](const std::string& note) { return failed_runs(kWavePath, runs, note); };
   std::string note;
   std::unique_ptr<Process> estimator, monitor;
   try {
@@ -1111,38 +1154,17 @@ std::vector<PipelineResult> run_wave_pipeline(const Options& o, const std::vecto
   if (!tracking) return fail("the estimator did not report TRACKING within 60 s of warm-up");
 
   for (const auto& [rate, n] : runs) {
-    PipelineResult r;
-    r.path = "WaveElevation -> StabilityStatus";
-    r.rate_hz = rate;
-    r.written = n;
-    r.transfers = 3;
-    r.brief_hops = 2;
     arrivals.clear();
     estimate_arrivals.clear();
-    const auto period = std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / rate));
-    auto next = Clock::now();
-    int own_every = std::max(1, static_cast<int>(rate / 10));  // OwnShipState at 10 Hz (the monitor's deadline is 500 ms)
-    for (int i = 0; i < n; ++i) {
-      next += period;
-      std::this_thread::sleep_until(next);
-      std::int64_t stamp = utc_ns();
-      if (stamp <= last_stamp) stamp = last_stamp + 1;
+    const int own_every = std::max(1, static_cast<int>(rate / 10));  // OwnShipState at 10 Hz (the monitor's deadline is 500 ms)
+    paced_inputs(rate, n, last_stamp, [&](int i, std::int64_t stamp) {
       write_elevation(stamp, true);
       if (i % own_every == own_every - 1) own_writer.write(own_at(utc_ns()));
-    }
-    std::this_thread::sleep_for(1s);
-    r.latency = stats_of(arrivals.latencies_us());
-    if (static_cast<int>(r.latency.n) < n) r.note = std::to_string(n - static_cast<int>(r.latency.n)) + " without a status";
+    });
+    PipelineResult r = result_of(kWavePath, rate, n, arrivals.latencies_us());
     if (!monitor->running() || !estimator->running()) r.note += " (a service died)";
-    // The first stage alone: bench -> estimator -> bench.
-    PipelineResult stage = r;
-    stage.path = "  of which WaveElevation -> WaveEstimate";
-    stage.transfers = 2;
-    stage.brief_hops = 1;
-    stage.latency = stats_of(estimate_arrivals.latencies_us());
-    stage.note = static_cast<int>(stage.latency.n) < n ? std::to_string(n - static_cast<int>(stage.latency.n)) + " without an estimate" : "";
     out.push_back(r);
-    out.push_back(stage);
+    out.push_back(result_of(kEstimateStage, rate, n, estimate_arrivals.latencies_us()));  // bench -> estimator -> bench
   }
   status_reader.reset();
   estimate_reader.reset();
@@ -1157,19 +1179,7 @@ std::vector<PipelineResult> run_wave_pipeline(const Options& o, const std::vecto
 
 std::vector<PipelineResult> run_plan_pipeline(const Options& o, const std::vector<std::pair<double, int>>& runs) {
   std::vector<PipelineResult> out;
-  auto fail = [&](const std::string& note) {
-    for (const auto& [rate, n] : runs) {
-      PipelineResult r;
-      r.path = "OwnShipState -> ReturnPlan";
-      r.rate_hz = rate;
-      r.written = n;
-      r.transfers = 2;
-      r.brief_hops = 1;
-      r.note = note;
-      out.push_back(r);
-    }
-    return out;
-  };
+  auto fail = [&](const std::string& note) { return failed_runs(kPlanPath, runs, note); };
   std::string note;
   std::unique_ptr<Process> planner;
   try {
@@ -1229,32 +1239,17 @@ std::vector<PipelineResult> run_plan_pipeline(const Options& o, const std::vecto
     std::this_thread::sleep_for(50ms);
   }
   for (const auto& [rate, n] : runs) {
-    PipelineResult r;
-    r.path = "OwnShipState -> ReturnPlan";
-    r.rate_hz = rate;
-    r.written = n;
-    r.transfers = 2;
-    r.brief_hops = 1;
     arrivals.clear();
-    const auto period = std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / rate));
-    auto next = Clock::now();
     auto last_scene = Clock::now();
-    for (int i = 0; i < n; ++i) {
-      next += period;
-      std::this_thread::sleep_until(next);
+    paced_inputs(rate, n, last_stamp, [&](int, std::int64_t stamp) {
       if (seconds_since(last_scene) > 1.0) {  // the target stays fresh (max_target_age_s 30)
         send_scene();
         last_scene = Clock::now();
       }
-      std::int64_t stamp = utc_ns();
-      if (stamp <= last_stamp) stamp = last_stamp + 1;
-      last_stamp = stamp;
       arrivals.write(stamp, steady_ns());
       own_writer.write(own_at(stamp));
-    }
-    std::this_thread::sleep_for(1s);
-    r.latency = stats_of(arrivals.latencies_us());
-    if (static_cast<int>(r.latency.n) < n) r.note = std::to_string(n - static_cast<int>(r.latency.n)) + " without a plan";
+    });
+    PipelineResult r = result_of(kPlanPath, rate, n, arrivals.latencies_us());
     if (!planner->running()) r.note += " (the planner died)";
     out.push_back(r);
   }
