@@ -28,6 +28,7 @@
 #include "shipauto_idl/WaveElevationPubSubTypes.h"
 #include "shipauto_idl/WaveEstimatePubSubTypes.h"
 #include "tests/integration/process.hpp"
+#include "tests/support/passed_g1.hpp"
 
 namespace shipauto::test {
 namespace {
@@ -284,24 +285,8 @@ TEST(InputDriven, EveryOwnShipStateGivesAReturnPlanCarryingItsStamp) {
   const auto write_inputs = [&](double t_s) {
     StampNs now = std::max(last_stamp + 1'000'000, utc_now_ns());
     last_stamp = now;
-    TargetTrack t;
-    t.target_id("T1");
-    t.stamp_ns(now);
-    t.x_m(414.2135623730951);
-    t.y_m(-1414.2135623730951);
-    t.course_deg(315);
-    t.speed_mps(6);
-    target_writer.write(t);
-    OwnShipState own;
-    own.vessel_id("own");
-    own.stamp_ns(now);
-    own.x_m(-1000);
-    own.y_m(7.5 * t_s);
-    own.course_deg(0);
-    own.heading_deg(0);
-    own.speed_mps(7.5);
-    own.draft_m(4);
-    own_writer.write(own);
+    target_writer.write(test::passed_g1_target(now));
+    own_writer.write(test::passed_g1_own_ship(now, 7.5 * t_s));
     return now;
   };
   bool planned = false;

@@ -17,6 +17,7 @@
 #include "shipauto_idl/ReturnPlanPubSubTypes.h"
 #include "shipauto_idl/TargetTrackPubSubTypes.h"
 #include "tests/integration/process.hpp"
+#include "tests/support/passed_g1.hpp"
 
 namespace shipauto::test {
 namespace {
@@ -78,24 +79,8 @@ class PlannerSituation : public ::testing::Test {
     const auto end = Clock::now() + timeout;
     while (Clock::now() < end) {
       const StampNs now = utc_now_ns();
-      OwnShipState own;
-      own.vessel_id("own");
-      own.stamp_ns(now);
-      own.x_m(-1000);
-      own.y_m(0);
-      own.course_deg(0);
-      own.heading_deg(0);
-      own.speed_mps(7.5);
-      own.draft_m(4);
-      own_writer_->write(own);
-      TargetTrack t;
-      t.target_id("T1");
-      t.stamp_ns(now);
-      t.x_m(414.2135623730951);
-      t.y_m(-1414.2135623730951);
-      t.course_deg(315);
-      t.speed_mps(6);
-      target_writer_->write(t);
+      own_writer_->write(test::passed_g1_own_ship(now));
+      target_writer_->write(test::passed_g1_target(now));
       std::optional<ReturnPlan> hit;
       plan_reader_->take([&](const ReturnPlan& p, const auto&) {
         if (!hit && until(p)) hit = p;
