@@ -1,4 +1,4 @@
-# shipauto-simulator: the demo scenario (the paper's Table 1 hull, MODELS.md).
+# shipauto-simulator: the demo scenario (the paper's Table 1 hull, docs/MODELS.md).
 service: {name: simulator, log_level: info}
 dds:
   domain_id: 42

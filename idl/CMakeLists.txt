@@ -1,6 +1,6 @@
 # Generates C++ from the IDL at build time with fastddsgen (never committed).
 # -replace keeps regenerated files fresh; no -typeobject: a Fast DDS 2.9.1 reader with
-# type information does not match Cyclone DDS 0.10.2 writers (FASTDDS_NOTES.md).
+# type information does not match Cyclone DDS 0.10.2 writers (docs/FASTDDS_NOTES.md).
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 set(SHIPAUTO_IDL_TYPES OwnShipState WaveElevation WaveEstimate StabilityStatus TargetTrack ProgrammedTrack ReturnPlan)
@@ -22,7 +22,7 @@ foreach(type IN LISTS SHIPAUTO_IDL_TYPES)
   list(APPEND gen_sources ${gen_dir}/shipauto_idl/${type}.cxx ${gen_dir}/shipauto_idl/${type}PubSubTypes.cxx)
 endforeach()
 
-# Generated code is its own target, without -Werror (FASTDDS_NOTES.md).
+# Generated code is its own target, without -Werror (docs/FASTDDS_NOTES.md).
 add_library(shipauto_idl STATIC ${gen_sources})
 target_include_directories(shipauto_idl PUBLIC ${gen_dir})
 target_link_libraries(shipauto_idl PUBLIC fastrtps fastcdr)

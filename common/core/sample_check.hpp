@@ -1,7 +1,7 @@
 #pragma once
 
 // Checks of single fields of an incoming sample, the building blocks of each service's
-// validate() functions (ARCHITECTURE.md "Runtime": a bad sample is dropped, counted and
+// validate() functions (docs/ARCHITECTURE.md "Runtime": a bad sample is dropped, counted and
 // logged at a rate limit). Pure: no DDS, no YAML, no clock (the caller passes "now").
 
 #include <cmath>

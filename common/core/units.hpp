@@ -2,7 +2,7 @@
 
 namespace shipauto {
 
-// Defaults of the models (MODELS.md section 1): sea water and standard gravity.
+// Defaults of the models (docs/MODELS.md section 1): sea water and standard gravity.
 inline constexpr double kSeawaterDensityKgpm3 = 1025.0;
 inline constexpr double kGravityMps2 = 9.81;
 

@@ -24,7 +24,7 @@ struct ReaderCounters {
   std::atomic<std::uint64_t> incompatible_qos{0};
 };
 
-// A reader's listener: it only counts and wakes the loop (ARCHITECTURE.md "Runtime":
+// A reader's listener: it only counts and wakes the loop (docs/ARCHITECTURE.md "Runtime":
 // listener callbacks only hand work to the loop), and logs matches and QoS problems.
 class ReaderListener : public fdds::DataReaderListener {
  public:

@@ -54,7 +54,7 @@ class GuardedType : public Generated {
       for (int i = 0; i < 16; ++i) handle->value[i] = md5.digest[i];
     } catch (const std::exception&) {
       // Out of memory for the key: one constant handle rather than `false`, which aborts
-      // Debian's Fast DDS (FASTDDS_NOTES.md).
+      // Debian's Fast DDS (docs/FASTDDS_NOTES.md).
       for (int i = 0; i < 16; ++i) handle->value[i] = 0xff;
     }
     return true;

@@ -138,7 +138,7 @@ fdds::DomainParticipantQos participant_qos(const config::DdsSettings& settings, 
   if (settings.shm) {
     auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
     // Fast DDS's defaults (512 KiB, 512 messages) overflow under a reliable stream of a few
-    // thousand samples/s: dropped messages then wait for heartbeats (FASTDDS_NOTES.md).
+    // thousand samples/s: dropped messages then wait for heartbeats (docs/FASTDDS_NOTES.md).
     // The largest message stays Fast DDS's default (512 KiB), which the segment (>= 0.5 MiB) holds.
     shm->segment_size(static_cast<uint32_t>(settings.shm_segment_mb * 1024 * 1024));
     shm->port_queue_capacity(static_cast<uint32_t>(settings.shm_port_queue_capacity));

@@ -7,7 +7,7 @@
 
 namespace shipauto::dds {
 
-// QoS of a topic's writer and readers from its settings (ARCHITECTURE.md "QoS"):
+// QoS of a topic's writer and readers from its settings (docs/ARCHITECTURE.md "QoS"):
 // reliability, durability, KEEP_LAST depth, DEADLINE (offered = requested), LIVELINESS
 // AUTOMATIC with the lease, bounded instances. The same settings on both sides keep a
 // writer's offer compatible with our own readers' requests.

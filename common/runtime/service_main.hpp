@@ -29,7 +29,7 @@ struct ServiceInfo {
   std::string description;  // one line for --help
 };
 
-// The whole life of a service, the same for all (ARCHITECTURE.md "Runtime"):
+// The whole life of a service, the same for all (docs/ARCHITECTURE.md "Runtime"):
 // arguments -> config (exit 2 with every problem) -> logger -> signals -> node (DDS
 // entities) -> READY=1 -> loop -> STOPPING=1 -> node deleted -> exit code.
 // Config must have `.common.service.{name,log_level,status_log_period_s}`;

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Creates the DDS Security files of a shipauto installation with openssl (FASTDDS_NOTES.md):
+# Creates the DDS Security files of a shipauto installation with openssl (docs/FASTDDS_NOTES.md):
 # one CA (identity and permissions), one identity per service and host, the signed
 # governance document and one signed permissions document per identity.
 #
@@ -13,7 +13,7 @@
 #
 # Services: simulator, wave-estimator, stability-monitor, return-planner, recorder, and
 # operator (read-only access to every topic, for `shipauto watch` and bridge displays).
-# Each may publish and subscribe only its own topics (ARCHITECTURE.md's data flow), so a
+# Each may publish and subscribe only its own topics (docs/ARCHITECTURE.md's data flow), so a
 # compromised estimator cannot write OwnShipState. Subjects: CN=<service>.<host>,O=shipauto.
 # The CA key (OUT_DIR/ca/ca_key.pem) signs everything: keep it off the ship's computers.
 set -euf  # -f: topic expressions like * are not file-name patterns here

@@ -89,7 +89,7 @@ std::optional<std::string> validate(const MomentArgs& a) {
 
 std::vector<std::string> section_cases(const MomentArgs& a) {
   // Waterline at the centreline w = T + A s, s = sin(kx + Δ). With t = tan|θ| the case of a
-  // section is decided by w alone (MODELS.md section 1, y1 = (H − w)/t, y2 = −w/t):
+  // section is decided by w alone (docs/MODELS.md section 1, y1 = (H − w)/t, y2 = −w/t):
   //   dry w ≤ −tB/2; side+bottom −tB/2 < w < tB/2 with w ≤ H − tB/2; both sides wet
   //   tB/2 ≤ w ≤ H − tB/2; side+deck H − tB/2 < w < H + tB/2 with w ≥ tB/2; deck+bottom
   //   H − tB/2 < w < tB/2; submerged w ≥ H + tB/2.

@@ -1,6 +1,6 @@
 #pragma once
 // `shipauto calc moment`: the restoring moment M_x of a box hull heeled on a regular wave
-// (seed 000; MODELS.md section 1), computed by the closed-form model in
+// (seed 000; docs/MODELS.md section 1), computed by the closed-form model in
 // services/stability_monitor/core/restoring_moment.hpp.
 //
 // Prints M_x as defined [N·m] and M_x·cosθ, the reading that reproduces the paper's quoted
@@ -35,7 +35,7 @@ struct MomentArgs {
 // "--draft: must be less than --depth (10), got 12". Checked in the order of the options.
 std::optional<std::string> validate(const MomentArgs& args);
 
-// Section cases (MODELS.md section 1) met somewhere along x ∈ [0, L], in a fixed order:
+// Section cases (docs/MODELS.md section 1) met somewhere along x ∈ [0, L], in a fixed order:
 // "both_sides_wet" (eq. 5), "side_deck" (eq. 10), "side_bottom" (eq. 16), "deck_bottom"
 // (eq. 23), "dry", "submerged". Judged at |θ| (port heel mirrors the sides). Exact (from
 // the range of sin(kx + Δ) over the hull), no sampling. Precondition: validate(args) empty.

@@ -1,6 +1,6 @@
 #pragma once
 // `shipauto calc turn | relative | plan`: the collision-return planner's models on the command
-// line (seed 001; MODELS.md section 2; services/return_planner/README.md "Command line").
+// line (seed 001; docs/MODELS.md section 2; services/return_planner/README.md "Command line").
 // Degrees and metres at this edge, radians inside the core.
 //
 // Exit codes: 0 ok; 2 bad arguments or input (the message names the argument or lists every

@@ -166,12 +166,12 @@ void RecorderNode::subscribe(const DiscoveredWriter& w) {
   qos.durability().kind = t->transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = depth;
-  // Unlimited together (FASTDDS_NOTES: a bounded max_instances loses samples for good).
+  // Unlimited together (docs/FASTDDS_NOTES.md: a bounded max_instances loses samples for good).
   qos.resource_limits().max_instances = 0;
   qos.resource_limits().max_samples_per_instance = 0;
   qos.resource_limits().max_samples = 0;
   qos.resource_limits().allocated_samples = std::min(depth, 100);
-  qos.data_sharing().off();  // never slow a writer down (ARCHITECTURE.md "QoS")
+  qos.data_sharing().off();  // never slow a writer down (docs/ARCHITECTURE.md "QoS")
   // The key hash inline gives real instance handles; Cyclone ignores readers asking for it.
   qos.expects_inline_qos(inline_key);
 

@@ -18,7 +18,7 @@ struct RawSample {
 
 // A TopicDataType that knows only a type name and whether it is keyed, so the recorder
 // can subscribe to types it was not compiled with and keep the bytes exactly as received
-// (FASTDDS_NOTES.md, "Recording topics of unknown types"). Type object and type
+// (docs/FASTDDS_NOTES.md, "Recording topics of unknown types"). Type object and type
 // information are off, as for our generated types.
 class RawType : public eprosima::fastdds::dds::TopicDataType {
  public:

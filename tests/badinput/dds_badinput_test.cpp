@@ -804,7 +804,7 @@ void record_garbage(int domain, double max_buffer_mb, bool expect_all) {
   const auto g = garbage(valid, 8);
   long long written = 0, written_big = 0;
   const auto write_retrying = [&](RawWriter& w, const std::vector<std::uint8_t>& bytes) {
-    for (int attempt = 0; attempt < 1000; ++attempt) {  // history full: retry (FASTDDS_NOTES)
+    for (int attempt = 0; attempt < 1000; ++attempt) {  // history full: retry (docs/FASTDDS_NOTES.md)
       if (w.write(bytes)) {
         ++written;
         if (bytes.size() >= (1u << 20)) ++written_big;

@@ -1,4 +1,4 @@
-// Benchmark of the closed-form restoring moment (seed 000; MODELS.md section 1) against the
+// Benchmark of the closed-form restoring moment (seed 000; docs/MODELS.md section 1) against the
 // brute-force quadrature oracle (tests/support/moment_oracle.hpp) run at 1e-9 relative
 // accuracy, on the same cases in the same run; plus one full stability assessment.
 //

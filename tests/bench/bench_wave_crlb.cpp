@@ -2,7 +2,7 @@
 //
 // 1. Monte Carlo (fixed seed) of the encounter-frequency and amplitude errors of
 //    WaveEstimator::estimate() for ONE sensor, N = 600 samples at Ts = 0.1 s (10 Hz), at
-//    SNR eta = A^2 / (2 sigma^2) of 10 and 20 dB. The bounds (MODELS.md section 3) for one
+//    SNR eta = A^2 / (2 sigma^2) of 10 and 20 dB. The bounds (docs/MODELS.md section 3) for one
 //    real tone in white noise:
 //      var(omega) >= 12 / (eta N (N^2 - 1) Ts^2)  [rad^2/s^2],   var(A) >= 2 sigma^2 / N.
 //    Printed: RMSE / sqrt(CRLB); goal <= 1.5 (<= 1.2 excellent). Each trial draws its own

@@ -137,7 +137,7 @@ TEST(Replay, RecordReplayRecordIsByteExact) {
 
 // A recording made here with the generated serializer, replayed at --rate 2: the gaps
 // are halved, and the re-recorded payloads equal the originals up to the 0-3 trailing
-// padding bytes RTPS adds to serialized data (FASTDDS_NOTES.md).
+// padding bytes RTPS adds to serialized data (docs/FASTDDS_NOTES.md).
 TEST(Replay, TimingScalesWithRateAndPayloadsKeepTheirBytes) {
   const std::string dir = make_temp_dir("replay-timing");
   const std::string file = dir + "/generated.db";

@@ -1,5 +1,5 @@
 #pragma once
-// Brute-force quadrature oracle for the restoring moment M_x (seed 000; MODELS.md section 1),
+// Brute-force quadrature oracle for the restoring moment M_x (seed 000; docs/MODELS.md section 1),
 // shared by the unit tests and the benchmark.
 //
 // Written independently of the product code: it integrates clip(z_w, 0, H)·y across the
@@ -17,7 +17,7 @@
 
 namespace shipauto::test {
 
-// Section cases of MODELS.md section 1 (seed 000, eqs. 5, 10, 16, 23; dry / submerged).
+// Section cases of docs/MODELS.md section 1 (seed 000, eqs. 5, 10, 16, 23; dry / submerged).
 enum SectionCase { kDry, kSubmerged, kBothWet, kSideDeck, kSideBottom, kDeckBottom, kNumCases };
 
 // ∫ clip(w + t y, 0, H) y dy over [−B/2, B/2] [m³], t = tanθ > 0, w the waterline height at

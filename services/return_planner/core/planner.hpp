@@ -1,6 +1,6 @@
 #pragma once
 // Collision-return planner: the paper's operational method (seed 001, "метод оперативного
-// керування"; MODELS.md section 2).
+// керування"; docs/MODELS.md section 2).
 //
 // Frames and units: x east, y north [m]; courses clockwise from north [rad]; time [s]
 // from the moment of planning (t = 0 at the given own-ship state).
@@ -11,7 +11,7 @@
 // (|d| ≤ 1 mm) the side is the one the ship is drifting away to; on the track and on K0
 // there is nothing to do (ok = false, reason says so).
 //
-// Trajectory types (shipauto's reading, MODELS.md section 2):
+// Trajectory types (shipauto's reading, docs/MODELS.md section 2):
 //   type 1: turn onto the return course K_b = K0 + q·α the short way, run straight, turn
 //           onto K0 so as to end on the track;
 //   type 2: the same with the first turn the long way round (through 360° − |ΔK|);
@@ -25,10 +25,10 @@
 // Rudder schedule: each turn is the two-phase rudder turn (+β for τ1, −β for τ2, then
 // amidships) of solve_settled_turn, i.e. with the *settled* course change equal to the
 // wanted one, because with the paper's turn (K = ΔK, K' = 0 at the end) the course drifts
-// a further 1°–17° once the rudder is amidships (MODELS.md) and the leg would not run on
+// a further 1°–17° once the rudder is amidships (docs/MODELS.md) and the leg would not run on
 // K_b. The simulated heading therefore crosses K_b (and K0) and relaxes back onto it.
 //
-// Refined times (seed 001, the t_bn … t_kk paragraph, MODELS.md):
+// Refined times (seed 001, the t_bn … t_kk paragraph, docs/MODELS.md):
 //   t_bn = start of the turn onto K_b (0, or t_e for type 3);
 //   t_bk = the simulated moment the heading first reaches K_b;
 //   t_kn = t_bk + (L_b − L_k)/(Vv·|sin(K0 − K_b)|), L_b the distance to the track at t_bk
@@ -54,7 +54,7 @@
 // that target's track is not given), `paired_maneuver` = "M(+,-)" etc. or "". The
 // classification is reported next to the plan; the trajectory type is still chosen by
 // simulation as above. See situation.hpp for the reading of γ, K_1, K_vmin/max and the
-// typos of G4 and G7 (MODELS.md: "G4 looks column-swapped, G7 repeats G8").
+// typos of G4 and G7 (docs/MODELS.md: "G4 looks column-swapped, G7 repeats G8").
 //
 // Pure: no clocks, no logging, no global state; thread-safe.
 

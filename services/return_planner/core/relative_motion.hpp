@@ -1,6 +1,6 @@
 #pragma once
 // Relative motion of own ship ("vessel", v) and a target (c) (seed 001, eqs. 2, 4, 5;
-// MODELS.md section 2).
+// docs/MODELS.md section 2).
 //
 // Plane: x east, y north [m]; courses K clockwise from north [rad]; speeds [m/s].
 //   Vx = Vv·sinKv − Vc·sinKc,  Vy = Vv·cosKv − Vc·cosKc,  Vot = |(Vx, Vy)|

@@ -1,6 +1,6 @@
 #pragma once
 // Initial situations G1..G18 and paired manoeuvres M_{i,j} of Table 1 (seed 001, "Таблиця 1.
-// Відповідність парних маневрів M_{i,j} початковим ситуаціям G_ξ"; MODELS.md section 2).
+// Відповідність парних маневрів M_{i,j} початковим ситуаціям G_ξ"; docs/MODELS.md section 2).
 //
 // Paired manoeuvre M_{i,j} = (G_i^(v), G_j^(c)): own ship ("vessel", v) turns i and the target
 // (c) turns j, each + (starboard), − (port) or 0 (holds its course); M_{0,0} is excluded by

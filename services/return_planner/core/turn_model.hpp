@@ -1,5 +1,5 @@
 #pragma once
-// Third-order turn model of the collision-return planner (seed 001; MODELS.md section 2).
+// Third-order turn model of the collision-return planner (seed 001; docs/MODELS.md section 2).
 //
 //   T1·T2·K''' + (T1+T2)·K'' + K' = kω·β(t)          (seed 001, equation before (6))
 //
@@ -16,7 +16,7 @@
 // where the last term is the rudder going amidships at τ1+τ2. This is the exact form of
 // the paper's second-phase K̃, whose printed form is garbled.
 //
-// Facts (MODELS.md section 2, checked in the unit tests): (τ1, τ2) exist and are unique
+// Facts (docs/MODELS.md section 2, checked in the unit tests): (τ1, τ2) exist and are unique
 // for every ΔK > 0; K'' is not zero at τ1+τ2, so with the rudder amidships afterwards the
 // heading drifts on to the settled value aω·(τ1 − τ2) ≠ ΔK (the final value of a type-1
 // system is aω times the rudder's time integral over β); the drift aω(τ1 − τ2) − ΔK is

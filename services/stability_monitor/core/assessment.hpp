@@ -1,5 +1,5 @@
 #pragma once
-// Stability status from the restoring-moment model (MODELS.md section 4; seed 000).
+// Stability status from the restoring-moment model (docs/MODELS.md section 4; seed 000).
 //
 // Pure: plain values in, plain values out. The caller (the stability_monitor service)
 // supplies the latest wave estimate, the current heel and the age of the estimate, and
@@ -8,7 +8,7 @@
 // What assess() does, in order:
 //  1. Propagates the wave phase to now (seed 000, eqs. 3–4): Δ(t) = Δ(t0) + ω_e (t − t0),
 //     reported wrapped to [0, 2π) as phase_now_rad (aft end x = 0, centreline).
-//  2. Projects the wave onto the hull (oblique seas, MODELS.md section 4): the profile met
+//  2. Projects the wave onto the hull (oblique seas, docs/MODELS.md section 4): the profile met
 //     along the hull is sin(k cos q · x + Δ), i.e. of length λ/|cos q|. Near beam seas
 //     |cos q| is replaced by max(|cos q|, min_abs_cos_heading): the hull then rises and falls
 //     almost uniformly and the capped length keeps the model finite; the reason says so.

@@ -8,7 +8,7 @@
 
 #include "common/core/angles.hpp"
 
-// How the closed form is organised (seed 000, eqs. 5, 10, 16, 23; MODELS.md section 1).
+// How the closed form is organised (seed 000, eqs. 5, 10, 16, 23; docs/MODELS.md section 1).
 //
 // Write w = T + A s (s = sin φ, φ = k x + Δ) for the waterline height at the centreline and
 // t = tanθ > 0. The clipped immersion splits exactly as clip(z, 0, H) = z − (z − H)₊ + (−z)₊,

@@ -1,5 +1,5 @@
 #pragma once
-// Restoring moment of a box hull heeled on a regular wave (seed 000; MODELS.md section 1).
+// Restoring moment of a box hull heeled on a regular wave (seed 000; docs/MODELS.md section 1).
 //
 // Frames and units (SI, radians):
 //   x along the hull from the aft end, 0..L; y transverse, starboard positive, -B/2..B/2;
@@ -59,7 +59,7 @@ std::optional<std::string> validate_heel(double heel_rad);
 // |θ| below this is treated as the upright limit θ → 0, where M_x = 0.
 inline constexpr double kUprightHeelRad = 1e-9;
 
-// M_x [N·m] of MODELS.md section 1, exact to rounding (about 1e-13 relative in typical
+// M_x [N·m] of docs/MODELS.md section 1, exact to rounding (about 1e-13 relative in typical
 // cases): the four section cases (seed 000, eqs. 5, 10, 16, 23) and the dry / fully
 // submerged sections, integrated in closed form piece by piece between the points where
 // the section case changes. Cost does not grow with L/λ (whole periods are integrated

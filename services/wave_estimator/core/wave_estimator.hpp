@@ -1,5 +1,5 @@
 #pragma once
-// Regular-wave estimator from hull-mounted elevation sensors (MODELS.md section 3).
+// Regular-wave estimator from hull-mounted elevation sensors (docs/MODELS.md section 3).
 //
 // Hull frame: xi forward, eta to starboard (m), from the ship's reference point. In that
 // frame a regular deep-water wave met at relative heading q (wave FROM, relative to the

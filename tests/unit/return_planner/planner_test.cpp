@@ -1,4 +1,4 @@
-// Unit tests of the collision-return planner (seed 001 operational method; MODELS.md
+// Unit tests of the collision-return planner (seed 001 operational method; docs/MODELS.md
 // section 2). Every chosen plan is re-simulated here independently (RK4 on the turn ODE and
 // on the positions of own ship and targets, 0.05 s steps).
 #include <gtest/gtest.h>

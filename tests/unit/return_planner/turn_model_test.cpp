@@ -1,4 +1,4 @@
-// Unit tests of the third-order turn model (seed 001; MODELS.md section 2).
+// Unit tests of the third-order turn model (seed 001; docs/MODELS.md section 2).
 #include <gtest/gtest.h>
 
 #include "tests/support/csv_table.hpp"
@@ -112,7 +112,7 @@ TEST(TurnModel, EveryReferenceRow) {
     EXPECT_NEAR(m.dx_m, -s.dx_m, 1e-12);
     EXPECT_NEAR(m.dy_m, s.dy_m, 1e-12);
   }
-  // Simpson meets the reference far below the test tolerance (MODELS.md: 1e-6 m).
+  // Simpson meets the reference far below the test tolerance (docs/MODELS.md: 1e-6 m).
   EXPECT_LT(max_dxy, 1e-6);
 }
 

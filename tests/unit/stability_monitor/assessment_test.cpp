@@ -1,4 +1,4 @@
-// Tests of the stability assessment (MODELS.md section 4).
+// Tests of the stability assessment (docs/MODELS.md section 4).
 
 #include "services/stability_monitor/core/assessment.hpp"
 

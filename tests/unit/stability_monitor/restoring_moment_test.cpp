@@ -1,4 +1,4 @@
-// Tests of the closed-form restoring moment (seed 000; MODELS.md section 1).
+// Tests of the closed-form restoring moment (seed 000; docs/MODELS.md section 1).
 //
 // The oracle (tests/support/moment_oracle.hpp) is written independently of the product
 // code: it integrates clip(z_w, 0, H)·y across the beam directly (wet / dry / submerged
@@ -240,7 +240,7 @@ TEST(RestoringMoment, IndependentOfPhaseForWholePeriods) {
       EXPECT_NEAR(pm.moment_Nm, ref, 1e-11 * std::fabs(ref) + 1e-6);
     }
   }
-  // λ ≠ L/n: the phase matters (MODELS.md: spread up to 19 % at λ = 1.5L).
+  // λ ≠ L/n: the phase matters (docs/MODELS.md: spread up to 19 % at λ = 1.5L).
   const Hull ship{100, 13, 10, 4};
   const double a = restoring_moment(ship, deg(10), {4, 150, 0});
   const double b = restoring_moment(ship, deg(10), {4, 150, kPiD / 2});

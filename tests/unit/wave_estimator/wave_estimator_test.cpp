@@ -449,7 +449,7 @@ TEST(WaveEstimator, PureNoiseHasLowQuality) {
   EXPECT_LT(e.quality, 0.1) << e.reason;
 }
 
-// Tone fit against the Cramer-Rao bound (MODELS.md section 3), one sensor, 10 and 20 dB:
+// Tone fit against the Cramer-Rao bound (docs/MODELS.md section 3), one sensor, 10 and 20 dB:
 // var(w) >= 12 / (eta N (N^2 - 1) Ts^2), var(A) >= 2 sigma^2 / N.
 TEST(ToneFit, NearCramerRaoBound) {
   constexpr int kTrials = 60, kN = 600;

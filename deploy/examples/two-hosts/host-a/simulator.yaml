@@ -1,6 +1,6 @@
 # deploy/examples/two-hosts: unicast discovery by initial peers (no multicast needed)
 # Install as /etc/shipauto/simulator.yaml on host-a (192.168.50.11).
-# shipauto-simulator: the demo scenario (the paper's Table 1 hull, MODELS.md).
+# shipauto-simulator: the demo scenario (the paper's Table 1 hull, docs/MODELS.md).
 service: {name: simulator, log_level: info}
 dds:
   domain_id: 42
