@@ -55,6 +55,11 @@ void RunLoop::request_stop(const std::string& reason, bool failure) {
   cv_.notify_one();
 }
 
+bool RunLoop::idle() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return idle_ && !woken_;
+}
+
 std::string RunLoop::stop_reason() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return reason_;
@@ -95,7 +100,9 @@ void RunLoop::run(const Handlers& handlers, SystemdNotifier& notifier) {
     auto until = next_tick;
     if (watchdog.count() > 0 && next_watchdog < until) until = next_watchdog;
     std::unique_lock<std::mutex> lock(mutex_);
+    idle_ = true;
     cv_.wait_until(lock, until, [this] { return woken_; });
+    idle_ = false;
     woken_ = false;
   }
   // From here on no handler runs on a listener's thread: the caller stops and deletes the node.

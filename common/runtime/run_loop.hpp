@@ -36,6 +36,9 @@ class RunLoop {
   bool stop_requested() const { return stop_.load(); }
   bool failed() const { return failed_.load(); }
   std::string stop_reason() const;
+  // True while the loop thread sleeps with nothing to do: not woken, waiting for its next tick
+  // or watchdog ping. For diagnostics and for tests, which wait for it instead of sleeping.
+  bool idle() const;
 
   // Runs until request_stop(); exceptions from handlers end the loop as a failure.
   void run(const Handlers& handlers, SystemdNotifier& notifier);
@@ -50,6 +53,7 @@ class RunLoop {
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   bool woken_ = false;
+  bool idle_ = false;  // the loop thread waits in cv_ with woken_ false
   std::atomic<bool> stop_{false};
   std::atomic<bool> failed_{false};
   std::string reason_;

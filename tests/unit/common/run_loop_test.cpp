@@ -1,6 +1,8 @@
 // RunLoop::process_or_wake(): the input-driven modes run a node's on_wake on the listener's
 // thread when the node is free, and only wake the loop otherwise; the handlers never run on
-// two threads at once, and never outside run().
+// two threads at once, and never outside run(). No test here depends on how the scheduler
+// runs the threads: each waits for a state (RunLoop::idle(), a handler blocked on a gate)
+// and asserts what must hold in that state.
 
 #include "common/runtime/run_loop.hpp"
 
@@ -8,7 +10,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <future>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -19,16 +23,50 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// Waits up to 5 s for `done`.
+// Waits for `done`, yielding between looks; the 30 s limit only ends a test that is stuck.
 template <typename F>
 bool eventually(F&& done) {
-  const auto until = std::chrono::steady_clock::now() + 5s;
+  const auto until = std::chrono::steady_clock::now() + 30s;
   while (!done()) {
     if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(1ms);
+    std::this_thread::yield();
   }
   return true;
 }
+
+// A gate a handler waits at until the test opens it.
+class Gate {
+ public:
+  void close() {
+    std::lock_guard<std::mutex> l(m_);
+    open_ = false;
+  }
+  void open() {
+    {
+      std::lock_guard<std::mutex> l(m_);
+      open_ = true;
+    }
+    cv_.notify_all();
+  }
+  // Called by the handler: says it arrived, then waits for open().
+  void pass() {
+    std::unique_lock<std::mutex> l(m_);
+    ++arrived_;
+    cv_.notify_all();
+    cv_.wait(l, [this] { return open_; });
+  }
+  // Waits until a handler has arrived `n` times in all.
+  bool wait_arrived(int n) {
+    std::unique_lock<std::mutex> l(m_);
+    return cv_.wait_for(l, 30s, [&] { return arrived_ >= n; });
+  }
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool open_ = true;
+  int arrived_ = 0;
+};
 
 // A loop on its own thread whose handlers record where and how they run.
 struct LoopUnderTest {
@@ -36,7 +74,7 @@ struct LoopUnderTest {
   SystemdNotifier notifier;  // no NOTIFY_SOCKET in the test: no-ops
   std::atomic<int> inside{0}, max_inside{0}, wakes{0}, ticks{0};
   std::atomic<int> wakes_on_loop_thread{0};
-  std::atomic<bool> block_tick{false}, tick_blocked{false};
+  Gate tick_gate;  // closed: on_tick waits at it
   std::thread::id loop_thread;
   std::thread thread;
 
@@ -46,6 +84,8 @@ struct LoopUnderTest {
     while (now > seen && !max_inside.compare_exchange_weak(seen, now)) {
     }
   }
+
+  std::chrono::nanoseconds tick_period = 1h;  // by default only the first tick, at start
 
   void start() {
     std::promise<void> started;
@@ -57,20 +97,15 @@ struct LoopUnderTest {
         enter();
         ++wakes;
         if (std::this_thread::get_id() == loop_thread) ++wakes_on_loop_thread;
-        std::this_thread::sleep_for(50us);
         --inside;
       };
       h.on_tick = [this] {
         enter();
         ++ticks;
-        while (block_tick) {
-          tick_blocked = true;
-          std::this_thread::sleep_for(1ms);
-        }
-        tick_blocked = false;
+        tick_gate.pass();
         --inside;
       };
-      h.tick_period = 5ms;
+      h.tick_period = tick_period;
       started.set_value();
       loop.run(h, notifier);
     });
@@ -79,7 +114,7 @@ struct LoopUnderTest {
   }
 
   ~LoopUnderTest() {
-    block_tick = false;
+    tick_gate.open();
     loop.request_stop("test over");
     if (thread.joinable()) thread.join();
   }
@@ -88,39 +123,41 @@ struct LoopUnderTest {
 TEST(RunLoop, ProcessOrWakeRunsOnWakeOnTheCallingThreadWhenTheNodeIsFree) {
   LoopUnderTest t;
   t.start();
+  // The loop has run its first tick and sleeps (the next tick is an hour away): the node is free.
+  ASSERT_TRUE(eventually([&] { return t.loop.idle(); }));
   const int before = t.wakes.load();
-  int inline_runs = 0;
   for (int i = 0; i < 50; ++i) {
     const int w = t.wakes.load();
     t.loop.process_or_wake();
-    // Ran here and now (the call returned after on_wake), unless the loop held the node.
-    if (t.wakes.load() > w) ++inline_runs;
-    std::this_thread::sleep_for(200us);
+    // Ran here, before the call returned, and did not wake the loop.
+    ASSERT_EQ(t.wakes.load(), w + 1) << "call " << i;
+    ASSERT_TRUE(t.loop.idle()) << "call " << i;
   }
-  EXPECT_GT(inline_runs, 25) << "process_or_wake() should mostly run on_wake itself";
-  EXPECT_GE(t.wakes.load() - before, 50);
+  EXPECT_EQ(t.wakes.load() - before, 50);
+  EXPECT_EQ(t.wakes_on_loop_thread.load(), 1) << "only the loop's own first pass";
   EXPECT_EQ(t.max_inside.load(), 1);
 }
 
 TEST(RunLoop, ProcessOrWakeOnlyWakesTheLoopWhileAHandlerRuns) {
   LoopUnderTest t;
+  t.tick_gate.close();
   t.start();
-  t.block_tick = true;
-  ASSERT_TRUE(eventually([&] { return t.tick_blocked.load(); }));
+  ASSERT_TRUE(t.tick_gate.wait_arrived(1));  // the loop thread is inside on_tick, holding the node
   const int wakes = t.wakes.load();
-  const auto t0 = std::chrono::steady_clock::now();
-  t.loop.process_or_wake();  // the node is busy: must not block, must not run on_wake
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, 100ms);
-  EXPECT_EQ(t.wakes.load(), wakes);
   const int on_loop = t.wakes_on_loop_thread.load();
-  t.block_tick = false;
-  // The wake()-up: the loop takes what arrived on its own thread.
+  // The node is busy: the call must return (a blocking call would hang here, with the tick
+  // held at its gate) without running on_wake, and leave a wake-up for the loop.
+  t.loop.process_or_wake();
+  EXPECT_EQ(t.wakes.load(), wakes);
+  t.tick_gate.open();
+  // The wake-up: the loop takes what arrived on its own thread.
   EXPECT_TRUE(eventually([&] { return t.wakes_on_loop_thread.load() > on_loop; }));
   EXPECT_EQ(t.max_inside.load(), 1);
 }
 
 TEST(RunLoop, HandlersNeverRunOnTwoThreadsAtOnce) {
   LoopUnderTest t;
+  t.tick_period = 1ms;
   t.start();
   std::vector<std::thread> listeners;
   std::atomic<bool> go{true};
@@ -129,11 +166,12 @@ TEST(RunLoop, HandlersNeverRunOnTwoThreadsAtOnce) {
       while (go) t.loop.process_or_wake();
     });
   }
-  std::this_thread::sleep_for(300ms);
+  // Three listeners hammer the node while the loop ticks; the ticks take the node first
+  // whenever the loop waits for it, so both counts grow however the threads are scheduled.
+  EXPECT_TRUE(eventually([&] { return t.wakes.load() >= 1000 && t.ticks.load() >= 20; }))
+      << "wakes " << t.wakes.load() << ", ticks " << t.ticks.load();
   go = false;
   for (auto& l : listeners) l.join();
-  EXPECT_GT(t.wakes.load(), 100);
-  EXPECT_GT(t.ticks.load(), 5);
   EXPECT_EQ(t.max_inside.load(), 1);
 }
 
@@ -164,7 +202,7 @@ TEST(RunLoop, AnExceptionInAnInlineOnWakeStopsTheLoopAsAFailure) {
   };
   h.tick_period = 1h;  // the loop sleeps: only process_or_wake() runs on_wake
   std::thread runner([&] { loop.run(h, notifier); });
-  std::this_thread::sleep_for(20ms);
+  ASSERT_TRUE(eventually([&] { return loop.idle(); }));  // the node is free: the next call runs inline
   armed = true;
   loop.process_or_wake();
   runner.join();  // the failure stopped it

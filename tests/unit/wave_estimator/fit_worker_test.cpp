@@ -1,5 +1,7 @@
 // FitWorker: the periodic fit on its own thread gives exactly what the estimator gives on
-// the loop thread, one fit at a time, and stops cleanly with a fit running.
+// the loop thread, one fit at a time, and stops cleanly with a fit running or queued. The
+// tests wait on the worker's own callback (no sleeps) and hold it at a gate to see the
+// destructor wait for a running fit.
 
 #include "services/wave_estimator/fit_worker.hpp"
 
@@ -8,6 +10,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
 #include <thread>
 
 namespace shipauto::wave_estimator {
@@ -31,22 +36,54 @@ wave::WaveEstimator estimator_with_a_wave() {
   return e;
 }
 
-bool wait_for(const std::atomic<int>& n, int value) {
-  for (int i = 0; i < 5000 && n.load() < value; ++i) std::this_thread::sleep_for(1ms);
-  return n.load() >= value;
-}
+// Counts the worker's on_done calls; a test waits for a count, and can hold the worker inside
+// on_done (closed gate) until it opens it.
+class Done {
+ public:
+  void operator()() {
+    std::unique_lock<std::mutex> l(m_);
+    ++count_;
+    cv_.notify_all();
+    cv_.wait(l, [this] { return open_; });
+  }
+  bool wait_for(int n) {
+    std::unique_lock<std::mutex> l(m_);
+    return cv_.wait_for(l, 60s, [&] { return count_ >= n; });
+  }
+  void close() {
+    std::lock_guard<std::mutex> l(m_);
+    open_ = false;
+  }
+  void open() {
+    {
+      std::lock_guard<std::mutex> l(m_);
+      open_ = true;
+    }
+    cv_.notify_all();
+  }
+  int count() {
+    std::lock_guard<std::mutex> l(m_);
+    return count_;
+  }
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  int count_ = 0;
+  bool open_ = true;
+};
 
 TEST(FitWorker, GivesWhatTheEstimatorGivesOneFitAtATime) {
   const wave::WaveEstimator estimator = estimator_with_a_wave();
   const wave::Estimate direct = estimator.estimate(60.0, 0.0);
   ASSERT_EQ(direct.status, wave::Status::kTracking) << direct.reason;
 
-  std::atomic<int> done{0};
-  FitWorker worker([&] { ++done; });
+  Done done;
+  FitWorker worker([&] { done(); });
   EXPECT_FALSE(worker.take_result().has_value());
   ASSERT_TRUE(worker.submit({estimator, 60.0, 0.0, false, 1234}));
   EXPECT_FALSE(worker.submit({estimator, 61.0, 0.0, false, 5678})) << "one fit at a time";
-  ASSERT_TRUE(wait_for(done, 1));
+  ASSERT_TRUE(done.wait_for(1));
   EXPECT_FALSE(worker.submit({estimator, 61.0, 0.0, false, 5678})) << "busy until the result is taken";
   auto r = worker.take_result();
   ASSERT_TRUE(r.has_value());
@@ -59,21 +96,47 @@ TEST(FitWorker, GivesWhatTheEstimatorGivesOneFitAtATime) {
   EXPECT_EQ(r->estimate.reason, direct.reason);
   EXPECT_FALSE(worker.take_result().has_value());
   EXPECT_TRUE(worker.submit({estimator, 61.0, 7.5, true, 5678})) << "free again";
-  ASSERT_TRUE(wait_for(done, 2));
+  ASSERT_TRUE(done.wait_for(2));
   r = worker.take_result();
   ASSERT_TRUE(r.has_value());
   EXPECT_EQ(r->now_ns, 5678);
   EXPECT_TRUE(r->speed_known);
 }
 
-TEST(FitWorker, StopsWithAFitQueuedOrRunning) {
+TEST(FitWorker, DestructionWaitsForTheRunningFitAndItsCallback) {
+  const wave::WaveEstimator estimator = estimator_with_a_wave();
+  Done done;
+  done.close();  // the worker will be held inside on_done, its fit finished
+  auto worker = std::make_unique<FitWorker>([&] { done(); });
+  ASSERT_TRUE(worker->submit({estimator, 60.0, 0.0, false, 1}));
+  ASSERT_TRUE(done.wait_for(1));
+  std::atomic<bool> destroyed{false};
+  std::thread destroyer([&] {
+    worker.reset();
+    destroyed = true;
+  });
+  // The worker thread is inside on_done: the destructor cannot have returned, whatever the
+  // scheduling, since it joins that thread.
+  EXPECT_FALSE(destroyed.load());
+  done.open();
+  destroyer.join();
+  EXPECT_TRUE(destroyed.load());
+  EXPECT_EQ(done.count(), 1);
+}
+
+TEST(FitWorker, DestructionRightAfterSubmitJoinsAndCallsBackAtMostOnce) {
   const wave::WaveEstimator estimator = estimator_with_a_wave();
   for (int i = 0; i < 5; ++i) {
-    std::atomic<int> done{0};
-    FitWorker worker([&] { ++done; });
-    ASSERT_TRUE(worker.submit({estimator, 60.0, 0.0, false, 1}));
-  }  // destroyed at once: joins without hanging
-  SUCCEED();
+    Done done;
+    {
+      FitWorker worker([&] { done(); });
+      ASSERT_TRUE(worker.submit({estimator, 60.0, 0.0, false, 1}));
+    }  // the fit queued or running: the destructor runs it to its end or drops it, and joins
+    const int calls = done.count();
+    EXPECT_LE(calls, 1);
+    // No callback after the destructor returned (the worker thread is joined): the count is final.
+    EXPECT_EQ(done.count(), calls);
+  }
 }
 
 }  // namespace

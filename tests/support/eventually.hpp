@@ -1,0 +1,58 @@
+#pragma once
+// Waiting in tests: on a condition, never for a fixed time. A test waits for the state it
+// needs (a sample received, a process exited, a line logged) with a generous limit that only
+// ends a test that is stuck; it never sleeps a fixed time and then hopes the state was reached,
+// and never asserts that something happened within a wall-clock window (a loaded 2-core
+// machine can stall any thread for seconds).
+
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+namespace shipauto::test {
+
+// The limit for one wait: long enough that only a stuck test reaches it on a loaded machine.
+inline constexpr std::chrono::milliseconds kStuck{60'000};
+
+// Polls `done` until it holds or `limit` passes; true if it holds. The short pause between
+// looks is not a synchronisation: the condition is.
+template <typename F>
+bool eventually(F&& done, std::chrono::milliseconds limit = kStuck) {
+  const auto until = std::chrono::steady_clock::now() + limit;
+  auto pause = std::chrono::microseconds(100);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > until) return done();
+    std::this_thread::sleep_for(pause);
+    if (pause < std::chrono::milliseconds(10)) pause *= 2;
+  }
+  return true;
+}
+
+// A counter that other threads (a reader's listener) bump and a test waits on.
+class Counter {
+ public:
+  void add(long n = 1) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      value_ += n;
+    }
+    cv_.notify_all();
+  }
+  long value() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return value_;
+  }
+  // Waits until the count reaches `n`; true if it did within `limit`.
+  bool wait_for_at_least(long n, std::chrono::milliseconds limit = kStuck) const {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return cv_.wait_for(lock, limit, [&] { return value_ >= n; });
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::condition_variable cv_;
+  long value_ = 0;
+};
+
+}  // namespace shipauto::test
