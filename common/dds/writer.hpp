@@ -2,6 +2,8 @@
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 
+#include <chrono>
+#include <cstdint>
 #include <stdexcept>
 
 #include "common/dds/endpoint_status.hpp"
@@ -38,6 +40,15 @@ class Writer {
     const bool ok = writer_->write(const_cast<Sample*>(&sample));
     ok ? ++written_ : ++failed_;
     return ok;
+  }
+
+  // Reliable writers: blocks until every matched reader has acknowledged every sample written,
+  // or `timeout` passes (false). Tests wait on it instead of sleeping after a burst.
+  [[nodiscard]] bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
+    const eprosima::fastrtps::Duration_t limit(static_cast<std::int32_t>(ns / 1'000'000'000),
+                                               static_cast<std::uint32_t>(ns % 1'000'000'000));
+    return writer_->wait_for_acknowledgments(limit) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
   }
 
   std::uint64_t written() const { return written_; }

@@ -28,6 +28,7 @@
 #include "shipauto_idl/WaveElevationPubSubTypes.h"
 #include "shipauto_idl/WaveEstimatePubSubTypes.h"
 #include "tests/integration/process.hpp"
+#include "tests/support/eventually.hpp"
 #include "tests/support/passed_g1.hpp"
 
 namespace shipauto::test {
@@ -57,14 +58,8 @@ config::DdsSettings dds_on(int domain) {
   return s;
 }
 
-bool wait_for(std::chrono::milliseconds timeout, const std::function<bool()>& done) {
-  const auto end = Clock::now() + timeout;
-  while (Clock::now() < end) {
-    if (done()) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return done();
-}
+// Waits for `done` (polled); the limit only ends a stuck test.
+bool wait_for(const std::function<bool()>& done) { return eventually(done, kStuck); }
 
 // "p50 / p99 / max" of latencies in microseconds.
 std::string percentiles_us(std::vector<double> us) {
@@ -122,7 +117,7 @@ TEST(InputDriven, EveryAcceptedElevationSampleGivesAWaveEstimateAndAStatusCarryi
 
   Process estimator({kBin + "/shipauto-wave-estimator", "--config", dir + "/estimator.yaml"}, dir + "/estimator.log");
   Process monitor({kBin + "/shipauto-stability-monitor", "--config", dir + "/monitor.yaml"}, dir + "/monitor.log");
-  ASSERT_TRUE(wait_for(20s, [&] {
+  ASSERT_TRUE(wait_for([&] {
     return elevation_writer.counters().matched_readers.load() >= 1 && own_writer.counters().matched_readers.load() >= 1 &&
            status_reader.counters().matched_writers.load() >= 1 && estimate_reader.counters().matched_writers.load() >= 1;
   })) << estimator.log() << monitor.log();
@@ -160,13 +155,13 @@ TEST(InputDriven, EveryAcceptedElevationSampleGivesAWaveEstimateAndAStatusCarryi
   }
   own_ship();
   bool tracking = false;
-  const auto warm_until = Clock::now() + 30s;
+  const auto warm_until = Clock::now() + kStuck;
   while (!tracking && Clock::now() < warm_until) {
     last_stamp = std::max(last_stamp + 100'000'000, utc_now_ns());
     for (const auto& s : kSensors) elevation(s, last_stamp);
     own_ship();
     estimate_reader.take([&](const WaveEstimate& e, const auto&) { tracking = tracking || e.status() == WAVE_TRACKING; });
-    std::this_thread::sleep_for(100ms);
+    std::this_thread::sleep_for(100ms);  // the sensors' 10 Hz
   }
   ASSERT_TRUE(tracking) << estimator.log();
   status_reader.take([](const StabilityStatus&, const auto&) {});
@@ -205,14 +200,14 @@ TEST(InputDriven, EveryAcceptedElevationSampleGivesAWaveEstimateAndAStatusCarryi
     written_at[stamp] = Clock::now();
     elevation(sensor, stamp);
     if (i % 4 == 0) own_ship();
-    // Poll often for a fair arrival time, sleeping ~25 ms in all.
+    // Poll often for a fair arrival time, ~25 ms in all (the sensors' pace).
     const auto next = Clock::now() + 25ms;
     while (Clock::now() < next) {
       poll();
       std::this_thread::sleep_for(500us);
     }
   }
-  wait_for(2s, [&] {
+  wait_for([&] {
     poll();
     return estimates.size() == written_at.size() && statuses.size() == written_at.size();
   });
@@ -269,7 +264,7 @@ TEST(InputDriven, EveryOwnShipStateGivesAReturnPlanCarryingItsStamp) {
   dds::Writer<ProgrammedTrackPubSubType> track_writer(participant, topic("ProgrammedTrack", true, 1));
   dds::Reader<ReturnPlanPubSubType> plan_reader(participant, topic("ReturnPlan", true, 1000), nullptr);
   Process planner({kBin + "/shipauto-return-planner", "--config", dir + "/planner.yaml"}, dir + "/planner.log");
-  ASSERT_TRUE(wait_for(20s, [&] {
+  ASSERT_TRUE(wait_for([&] {
     return own_writer.counters().matched_readers.load() >= 1 && target_writer.counters().matched_readers.load() >= 1 &&
            track_writer.counters().matched_readers.load() >= 1 && plan_reader.counters().matched_writers.load() >= 1;
   })) << planner.log();
@@ -290,10 +285,10 @@ TEST(InputDriven, EveryOwnShipStateGivesAReturnPlanCarryingItsStamp) {
     return now;
   };
   bool planned = false;
-  const auto warm_until = Clock::now() + 15s;
+  const auto warm_until = Clock::now() + kStuck;
   while (!planned && Clock::now() < warm_until) {
     write_inputs(0);
-    std::this_thread::sleep_for(100ms);
+    std::this_thread::sleep_for(100ms);  // own ship's 10 Hz
     plan_reader.take([&](const ReturnPlan&, const auto&) { planned = true; });
   }
   ASSERT_TRUE(planned) << planner.log();
@@ -316,13 +311,13 @@ TEST(InputDriven, EveryOwnShipStateGivesAReturnPlanCarryingItsStamp) {
     const auto at = Clock::now();
     const StampNs stamp = write_inputs(0.1 * (i + 1));
     written_at[stamp] = at;
-    const auto next = Clock::now() + 100ms;
+    const auto next = Clock::now() + 100ms;  // own ship's 10 Hz
     while (Clock::now() < next) {
       poll();
       std::this_thread::sleep_for(500us);
     }
   }
-  wait_for(2s, [&] {
+  wait_for([&] {
     poll();
     return plans.size() == written_at.size();
   });
@@ -343,37 +338,44 @@ TEST(InputDriven, EveryOwnShipStateGivesAReturnPlanCarryingItsStamp) {
   EXPECT_NE(planner.log().find("mode: input-driven (planner.replan_on_input)"), std::string::npos) << planner.log();
   EXPECT_NE(planner.log().find("input-driven plans: "), std::string::npos) << planner.log();
 
-  // planner.min_input_interval_ms bounds the work: 20 OwnShipState at 10 Hz with 300 ms
-  // give at most one input-driven plan per 300 ms (7 over 2 s), the others skipped.
-  ASSERT_TRUE(replace_all(text, "replan_on_input: true", "replan_on_input: true\n  min_input_interval_ms: 300"));
+  // planner.min_input_interval_ms bounds the work. With 10 s (its largest value) the first
+  // input that passes the gate makes the one plan, and a burst of 20 OwnShipState written at
+  // once right after it is skipped, however the processes are scheduled (only a planner
+  // stalled for 10 s would let one through: a stuck test).
+  ASSERT_TRUE(replace_all(text, "replan_on_input: true", "replan_on_input: true\n  min_input_interval_ms: 10000"));
   write_file(dir + "/planner_limited.yaml", text);
-  wait_for(5s, [&] { return own_writer.counters().matched_readers.load() == 0; });  // the first one is gone
+  ASSERT_TRUE(wait_for([&] { return own_writer.counters().matched_readers.load() == 0; }));  // the first one is gone
   Process limited({kBin + "/shipauto-return-planner", "--config", dir + "/planner_limited.yaml"},
                   dir + "/planner_limited.log");
-  ASSERT_TRUE(wait_for(20s, [&] {
+  ASSERT_TRUE(wait_for([&] {
     return own_writer.counters().matched_readers.load() >= 1 && plan_reader.counters().matched_writers.load() >= 1;
   })) << limited.log();
-  std::this_thread::sleep_for(500ms);  // the track (TRANSIENT_LOCAL) and the target reach it first
-  write_inputs(0);
-  std::this_thread::sleep_for(200ms);
   plan_reader.take([](const ReturnPlan&, const auto&) {});
-  written_at.clear();
-  plans.clear();
-  for (int i = 0; i < 20; ++i) {
-    written_at[write_inputs(0.1 * (i + 1))] = Clock::now();
-    std::this_thread::sleep_for(100ms);
-    poll();
+  // Until the planner has its track and target and makes its first input-driven plan (an
+  // input before the track counts as a pass without a plan, and the next passes 10 s later).
+  bool first = false;
+  const auto first_until = Clock::now() + kStuck;
+  while (!first && Clock::now() < first_until) {
+    write_inputs(0);
+    std::this_thread::sleep_for(100ms);  // own ship's 10 Hz
+    plan_reader.take([&](const ReturnPlan& p, const auto&) { first = first || p.admissible(); });
   }
-  std::this_thread::sleep_for(300ms);
-  poll();
-  EXPECT_GE(plans.size(), 3u) << limited.log();
-  EXPECT_LE(plans.size(), 9u) << limited.log();
-  EXPECT_EQ(limited.terminate(5s), 0) << limited.log();
-  EXPECT_NE(limited.log().find("at most one per 300 ms"), std::string::npos) << limited.log();
+  ASSERT_TRUE(first) << limited.log();
+  for (int i = 0; i < 20; ++i) write_inputs(0.1 * (i + 1));
+  // Every sample of the burst reached the planner (reliable) before it stops: its writer is
+  // told so by the acknowledgements.
+  ASSERT_TRUE(own_writer.wait_for_acknowledgments(kStuck)) << limited.log();
+  EXPECT_EQ(limited.terminate(kStuck), 0) << limited.log();
+  EXPECT_NE(limited.log().find("at most one per 10000 ms"), std::string::npos) << limited.log();
   const std::string log = limited.log();
   const auto at = log.find("input-driven plans: ");
   ASSERT_NE(at, std::string::npos) << log;
-  EXPECT_EQ(log.find(" 0 skipped", at), std::string::npos) << log.substr(at);
+  const std::string line = log.substr(at, log.find('\n', at) - at);
+  unsigned long written = 0, skipped = 0;
+  ASSERT_EQ(std::sscanf(line.c_str(), "input-driven plans: %lu written, %lu skipped", &written, &skipped), 2) << line;
+  std::printf("[ gate     ] %s\n", line.c_str());
+  EXPECT_GE(written, 1u) << line;
+  EXPECT_GE(skipped, 1u) << line;  // the burst (some of it may be overwritten in the depth-5 history)
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "shipauto_idl/ReturnPlanPubSubTypes.h"
 #include "shipauto_idl/TargetTrackPubSubTypes.h"
 #include "tests/integration/process.hpp"
+#include "tests/support/eventually.hpp"
 #include "tests/support/passed_g1.hpp"
 
 namespace shipauto::test {
@@ -86,7 +87,7 @@ class PlannerSituation : public ::testing::Test {
         if (!hit && until(p)) hit = p;
       });
       if (hit) return hit;
-      std::this_thread::sleep_for(100ms);
+      std::this_thread::sleep_for(100ms);  // the inputs' 10 Hz
     }
     return std::nullopt;
   }
@@ -103,7 +104,7 @@ class PlannerSituation : public ::testing::Test {
 TEST_F(PlannerSituation, TargetTrackKeyedByTargetIdClassifiesTheSituation) {
   track_writer_->write(track("own", 0, 0, 0));
   // No track of T1 yet: a plan, with an empty situation and the reason.
-  auto first = publish_until(15s, [](const ReturnPlan& p) { return p.reason().find("situation with target") != std::string::npos; });
+  auto first = publish_until(kStuck, [](const ReturnPlan& p) { return p.reason().find("situation with target") != std::string::npos; });
   ASSERT_TRUE(first) << planner_->log();
   EXPECT_TRUE(first->admissible()) << first->reason();
   EXPECT_EQ(first->situation(), "");
@@ -114,7 +115,7 @@ TEST_F(PlannerSituation, TargetTrackKeyedByTargetIdClassifiesTheSituation) {
 
   // T1's own programmed track (500 m to starboard of it): q_c = -1, Table 1 G1.
   track_writer_->write(track("T1", 60.66017177982119, -1767.766952966369, 315));
-  auto second = publish_until(15s, [](const ReturnPlan& p) { return !p.situation().empty(); });
+  auto second = publish_until(kStuck, [](const ReturnPlan& p) { return !p.situation().empty(); });
   ASSERT_TRUE(second) << planner_->log();
   EXPECT_EQ(second->situation(), "G1");
   EXPECT_EQ(second->paired_maneuver(), "M(+,-)");

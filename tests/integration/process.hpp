@@ -39,4 +39,11 @@ bool replace_all(std::string& text, const std::string& from, const std::string& 
 // A fresh directory under the build tree's testing area.
 std::string make_temp_dir(const std::string& name);
 
+// A UDP port on 127.0.0.1 that the OS reports free now (bound to port 0, then released):
+// a test hands it to a server it starts, and retries with another if the server lost it.
+int free_udp_port();
+// True once some socket of this machine is bound to UDP `port` (from /proc/net/udp{,6}):
+// a test waits for this instead of sleeping after it starts a server.
+bool udp_port_bound(int port);
+
 }  // namespace shipauto::test

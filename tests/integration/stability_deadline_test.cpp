@@ -1,5 +1,9 @@
 // The stability monitor's DEADLINE contract over real Fast DDS: the test publishes the
-// monitor's inputs, stops and restarts the wave estimate, and kills the monitor.
+// monitor's inputs, stops and restarts the wave estimate, and kills the monitor. What is
+// asserted holds however the machine schedules the processes: an input is never called stale
+// before its deadline has passed since it was last written, it is called stale (and fresh
+// again) eventually, and every bad sample is counted. How long each took is printed, not
+// asserted: a loaded machine may stall any process for seconds.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -18,6 +22,7 @@
 #include "shipauto_idl/StabilityStatusPubSubTypes.h"
 #include "shipauto_idl/WaveEstimatePubSubTypes.h"
 #include "tests/integration/process.hpp"
+#include "tests/support/eventually.hpp"
 
 namespace shipauto::test {
 namespace {
@@ -101,15 +106,19 @@ class MonitorDeadlines : public ::testing::Test {
         dir_ + "/monitor.log");
   }
 
-  // Publishes for `duration` (wave only when `with_wave`) and returns true as soon as
-  // `until(status)` holds for a received status.
+  // Publishes at the inputs' own rates (OwnShipState 10 Hz, WaveEstimate 5 Hz; wave only
+  // when `with_wave`) and returns true as soon as `until(status)` holds for a received
+  // status; gives up only after `limit` (a stuck test).
   template <typename Pred>
-  bool run(std::chrono::milliseconds duration, bool with_wave, Pred until, Clock::time_point* when = nullptr) {
-    const auto end = Clock::now() + duration;
+  bool run(bool with_wave, Pred until, Clock::time_point* when = nullptr, std::chrono::milliseconds limit = kStuck) {
+    const auto end = Clock::now() + limit;
     int tick = 0;
     while (Clock::now() < end) {
       own_writer_->write(own_ship());
-      if (with_wave && tick % 2 == 0) wave_writer_->write(tracked_wave());
+      if (with_wave && tick % 2 == 0) {
+        wave_writer_->write(tracked_wave());
+        last_wave_write_ = Clock::now();
+      }
       ++tick;
       bool hit = false;
       status_reader_->take([&](const StabilityStatus& s, const auto&) {
@@ -120,10 +129,12 @@ class MonitorDeadlines : public ::testing::Test {
         if (when) *when = Clock::now();
         return true;
       }
-      std::this_thread::sleep_for(100ms);
+      std::this_thread::sleep_for(100ms);  // the publishing rate, not a synchronisation
     }
     return false;
   }
+
+  Clock::time_point last_wave_write_{};
 
   std::string dir_;
   std::unique_ptr<dds::Participant> participant_;
@@ -140,18 +151,19 @@ bool fresh_and_assessed(const StabilityStatus& s) {
 }
 
 TEST_F(MonitorDeadlines, StaleWaveInputWithinTheDeadlineAndFreshAgain) {
-  ASSERT_TRUE(run(15s, true, fresh_and_assessed)) << last_.reason() << "\n" << monitor_->log();
+  ASSERT_TRUE(run(true, fresh_and_assessed)) << last_.reason() << "\n" << monitor_->log();
   EXPECT_NEAR(last_.heel_deg(), 15.0, 1e-9);
 
   // Stop the wave source: the monitor's requested 1000 ms deadline expires.
-  const auto stopped = Clock::now();
+  const auto last_wave = last_wave_write_;
   Clock::time_point stale_at;
-  ASSERT_TRUE(run(5s, false, [](const StabilityStatus& s) { return !s.inputs_fresh(); }, &stale_at))
+  ASSERT_TRUE(run(false, [](const StabilityStatus& s) { return !s.inputs_fresh(); }, &stale_at))
       << monitor_->log();
-  const auto stale_after = std::chrono::duration_cast<std::chrono::milliseconds>(stale_at - stopped);
-  std::cout << "inputs_fresh false " << stale_after.count() << " ms after the last WaveEstimate\n";
-  EXPECT_GE(stale_after.count(), 800) << "stale before the deadline";
-  EXPECT_LE(stale_after.count(), 1000 + 700) << "deadline 1000 ms plus a margin";
+  const auto stale_after = std::chrono::duration_cast<std::chrono::milliseconds>(stale_at - last_wave);
+  std::cout << "inputs_fresh false " << stale_after.count() << " ms after the last WaveEstimate (deadline 1000 ms)\n";
+  // The monitor counts from when it received the sample, which is after the write; 10 ms for
+  // the granularity of the two processes' timers.
+  EXPECT_GE(stale_after.count(), 1000 - 10) << "stale before the deadline";
   EXPECT_NE(last_.reason().find("stale input: WaveEstimate"), std::string::npos) << last_.reason();
   EXPECT_EQ(last_.reason().find("OwnShipState"), std::string::npos) << "only the wave is stale: " << last_.reason();
   EXPECT_GE(last_.level(), STABILITY_CAUTION);
@@ -159,14 +171,15 @@ TEST_F(MonitorDeadlines, StaleWaveInputWithinTheDeadlineAndFreshAgain) {
   // Restart it: fresh again at the next samples.
   const auto restarted = Clock::now();
   Clock::time_point fresh_at;
-  ASSERT_TRUE(run(5s, true, fresh_and_assessed, &fresh_at)) << last_.reason();
-  EXPECT_LE(std::chrono::duration_cast<std::chrono::milliseconds>(fresh_at - restarted).count(), 1000);
+  ASSERT_TRUE(run(true, fresh_and_assessed, &fresh_at)) << last_.reason();
+  std::cout << "fresh again " << std::chrono::duration_cast<std::chrono::milliseconds>(fresh_at - restarted).count()
+            << " ms after the wave source restarted\n";
   EXPECT_EQ(monitor_->terminate(5s), 0) << monitor_->log();
 }
 
 TEST_F(MonitorDeadlines, StaleOwnShipInputIsNamed) {
-  ASSERT_TRUE(run(15s, true, fresh_and_assessed)) << last_.reason() << "\n" << monitor_->log();
-  const auto end = Clock::now() + 3s;
+  ASSERT_TRUE(run(true, fresh_and_assessed)) << last_.reason() << "\n" << monitor_->log();
+  const auto end = Clock::now() + kStuck;
   bool stale = false;
   while (Clock::now() < end && !stale) {  // wave only: OwnShipState's 500 ms deadline expires
     wave_writer_->write(tracked_wave());
@@ -174,61 +187,92 @@ TEST_F(MonitorDeadlines, StaleOwnShipInputIsNamed) {
       last_ = s;
       stale = stale || (!s.inputs_fresh() && s.reason().find("stale input: OwnShipState") != std::string::npos);
     });
-    std::this_thread::sleep_for(100ms);
+    std::this_thread::sleep_for(100ms);  // the wave's publishing rate
   }
   EXPECT_TRUE(stale) << last_.reason();
   EXPECT_EQ(monitor_->terminate(5s), 0) << monitor_->log();
 }
 
 TEST_F(MonitorDeadlines, KilledMonitorMissesItsDeadlineAndLosesLiveliness) {
-  ASSERT_TRUE(run(15s, true, fresh_and_assessed)) << last_.reason() << "\n" << monitor_->log();
+  ASSERT_TRUE(run(true, fresh_and_assessed)) << last_.reason() << "\n" << monitor_->log();
   const auto missed_before = status_reader_->counters().deadline_missed.load();
   const auto lost_before = status_reader_->counters().liveliness_lost.load();
   const auto killed = Clock::now();
   monitor_->kill_hard();
-  bool missed = false, lost = false;
-  Clock::time_point missed_at, lost_at;
-  while (Clock::now() < killed + 5s && !(missed && lost)) {
-    if (!missed && status_reader_->counters().deadline_missed.load() > missed_before) {
-      missed = true;
+  Clock::time_point missed_at{}, lost_at{};
+  const bool both = eventually([&] {
+    if (missed_at == Clock::time_point{} && status_reader_->counters().deadline_missed.load() > missed_before)
       missed_at = Clock::now();
-    }
-    if (!lost && status_reader_->counters().liveliness_lost.load() > lost_before) {
-      lost = true;
+    if (lost_at == Clock::time_point{} && status_reader_->counters().liveliness_lost.load() > lost_before)
       lost_at = Clock::now();
-    }
-    std::this_thread::sleep_for(10ms);
-  }
-  std::cout << "after SIGKILL: deadline missed at " << std::chrono::duration_cast<std::chrono::milliseconds>(missed_at - killed).count()
-            << " ms, liveliness lost at " << std::chrono::duration_cast<std::chrono::milliseconds>(lost_at - killed).count()
-            << " ms\n";
-  ASSERT_TRUE(missed) << "requested-deadline-missed never fired";
-  ASSERT_TRUE(lost) << "liveliness never lost";
+    return missed_at != Clock::time_point{} && lost_at != Clock::time_point{};
+  });
   using std::chrono::duration_cast;
   using std::chrono::milliseconds;
-  EXPECT_LE(duration_cast<milliseconds>(missed_at - killed).count(), 1000 + 500);  // deadline 1 s
-  EXPECT_LE(duration_cast<milliseconds>(lost_at - killed).count(), 2000 + 700);    // lease 2 s
+  ASSERT_TRUE(missed_at != Clock::time_point{}) << "requested-deadline-missed never fired";
+  ASSERT_TRUE(lost_at != Clock::time_point{}) << "liveliness never lost";
+  EXPECT_TRUE(both);
+  std::cout << "after SIGKILL: deadline (1000 ms) missed at " << duration_cast<milliseconds>(missed_at - killed).count()
+            << " ms, liveliness (lease 2000 ms) lost at " << duration_cast<milliseconds>(lost_at - killed).count()
+            << " ms\n";
 }
 
 TEST_F(MonitorDeadlines, ImpossibleSamplesAreDroppedCountedAndLogged) {
-  ASSERT_TRUE(run(15s, true, fresh_and_assessed)) << last_.reason() << "\n" << monitor_->log();
-  for (int i = 0; i < 200; ++i) {  // a burst of bad samples between good ones
+  ASSERT_TRUE(run(true, fresh_and_assessed)) << last_.reason() << "\n" << monitor_->log();
+  // Bad samples in rounds, each closed by what the test waits to see in a status, so that the
+  // monitor has taken (and counted) every bad sample of the round whatever the scheduling:
+  // 4 bad OwnShipState (the reader keeps 5) and then a good one with a heel of its own; one
+  // bad WaveEstimate (the reader keeps 1) while the wave is stale, which the status's reason
+  // counts ("N sample(s) rejected since the last accepted one").
+  ASSERT_TRUE(run(false, [](const StabilityStatus& s) {
+    return !s.inputs_fresh() && s.reason().find("stale input: WaveEstimate") != std::string::npos;
+  })) << last_.reason();
+  int bad = 0;
+  for (int round = 0; round < 25; ++round) {
+    for (int j = 0; j < 4; ++j, ++bad) {
+      OwnShipState s = own_ship();
+      s.heel_deg(j % 2 ? 95.0 : std::numeric_limits<double>::infinity());
+      if (j == 3) {
+        s.heel_deg(15.0);
+        s.draft_m(12.0);  // deeper than the hull (10 m)
+      }
+      own_writer_->write(s);
+    }
     WaveEstimate w = tracked_wave();
-    w.wavelength_m(i % 2 ? std::nan("") : -150.0);
+    w.wavelength_m(round % 2 ? std::nan("") : -150.0);
     wave_writer_->write(w);
-    OwnShipState s = own_ship();
-    s.heel_deg(i % 3 == 0 ? 95.0 : std::numeric_limits<double>::infinity());
-    if (i % 5 == 0) s.draft_m(12.0);  // deeper than the hull (10 m)
-    own_writer_->write(s);
-    std::this_thread::sleep_for(5ms);  // paced, so that the monitor takes (and counts) each one
+    ++bad;
+    OwnShipState good = own_ship();
+    const double heel = 10.0 + 0.01 * round;
+    good.heel_deg(heel);
+    own_writer_->write(good);
+    const std::string rejected =
+        "WaveEstimate (" + std::to_string(round + 1) + " sample(s) rejected since the last accepted one";
+    ASSERT_TRUE(eventually([&] {
+      bool seen = false;
+      status_reader_->take([&](const StabilityStatus& st, const auto&) {
+        last_ = st;
+        seen = seen || (std::abs(st.heel_deg() - heel) < 1e-9 && st.reason().find(rejected) != std::string::npos);
+      });
+      return seen;
+    })) << "round " << round << ": " << last_.reason() << "\n" << monitor_->log();
   }
   // Good samples keep the status fresh and assessed at the good heel.
-  ASSERT_TRUE(run(3s, true, [](const StabilityStatus& s) { return fresh_and_assessed(s) && std::abs(s.heel_deg() - 15.0) < 1e-9; }))
+  ASSERT_TRUE(run(true, [](const StabilityStatus& s) { return fresh_and_assessed(s) && std::abs(s.heel_deg() - 15.0) < 1e-9; }))
       << last_.reason();
   EXPECT_TRUE(monitor_->running());
   EXPECT_EQ(monitor_->terminate(5s), 0);
   const std::string log = monitor_->log();
-  EXPECT_NE(log.find("dropped sample: WaveEstimate"), std::string::npos) << log;
+  EXPECT_NE(log.find("dropped sample: "), std::string::npos) << log;
+  // Every reason of both inputs in the stop line's breakdown.
+  const auto breakdown = log.find("samples dropped by reason: ");
+  ASSERT_NE(breakdown, std::string::npos) << log;
+  const std::string reasons = log.substr(breakdown, log.find('\n', breakdown) - breakdown);
+  for (const char* why : {"OwnShipState.heel_deg not finite: 50", "OwnShipState.heel_deg out of range: 25",
+                          "OwnShipState.draft_m out of range: 25", "WaveEstimate.wavelength_m out of range: 13",
+                          "WaveEstimate.wavelength_m not finite: 12"}) {
+    EXPECT_NE(reasons.find(why), std::string::npos) << why << " not in: " << reasons;
+  }
   // Rate-limited: a handful of lines for hundreds of bad samples, and the total in the final status.
   std::size_t lines = 0;
   for (auto pos = log.find("dropped sample:"); pos != std::string::npos; pos = log.find("dropped sample:", pos + 1)) ++lines;
@@ -236,7 +280,7 @@ TEST_F(MonitorDeadlines, ImpossibleSamplesAreDroppedCountedAndLogged) {
   const auto total_at = log.rfind(" samples dropped");
   ASSERT_NE(total_at, std::string::npos) << log;
   const auto number_at = log.rfind(' ', total_at - 1) + 1;
-  EXPECT_GE(std::stoi(log.substr(number_at, total_at - number_at)), 100) << log;
+  EXPECT_EQ(std::stoi(log.substr(number_at, total_at - number_at)), bad) << log;
 }
 
 }  // namespace

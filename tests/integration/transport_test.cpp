@@ -3,12 +3,14 @@
 // through a Fast DDS discovery server, each on its own domain.
 #include <gtest/gtest.h>
 
-#include <thread>
+#include <memory>
+#include <string>
 
 #include "common/dds/participant.hpp"
 #include "common/dds/reader.hpp"
 #include "shipauto_idl/OwnShipStatePubSubTypes.h"
 #include "tests/integration/process.hpp"
+#include "tests/support/eventually.hpp"
 
 namespace shipauto::test {
 namespace {
@@ -43,14 +45,15 @@ void expect_samples_cross(const std::string& name, const std::string& dds_yaml, 
   config::TopicSettings topic;
   topic.name = "OwnShipState";
   topic.depth = 5;
-  dds::Reader<OwnShipStatePubSubType> reader(participant, topic, nullptr);
+  Counter arrived;  // bumped by the reader's listener: the test wakes when samples come
+  dds::Reader<OwnShipStatePubSubType> reader(participant, topic, [&arrived] { arrived.add(); });
   Process sim({SHIPAUTO_BINARY_DIR "/bin/shipauto-simulator", "--config", dir + "/simulator.yaml"}, dir + "/sim.log");
   int received = 0;
-  for (int i = 0; i < 100 && received < 5; ++i) {
-    std::this_thread::sleep_for(100ms);
+  const bool crossed = eventually([&] {
     reader.take([&](const OwnShipState& s, const auto&) { received += s.vessel_id() == "own" ? 1 : 0; });
-  }
-  EXPECT_GE(received, 5) << name << "\n" << sim.log();
+    return received >= 5 || !sim.running();
+  });
+  EXPECT_TRUE(crossed && received >= 5) << name << ": " << received << " samples\n" << sim.log();
   EXPECT_EQ(sim.terminate(5s), 0) << sim.log();
 }
 
@@ -68,15 +71,26 @@ TEST(Transports, SharedMemoryOnly) {
 
 TEST(Transports, ThroughADiscoveryServer) {
   const std::string dir = make_temp_dir("discovery-server");
-  Process server({"/usr/bin/fast-discovery-server", "-i", "0", "-l", "127.0.0.1", "-p", "11913"},
-                 dir + "/server.log");
-  std::this_thread::sleep_for(500ms);
-  ASSERT_TRUE(server.running()) << server.log();
+  // A port the OS says is free; should another process take it before the server binds it,
+  // the server exits and the test tries another.
+  std::unique_ptr<Process> server;
+  int port = 0;
+  for (int attempt = 0; attempt < 5 && !server; ++attempt) {
+    port = free_udp_port();
+    server = std::make_unique<Process>(
+        std::vector<std::string>{"/usr/bin/fast-discovery-server", "-i", "0", "-l", "127.0.0.1", "-p",
+                                 std::to_string(port)},
+        dir + "/server.log");
+    ASSERT_TRUE(eventually([&] { return udp_port_bound(port) || !server->running(); })) << server->log();
+    if (!server->running()) server.reset();
+  }
+  ASSERT_TRUE(server) << "no discovery server could bind a free port";
+  const std::string address = "127.0.0.1:" + std::to_string(port);
   expect_samples_cross("discovery-server",
                        "dds:\n  domain_id: 113\n  transports: {udp: true, shm: false}\n"
-                       "  discovery_server: \"127.0.0.1:11913\"\n",
-                       settings(113, true, false, {}, {}, "127.0.0.1:11913"));
-  server.terminate(5s);
+                       "  discovery_server: \"" + address + "\"\n",
+                       settings(113, true, false, {}, {}, address));
+  server->terminate(5s);
 }
 
 }  // namespace
