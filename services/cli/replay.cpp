@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
@@ -14,6 +15,8 @@
 #include <memory>
 #include <mutex>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "common/dds/endpoint_status.hpp"
 #include "common/dds/participant.hpp"
@@ -285,6 +288,10 @@ int replay_command(const ReplayOptions& o, std::ostream& out, std::ostream& err)
         << std::endl;
   };
   recorder::RawSample sample;
+  // How late each paced write was against its due time (the recorded timing over --rate):
+  // what an operator needs to trust a timed replay on a busy machine.
+  std::vector<double> late_ms;
+  std::uint64_t early = 0;
   try {
     do {
       const auto t0 = Clock::now();
@@ -300,6 +307,9 @@ int replay_command(const ReplayOptions& o, std::ostream& out, std::ostream& err)
           const double offset_s = static_cast<double>(s.reception_timestamp_ns - first_ns) * 1e-9 / *rate;
           const auto due = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(offset_s));
           if (!stop.sleep_until(due)) return false;
+          const auto now = Clock::now();
+          if (now < due) ++early;
+          late_ms.push_back(std::chrono::duration<double, std::milli>(now - due).count());
         }
         auto& w = *writers.at(s.topic_id);
         sample.payload = s.payload;
@@ -339,6 +349,14 @@ int replay_command(const ReplayOptions& o, std::ostream& out, std::ostream& err)
     out << fmt::format("replay: stopped by {} after {} sample(s) in {:.1f} s", stop.reason(), sent, took) << std::endl;
   } else {
     out << fmt::format("replay: done: {} sample(s) sent on {} topic(s) in {:.1f} s", sent, writers.size(), took)
+        << std::endl;
+  }
+  if (!late_ms.empty()) {
+    std::sort(late_ms.begin(), late_ms.end());
+    const auto at = [&](double q) { return late_ms[std::min(late_ms.size() - 1, static_cast<std::size_t>(q * late_ms.size()))]; };
+    out << fmt::format("replay: timing: written {:.2f} / {:.2f} / {:.2f} ms after the due time (p50 / p99 / max of {}), "
+                       "{} early",
+                       at(0.5), at(0.99), late_ms.back(), late_ms.size(), early)
         << std::endl;
   }
   for (const auto& [id, w] : writers) {
