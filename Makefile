@@ -8,9 +8,9 @@ JOBS ?= 2
 DEBIAN_PACKAGES := cmake g++ make pkg-config libfastrtps-dev fastddsgen fastdds-tools libyaml-cpp-dev \
   libspdlog-dev libeigen3-dev libgtest-dev libsqlite3-dev sqlite3 libsystemd-dev libcli11-dev \
   nlohmann-json3-dev cpp libbenchmark-dev gnuplot-nox cyclonedds-dev cyclonedds-tools openssl iproute2 \
-  systemd util-linux clang libclang-rt-14-dev
+  systemd util-linux clang libclang-rt-14-dev stress-ng
 
-.PHONY: all deps configure build test bench fuzz asan demo clean
+.PHONY: all deps configure build test stress-test bench fuzz asan tsan demo clean
 
 all: build
 
@@ -31,6 +31,12 @@ build: configure
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS) -LE "bench|soak|fuzz"
 
+# The unit and integration tests STRESS_N times (default 5) while stress-ng keeps both cores
+# busy; prints every test that failed in any run with how often (tests/stress-test.sh).
+STRESS_N ?= 5
+stress-test: build
+	tests/stress-test.sh $(BUILD_DIR) $(STRESS_N) $(JOBS)
+
 bench: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -L bench -V
 
@@ -49,6 +55,13 @@ asan: deps
 	@cmake --preset asan >/dev/null
 	cmake --build build/asan -j$(JOBS)
 	ctest --preset asan -L "unit|integration"
+
+# The unit and integration tests under ThreadSanitizer (preset tsan; services started by the
+# integration tests are the tsan build's too, so a race in a service fails its test).
+tsan: deps
+	@cmake --preset tsan >/dev/null
+	cmake --build build/tsan -j$(JOBS)
+	ctest --preset tsan -L "unit|integration"
 
 demo: build
 	@mkdir -p demo-output
