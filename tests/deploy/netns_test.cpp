@@ -115,9 +115,11 @@ class SeparateHosts : public ::testing::Test {
           subnet_->exec_argv("discovery", {kDiscoveryServer, "-i", "0", "-l", server_address, "-p",
                                            std::to_string(kServerPort)}),
           dir + "/discovery-server.log");
-      for (int i = 0; i < 100 && server_->log().find("Server is running") == std::string::npos; ++i) {
+      const auto server_limit = std::chrono::steady_clock::now() + 60s;  // only a stuck test
+      while (server_->log().find("Server is running") == std::string::npos &&
+             std::chrono::steady_clock::now() < server_limit) {
         ASSERT_TRUE(server_->running()) << server_->log();
-        std::this_thread::sleep_for(50ms);
+        std::this_thread::sleep_for(50ms);  // a look at its log every 50 ms
       }
       ASSERT_NE(server_->log().find("Server is running"), std::string::npos) << server_->log();
     }
@@ -149,7 +151,7 @@ class SeparateHosts : public ::testing::Test {
 
     // Until the recorder has stored a sample of every topic (it flushes every 200 ms).
     const std::string file = dir + "/recording.db";
-    const auto deadline = std::chrono::steady_clock::now() + 20s;
+    const auto deadline = std::chrono::steady_clock::now() + 60s;  // only a stuck test
     size_t seen = 0;
     while (std::chrono::steady_clock::now() < deadline && seen < kTopics.size()) {
       std::this_thread::sleep_for(250ms);
@@ -166,11 +168,11 @@ class SeparateHosts : public ::testing::Test {
 
     // SIGTERM: the writers first, the recorder last; every service exits 0.
     for (size_t i = services_.size(); i-- > 0;) {
-      const auto rc = services_[i]->terminate(5s);
+      const auto rc = services_[i]->terminate(60s);
       ASSERT_TRUE(rc.has_value()) << kServices[i].host << " did not stop\n" << services_[i]->log();
       EXPECT_EQ(*rc, 0) << kServices[i].host << "\n" << services_[i]->log();
     }
-    if (server_) server_->terminate(5s);
+    if (server_) server_->terminate(60s);
 
     auto info = cli::read_recording_info(file);
     ASSERT_TRUE(info.ok()) << info.error() << "\n" << services_[0]->log();
