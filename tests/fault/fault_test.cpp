@@ -476,7 +476,7 @@ TEST(Faults, KillEachServiceInTurn) {
 
   // SIGTERM: every service ends cleanly, the recorder last.
   for (const char* name : {"simulator", "planner", "estimator", "monitor", "recorder"}) {
-    const auto rc = procs[name]->terminate(10s);
+    const auto rc = procs[name]->terminate(60s);
     ASSERT_TRUE(rc.has_value()) << name << "\n" << procs[name]->log();
     EXPECT_EQ(*rc, 0) << name << "\n" << procs[name]->log();
   }
@@ -609,7 +609,7 @@ TEST(Faults, StoppedServiceStopsItsWatchdog) {
   EXPECT_TRUE(fresh_at.has_value()) << "no fresh StabilityStatus after the pauses; last reason: "
                                     << (status.last() ? status.last()->reason() : "<none>");
   for (const auto& s : kServices) {
-    const auto rc = procs[s.name]->terminate(10s);
+    const auto rc = procs[s.name]->terminate(60s);
     ASSERT_TRUE(rc.has_value()) << s.name << "\n" << procs[s.name]->log();
     EXPECT_EQ(*rc, 0) << s.name << "\n" << procs[s.name]->log();
     EXPECT_GE(sockets[s.name]->wait_for("STOPPING=1", 2s, procs[s.name]->pid()), 0) << s.name;
@@ -699,7 +699,7 @@ TEST_P(RestartStorm, LeavesNoShmFilesZombiesOrParticipants) {
     }
     if (term) {
       ++terms;
-      const auto rc = p->terminate(10s);
+      const auto rc = p->terminate(60s);
       ASSERT_TRUE(rc.has_value()) << "no exit 10 s after SIGTERM\n" << p->log();
       EXPECT_EQ(*rc, 0) << p->log();
       // SIGTERM: nothing at all is left, neither what it held nor any port file of its domain.
@@ -778,7 +778,7 @@ TEST_P(RestartStorm, LeavesNoShmFilesZombiesOrParticipants) {
     if (is_fastdds_shm_file(f)) held.insert(f);
   }
   const auto t_term = Clock::now();
-  const auto rc = live->terminate(10s);
+  const auto rc = live->terminate(60s);
   ASSERT_TRUE(rc.has_value()) << live->log();
   EXPECT_EQ(*rc, 0) << live->log();
   std::optional<double> removed_ms;

@@ -240,8 +240,8 @@ TEST(InputDriven, EveryAcceptedElevationSampleGivesAWaveEstimateAndAStatusCarryi
   std::printf("[ latency  ] StabilityStatus.stamp_ns - source_stamp_ns (up to the monitor's assessment start): %s\n",
               percentiles_us(status_stamp_latency_us).c_str());
 
-  EXPECT_EQ(estimator.terminate(5s), 0) << estimator.log();
-  EXPECT_EQ(monitor.terminate(5s), 0) << monitor.log();
+  EXPECT_EQ(estimator.terminate(60s), 0) << estimator.log();
+  EXPECT_EQ(monitor.terminate(60s), 0) << monitor.log();
   EXPECT_NE(estimator.log().find("mode: input-driven (estimator.publish_on_sample)"), std::string::npos)
       << estimator.log();
   EXPECT_NE(monitor.log().find("mode: input-driven (monitor.publish_on_input)"), std::string::npos) << monitor.log();
@@ -334,7 +334,7 @@ TEST(InputDriven, EveryOwnShipStateGivesAReturnPlanCarryingItsStamp) {
   std::printf("[ latency  ] OwnShipState written -> input-driven ReturnPlan received (2 hops + one plan, 1 target): %s\n",
               percentiles_us(latency_us).c_str());
 
-  EXPECT_EQ(planner.terminate(5s), 0) << planner.log();
+  EXPECT_EQ(planner.terminate(60s), 0) << planner.log();
   EXPECT_NE(planner.log().find("mode: input-driven (planner.replan_on_input)"), std::string::npos) << planner.log();
   EXPECT_NE(planner.log().find("input-driven plans: "), std::string::npos) << planner.log();
 

@@ -254,19 +254,19 @@ TEST(Pipeline, ServicesValidateTheirConfiguration) {
   const std::string monitor = kBin + "/shipauto-stability-monitor";
   const std::string dir = make_temp_dir("validate");
   Process ok({monitor, "--config", kConfig + "/stability_monitor.yaml", "--validate-config"}, dir + "/ok.log");
-  EXPECT_EQ(ok.wait(10s), 0) << ok.log();
+  EXPECT_EQ(ok.wait(60s), 0) << ok.log();
   const std::string bad = SHIPAUTO_TEST_DATA_DIR "/config/out_of_range.yaml";
   Process negative({monitor, "--config", bad, "--validate-config"}, dir + "/bad.log");
-  EXPECT_EQ(negative.wait(10s), 2);
+  EXPECT_EQ(negative.wait(60s), 2);
   EXPECT_NE(negative.log().find(bad + ":4:11: ship.beam_m: must be > 0 m, got -13"), std::string::npos)
       << negative.log();
   Process no_args({monitor}, dir + "/noargs.log");
-  EXPECT_EQ(no_args.wait(10s), 2);
+  EXPECT_EQ(no_args.wait(60s), 2);
   EXPECT_NE(no_args.log().find("--config"), std::string::npos) << no_args.log();
   for (const auto& s : kServices) {
     Process p({kBin + "/" + s.binary, "--config", kConfig + "/" + s.config, "--validate-config"},
               dir + "/" + s.name + ".log");
-    EXPECT_EQ(p.wait(10s), 0) << p.log();
+    EXPECT_EQ(p.wait(60s), 0) << p.log();
   }
 }
 

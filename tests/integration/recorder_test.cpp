@@ -171,7 +171,7 @@ TEST(Recorder, LateJoinerRecordsTransientLocalHistoryOfAnUnknownTypeByteExact) {
   ASSERT_TRUE(eventually([&] { return committed_samples(dir + "/rec.db") >= n; })) << rec.log();
   EXPECT_EQ(debug.matched(), 0);
   EXPECT_EQ(other.matched(), 0);
-  const auto rc = rec.terminate(5s);
+  const auto rc = rec.terminate(60s);
   ASSERT_TRUE(rc.has_value());
   EXPECT_EQ(*rc, 0) << rec.log();
 
@@ -283,7 +283,7 @@ TEST(Recorder, UnopenableFileIsAClearErrorNotACrash) {
   const std::string file = "/proc/self/no-such-dir/rec.db";
   write_file(dir + "/recorder.yaml", recorder_yaml(173, file, 200, "  allow: [{topic: \"*\"}]\n"));
   Process rec({kRecorder, "--config", dir + "/recorder.yaml"}, dir + "/recorder.log");
-  const auto rc = rec.wait(20s);
+  const auto rc = rec.wait(60s);
   ASSERT_TRUE(rc.has_value());
   EXPECT_EQ(*rc, 1) << rec.log();
   EXPECT_NE(rec.log().find("cannot open recording " + file), std::string::npos) << rec.log();

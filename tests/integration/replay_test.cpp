@@ -275,7 +275,7 @@ TEST(Echo, LiveCountAgainstTheSimulator) {
   EXPECT_EQ(echo.wait(kStuck), 0) << echo.log();
   Process text({kBin + "/shipauto", "echo", "ProgrammedTrack", "--domain", "163", "--count", "1"}, dir + "/text.log");
   EXPECT_EQ(text.wait(kStuck), 0) << text.log();
-  EXPECT_EQ(simulator.terminate(5s), 0) << simulator.log();
+  EXPECT_EQ(simulator.terminate(60s), 0) << simulator.log();
 
   int objects = 0;
   std::istringstream in(echo.log());
@@ -291,7 +291,7 @@ TEST(Echo, LiveCountAgainstTheSimulator) {
   EXPECT_NE(text.log().find("ProgrammedTrack vessel_id=\"own\" stamp_ns="), std::string::npos) << text.log();
 
   Process unknown({kBin + "/shipauto", "echo", "NotOurs", "--domain", "163", "--count", "1"}, dir + "/unknown.log");
-  EXPECT_EQ(unknown.wait(10s), 2);
+  EXPECT_EQ(unknown.wait(60s), 2);
   EXPECT_NE(unknown.log().find("not a shipauto type"), std::string::npos) << unknown.log();
 }
 

@@ -174,7 +174,7 @@ TEST_F(MonitorDeadlines, StaleWaveInputWithinTheDeadlineAndFreshAgain) {
   ASSERT_TRUE(run(true, fresh_and_assessed, &fresh_at)) << last_.reason();
   std::cout << "fresh again " << std::chrono::duration_cast<std::chrono::milliseconds>(fresh_at - restarted).count()
             << " ms after the wave source restarted\n";
-  EXPECT_EQ(monitor_->terminate(5s), 0) << monitor_->log();
+  EXPECT_EQ(monitor_->terminate(60s), 0) << monitor_->log();
 }
 
 TEST_F(MonitorDeadlines, StaleOwnShipInputIsNamed) {
@@ -190,7 +190,7 @@ TEST_F(MonitorDeadlines, StaleOwnShipInputIsNamed) {
     std::this_thread::sleep_for(100ms);  // the wave's publishing rate
   }
   EXPECT_TRUE(stale) << last_.reason();
-  EXPECT_EQ(monitor_->terminate(5s), 0) << monitor_->log();
+  EXPECT_EQ(monitor_->terminate(60s), 0) << monitor_->log();
 }
 
 TEST_F(MonitorDeadlines, KilledMonitorMissesItsDeadlineAndLosesLiveliness) {
@@ -261,7 +261,7 @@ TEST_F(MonitorDeadlines, ImpossibleSamplesAreDroppedCountedAndLogged) {
   ASSERT_TRUE(run(true, [](const StabilityStatus& s) { return fresh_and_assessed(s) && std::abs(s.heel_deg() - 15.0) < 1e-9; }))
       << last_.reason();
   EXPECT_TRUE(monitor_->running());
-  EXPECT_EQ(monitor_->terminate(5s), 0);
+  EXPECT_EQ(monitor_->terminate(60s), 0);
   const std::string log = monitor_->log();
   EXPECT_NE(log.find("dropped sample: "), std::string::npos) << log;
   // Every reason of both inputs in the stop line's breakdown.

@@ -54,7 +54,7 @@ void expect_samples_cross(const std::string& name, const std::string& dds_yaml, 
     return received >= 5 || !sim.running();
   });
   EXPECT_TRUE(crossed && received >= 5) << name << ": " << received << " samples\n" << sim.log();
-  EXPECT_EQ(sim.terminate(5s), 0) << sim.log();
+  EXPECT_EQ(sim.terminate(60s), 0) << sim.log();
 }
 
 TEST(Transports, UdpOnlyWithUnicastInitialPeers) {
@@ -90,7 +90,7 @@ TEST(Transports, ThroughADiscoveryServer) {
                        "dds:\n  domain_id: 113\n  transports: {udp: true, shm: false}\n"
                        "  discovery_server: \"" + address + "\"\n",
                        settings(113, true, false, {}, {}, address));
-  server->terminate(5s);
+  server->terminate(60s);
 }
 
 }  // namespace

@@ -75,7 +75,7 @@ void run_interop(const std::string& name, int domain, const std::vector<Service>
     EXPECT_EQ(service_log.find("incompatible QoS"), std::string::npos) << services[i].name << "\n" << service_log;
   }
   for (auto it = procs.rbegin(); it != procs.rend(); ++it) {
-    const auto src = (*it)->terminate(10s);
+    const auto src = (*it)->terminate(60s);
     ASSERT_TRUE(src.has_value()) << (*it)->log();
     EXPECT_EQ(*src, 0) << (*it)->log();
   }

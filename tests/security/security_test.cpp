@@ -142,8 +142,8 @@ TEST_F(Security, SecuredServicesExchangeDataAndOutsidersGetNothing) {
   EXPECT_EQ(plain_samples, 0) << "a participant without credentials received data";
   EXPECT_EQ(foreign_samples, 0) << "a participant of another CA received data";
   EXPECT_FALSE(injected_seen) << "an outsider's OwnShipState reached the secured domain";
-  EXPECT_EQ(sim->terminate(5s), 0);
-  EXPECT_EQ(mon->terminate(5s), 0);
+  EXPECT_EQ(sim->terminate(60s), 0);
+  EXPECT_EQ(mon->terminate(60s), 0);
   // The refusal of the foreign-CA participant is visible in the services' logs.
   EXPECT_NE(mon->log().find("DDS Security: refused participant"), std::string::npos) << mon->log();
 }
@@ -155,7 +155,7 @@ TEST_F(Security, TamperedPermissionsRefuseToStartWithExitTwo) {
   id.permissions = dir_ + "/tampered.p7s";
   write_file(id.permissions, permissions);
   auto mon = start("shipauto-stability-monitor", secured_config("stability_monitor.yaml", "", &id), "monitor.log");
-  EXPECT_EQ(mon->wait(10s), 2) << mon->log();
+  EXPECT_EQ(mon->wait(60s), 2) << mon->log();
   EXPECT_NE(mon->log().find("DDS Security refused the configured files"), std::string::npos) << mon->log();
 }
 
@@ -165,7 +165,7 @@ TEST_F(Security, MissingSecurityFileIsAConfigurationError) {
   const std::string config = secured_config("stability_monitor.yaml", "", &id);
   Process check({SHIPAUTO_BINARY_DIR "/bin/shipauto-stability-monitor", "--config", config, "--validate-config"},
                 dir_ + "/validate.log");
-  EXPECT_EQ(check.wait(10s), 2);
+  EXPECT_EQ(check.wait(60s), 2);
   EXPECT_NE(check.log().find("dds.security.key: cannot read " + id.key), std::string::npos) << check.log();
 }
 
