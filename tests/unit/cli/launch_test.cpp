@@ -2,8 +2,11 @@
 // and stderr in a file), with small shell scripts as the children.
 
 #include "services/cli/launch.hpp"
+#include "services/cli/child_output.hpp"
+#include "services/cli/supervisor.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -528,6 +531,118 @@ TEST(Launch, SigtermToTheLauncherStopsTheChildren) {
   EXPECT_TRUE(contains(run.output, "launch: two: exit 0")) << run.output;
   EXPECT_TRUE(contains(run.output, "launch: later: not started")) << run.output;
   EXPECT_LT(run.seconds, 20.0);
+}
+
+// ChildOutput alone, over a pipe of this process: whole "[name] text" lines, whatever the
+// pieces the bytes come in.
+struct OutputPipe {
+  OutputPipe() {
+    runtime::UniqueFd read_end;
+    if (!runtime::make_pipe(read_end, write_end, O_CLOEXEC | O_NONBLOCK)) ADD_FAILURE() << "pipe2 failed";
+    output.attach(std::move(read_end));
+  }
+  void write(const std::string& bytes) {
+    ASSERT_EQ(::write(write_end.get(), bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
+  }
+  // Reads until the pipe is empty (or the stream has ended).
+  void drain() {
+    while (output.open()) {
+      pollfd p{output.fd(), POLLIN, 0};
+      if (::poll(&p, 1, 0) <= 0) break;
+      if (!output.read_once()) break;
+    }
+  }
+  std::vector<std::string> lines;
+  runtime::UniqueFd write_end;
+  ChildOutput output{"kid", [this](const std::string& line) { lines.push_back(line); }};
+};
+
+TEST(ChildOutput, PassesOnWholePrefixedLinesOnly) {
+  OutputPipe p;
+  EXPECT_TRUE(p.output.open());
+  p.write("one\ntw");
+  p.drain();
+  EXPECT_EQ(p.lines, (std::vector<std::string>{"[kid] one\n"}));
+  p.write("o\r\nthree\n\nfour");
+  p.drain();
+  // "\r\n" ends a line like "\n"; an empty line stays a line.
+  EXPECT_EQ(p.lines, (std::vector<std::string>{"[kid] one\n", "[kid] two\n", "[kid] three\n", "[kid] \n"}));
+  p.write_end.reset();  // the child has ended: its last, unfinished line is passed on
+  p.drain();
+  EXPECT_FALSE(p.output.open());
+  EXPECT_EQ(p.lines.back(), "[kid] four\n");
+  EXPECT_EQ(p.lines.size(), 5u);
+  EXPECT_FALSE(p.output.read_once());
+}
+
+TEST(ChildOutput, ALongLineWithoutNewlineIsCutIntoPieces) {
+  OutputPipe p;
+  const std::string piece(ChildOutput::kMaxLine, 'x');
+  // More than the pipe holds at once: written in parts, read in between.
+  for (int i = 0; i < 5; ++i) {
+    p.write(std::string(ChildOutput::kMaxLine / 2, 'x'));
+    p.drain();
+  }
+  EXPECT_EQ(p.lines, (std::vector<std::string>{"[kid] " + piece + "\n", "[kid] " + piece + "\n"}));
+  p.write("\n");
+  p.drain();
+  EXPECT_EQ(p.lines.size(), 3u);
+  EXPECT_EQ(p.lines.back(), "[kid] " + std::string(ChildOutput::kMaxLine / 2, 'x') + "\n");
+}
+
+TEST(ChildOutput, FinishPassesOnTheRestAndCloses) {
+  OutputPipe p;
+  p.write("partial");
+  p.output.read_available();
+  EXPECT_TRUE(p.lines.empty());
+  p.output.finish();
+  EXPECT_FALSE(p.output.open());
+  EXPECT_EQ(p.lines, (std::vector<std::string>{"[kid] partial\n"}));
+  p.output.finish();  // again: nothing more
+  EXPECT_EQ(p.lines.size(), 1u);
+}
+
+TEST(Supervisor, SignalTextAndShellQuote) {
+  EXPECT_EQ(signal_text(SIGKILL), "SIGKILL");
+  EXPECT_EQ(signal_text(SIGTERM), "SIGTERM");
+  EXPECT_EQ(signal_text(SIGRTMIN + 1), "signal " + std::to_string(SIGRTMIN + 1));
+  EXPECT_EQ(shell_quote("/usr/bin/shipauto-recorder"), "/usr/bin/shipauto-recorder");
+  EXPECT_EQ(shell_quote("--rate=20,x@y"), "--rate=20,x@y");
+  EXPECT_EQ(shell_quote("two words"), "'two words'");
+  EXPECT_EQ(shell_quote("it's"), "'it'\\''s'");
+  EXPECT_EQ(shell_quote(""), "''");
+}
+
+TEST(Supervisor, RunsALaunchFileWithoutTheCommand) {
+  TempDir dir;
+  write_script(dir / "quick.sh", "exit 0\n");
+  write_script(dir / "fails.sh", "exit 5\n");
+  write_file(dir / "launch.yaml",
+             "launch:\n"
+             "  processes:\n"
+             "    - {name: quick, executable: ./quick.sh}\n");
+  // In a forked process: supervise() blocks signals and reaps children of this process.
+  const auto exit_code_of = [&](const LaunchFile& lf) {
+    std::fflush(stdout);
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      const int fd = ::open((dir / "supervise.out").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      ::dup2(fd, 1);
+      ::dup2(fd, 2);
+      ::close(fd);
+      const int rc = supervise(lf, 0);
+      std::fflush(stdout);
+      ::_exit(rc);
+    }
+    int status = 0;
+    EXPECT_TRUE(wait_until([&] { return ::waitpid(pid, &status, WNOHANG) == pid; }, 60000ms));
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  LaunchFile lf = load_launch_file(dir / "launch.yaml");
+  EXPECT_EQ(exit_code_of(lf), 0) << read_file(dir / "supervise.out");
+  lf.processes[0].executable = dir / "fails.sh";
+  EXPECT_EQ(exit_code_of(lf), 1) << read_file(dir / "supervise.out");
+  EXPECT_TRUE(contains(read_file(dir / "supervise.out"), "launch: quick: exit 5"));
 }
 
 }  // namespace
