@@ -1,5 +1,8 @@
-shipauto_core_library(return_planner_core core/relative_motion.cpp core/turn_model.cpp core/planner.cpp
-                      core/situation.cpp)
+# The planner core (core/planner.hpp): pure, no DDS. rudder_schedule, own_ship_sim, exposure and
+# candidates are its internals (namespace detail), split by what each does.
+shipauto_core_library(return_planner_core core/relative_motion.cpp core/turn_model.cpp
+                      core/rudder_schedule.cpp core/own_ship_sim.cpp core/exposure.cpp
+                      core/candidates.cpp core/planner.cpp core/situation.cpp)
 
 # The checks of incoming samples: pure functions of the IDL structs (unit tests, fuzz targets).
 add_library(return_planner_validation STATIC validation.cpp)

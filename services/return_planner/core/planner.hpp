@@ -57,12 +57,19 @@
 // typos of G4 and G7 (docs/MODELS.md: "G4 looks column-swapped, G7 repeats G8").
 //
 // Pure: no clocks, no logging, no global state; thread-safe.
+//
+// The pieces (services/return_planner/README.md "Planner internals"): rudder_schedule.hpp
+// (turns as rudder events, the closed-form heading, root_finder.hpp for t_bk and t_kk),
+// own_ship_sim.hpp (own ship stepped through a schedule), exposure.hpp (min L: the one
+// distance loop, with the trace as an optional sink), candidates.hpp (one return of a type
+// after a hold); this header and planner.cpp are the API and the order the types are tried.
 
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "services/return_planner/core/relative_motion.hpp"
+#include "services/return_planner/core/rudder_schedule.hpp"
 #include "services/return_planner/core/situation.hpp"
 #include "services/return_planner/core/turn_model.hpp"
 
@@ -85,7 +92,7 @@ struct PlannerSettings {
 };
 
 // Empty if the settings are usable; otherwise names the bad field and the allowed range.
-std::string validate_settings(const PlannerSettings& settings);
+[[nodiscard]] std::string validate_settings(const PlannerSettings& settings);
 
 struct TypeTrial {
   int trajectory_type = 0;   // 1, 2, 3
@@ -95,14 +102,7 @@ struct TypeTrial {
   std::string note;          // why not admissible (empty if admissible)
 };
 
-// One two-phase rudder turn of the plan: rudder +side·β at start_s for tau1_s, −side·β for
-// tau2_s, then amidships; dk_rad the settled course change (sign = side, + starboard).
-struct TurnCommand {
-  double start_s = 0;
-  double dk_rad = 0;
-  double tau1_s = 0;
-  double tau2_s = 0;
-};
+// TurnCommand, one two-phase rudder turn of a plan: rudder_schedule.hpp.
 
 struct Plan {
   bool ok = false;
@@ -130,18 +130,19 @@ struct Plan {
   double final_cross_track_m = 0; // offset once the final turn has settled (≈ 0)
 };
 
-Plan plan_return(const ShipState& own, const Track& programmed,
-                 const std::vector<ShipState>& targets, const PlannerSettings& settings);
+[[nodiscard]] Plan plan_return(const ShipState& own, const Track& programmed,
+                               const std::vector<ShipState>& targets,
+                               const PlannerSettings& settings);
 
 // As above, and classifies the initial situation (Table 1) of own ship and the target
 // nearest by CPA. target_tracks: empty (no classification, as the overload above) or one
 // entry per target, its programmed track or nullopt if unknown (→ "unclassified: ...").
 // Any other size is invalid input (ok = false). The situation is filled whenever the inputs
 // are valid, whatever the plan's outcome.
-Plan plan_return(const ShipState& own, const Track& programmed,
-                 const std::vector<ShipState>& targets,
-                 const std::vector<std::optional<Track>>& target_tracks,
-                 const PlannerSettings& settings);
+[[nodiscard]] Plan plan_return(const ShipState& own, const Track& programmed,
+                               const std::vector<ShipState>& targets,
+                               const std::vector<std::optional<Track>>& target_tracks,
+                               const PlannerSettings& settings);
 
 // Signed cross-track offset of (x, y) from the track, + to starboard of its direction.
 double cross_track_offset(const Track& track, double x_m, double y_m);
@@ -157,9 +158,12 @@ struct TraceSample {
   double min_target_distance_m;     // distance to the nearest target (NaN if none)
   std::vector<ShipState> targets;   // target states at t_s
 };
-// Empty if plan.ok is false or the inputs are invalid.
-std::vector<TraceSample> trace_plan(const ShipState& own, const Track& programmed,
-                                    const std::vector<ShipState>& targets,
-                                    const PlannerSettings& settings, const Plan& plan);
+// Own ship from the same simulation as the plan's min L (exposure.hpp); the targets (and the
+// nearest one's distance) as advance_ship puts them at each sample. Empty if plan.ok is
+// false or the inputs are invalid.
+[[nodiscard]] std::vector<TraceSample> trace_plan(const ShipState& own, const Track& programmed,
+                                                  const std::vector<ShipState>& targets,
+                                                  const PlannerSettings& settings,
+                                                  const Plan& plan);
 
 }  // namespace shipauto::planner

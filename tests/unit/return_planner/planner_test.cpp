@@ -10,7 +10,11 @@
 #include <vector>
 
 #include "common/core/angles.hpp"
+#include "services/return_planner/core/exposure.hpp"
+#include "services/return_planner/core/own_ship_sim.hpp"
 #include "services/return_planner/core/planner.hpp"
+#include "services/return_planner/core/root_finder.hpp"
+#include "services/return_planner/core/rudder_schedule.hpp"
 
 namespace shipauto::planner {
 namespace {
@@ -383,6 +387,7 @@ TEST(Planner, AlreadyOnTrackAndCourse) {
   const Plan plan = plan_return({0, 100, 0, 7.5}, kTrackNorth, {}, PlannerSettings{});
   EXPECT_FALSE(plan.ok);
   EXPECT_EQ(plan.reason, "own ship is already on the programmed track and course");
+
 }
 
 TEST(Planner, InvalidInputsGiveReasons) {
@@ -458,6 +463,131 @@ TEST(Planner, TraceFollowsThePlan) {
   EXPECT_NEAR(min_d, plan.min_distance_m, 1.0);
   EXPECT_NEAR(tr.back().cross_track_m, 0.0, 1e-2);
   EXPECT_NEAR(wrap_pi(tr.back().course_rad), 0.0, 1e-7);
+}
+
+
+// ------------------------------------------------------------------ the pieces of the planner
+
+TEST(RootFinder, FirstCrossingAtTheResolutionOfT) {
+  const double root = std::sqrt(2.0);
+  auto f = [&](double t) { return t - root; };
+  const double b = detail::first_root(f, 0.0, 5.0, 1.0);
+  EXPECT_GE(f(b), 0.0);  // the target has been reached
+  EXPECT_NEAR(b, root, 1e-14);
+  EXPECT_EQ(detail::first_root(f, 2.0, 5.0, 1.0), 2.0);      // reached at the start
+  EXPECT_TRUE(std::isnan(detail::first_root(f, 0.0, 1.0, 0.25)));  // never within the interval
+  // The first of several crossings, found by the scan, not any root.
+  auto g = [](double t) { return -std::sin(t); };  // ≥ 0 on [π, 2π], [3π, 4π], ...
+  EXPECT_NEAR(detail::first_root(g, 0.5, 20.0, 0.5), kPi, 1e-12);
+}
+
+TEST(RudderSchedule, HeadingCrossingOfOneTurnMatchesTheClosedFormTurn) {
+  const PlannerSettings st;
+  const YawDynamics dyn(st.turn);
+  const TurnSolution s = solve_settled_turn(st.turn, deg(40), 7.5, false);
+  ASSERT_TRUE(s.ok) << s.reason;
+  const detail::Schedule sch =
+      detail::two_turn_schedule(deg(10), TurnCommand{5.0, deg(40), s.tau1_s, s.tau2_s}, TurnCommand{});
+  EXPECT_EQ(sch.n, 3);
+  for (double t : {0.0, 5.0, 20.0, 60.0, 200.0}) {
+    const HeadingState h = turn_heading(st.turn, s.tau1_s, s.tau2_s, 1.0, t - 5.0);
+    EXPECT_NEAR(sch.heading(dyn, t), deg(10) + h.heading_rad, 1e-10) << t;
+  }
+  const double t_reach = detail::first_heading_crossing(dyn, sch, deg(50), 1.0, 0.0, 1000.0, 1.0);
+  ASSERT_TRUE(std::isfinite(t_reach));
+  EXPECT_GE(sch.heading(dyn, t_reach), deg(50));
+  EXPECT_LT(sch.heading(dyn, t_reach - 1e-6), deg(50));
+  EXPECT_TRUE(std::isnan(detail::first_heading_crossing(dyn, sch, deg(100), 1.0, 0.0, 1000.0, 1.0)));
+}
+
+// Records what the distance loop shows its sink.
+struct OwnSamples final : detail::OwnShipSink {
+  std::vector<double> t, x, y;
+  void sample(const detail::OwnSim& sim) override {
+    t.push_back(sim.t());
+    x.push_back(sim.x());
+    y.push_back(sim.y());
+  }
+};
+
+TEST(Exposure, OneLoopWithAndWithoutTheSinkGivesTheSameMinimumAsTheUnprunedOne) {
+  PlannerSettings st;
+  st.horizon_s = 900.5;  // a last step shorter than dt
+  const YawDynamics dyn(st.turn);
+  const ShipState own{2000, 0, deg(10), 7.5};
+  // A crossing target, a turning one, a far one the speed bound rules out, one behind.
+  const std::vector<ShipState> targets{{9000, 5000, deg(270), 6},
+                                       {-3000, 6000, deg(90), 5, deg(0.3)},
+                                       {90000, 90000, deg(200), 8},
+                                       {1500, -4000, deg(15), 9}};
+  const TurnSolution s1 = solve_settled_turn(st.turn, deg(-40), own.speed_mps, false);
+  const TurnSolution s2 = solve_settled_turn(st.turn, deg(30), own.speed_mps, false);
+  ASSERT_TRUE(s1.ok && s2.ok);
+  const detail::Schedule sch =
+      detail::two_turn_schedule(own.course_rad, TurnCommand{0, deg(-40), s1.tau1_s, s1.tau2_s},
+                                TurnCommand{300, deg(30), s2.tau1_s, s2.tau2_s});
+  detail::TargetPositions tp(targets, st.horizon_s, st.dt_s);
+  std::vector<double> own_xy;
+  const detail::Exposure plain =
+      detail::min_distance_over_horizon(dyn, sch, own, st.horizon_s, st.dt_s, tp, own_xy);
+  OwnSamples seen;
+  std::vector<double> own_xy2;
+  const detail::Exposure traced =
+      detail::min_distance_over_horizon(dyn, sch, own, st.horizon_s, st.dt_s, tp, own_xy2, &seen);
+  // Bit for bit: the sink only watches.
+  EXPECT_EQ(plain.min_distance, traced.min_distance);
+  EXPECT_EQ(plain.min_time, traced.min_time);
+  EXPECT_EQ(own_xy, own_xy2);
+  // The sink saw own ship at every sample of the grid, in order, as the loop used it.
+  const std::vector<double>& times = tp.times();
+  ASSERT_EQ(seen.t.size(), times.size());
+  EXPECT_EQ(seen.t, times);
+  EXPECT_DOUBLE_EQ(times.back(), st.horizon_s);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    ASSERT_EQ(seen.x[k], own_xy[2 * k]);
+    ASSERT_EQ(seen.y[k], own_xy[2 * k + 1]);
+  }
+  // The pruned minimum is exactly the minimum over every target and segment.
+  double min_d2 = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    tp.prepare(i);
+    double px = 0, py = 0;
+    tp.at(i, 0, px, py);
+    px -= own_xy[0];
+    py -= own_xy[1];
+    min_d2 = std::min(min_d2, px * px + py * py);
+    for (std::size_t k = 1; k < times.size(); ++k) {
+      double rx = 0, ry = 0, frac = 0;
+      tp.at(i, k, rx, ry);
+      rx -= own_xy[2 * k];
+      ry -= own_xy[2 * k + 1];
+      min_d2 = std::min(min_d2, detail::segment_closest_d2(px, py, rx, ry, frac));
+      px = rx;
+      py = ry;
+    }
+  }
+  EXPECT_EQ(plain.min_distance, std::sqrt(min_d2));
+  EXPECT_GE(plain.min_time, 0.0);
+  EXPECT_LE(plain.min_time, st.horizon_s);
+  // Own ship alone (run_own) ends where the loop's last sample is.
+  double xe = 0, ye = 0;
+  detail::run_own(dyn, sch, own.x_m, own.y_m, 0.0, st.horizon_s, own.speed_mps, st.dt_s, xe, ye);
+  EXPECT_EQ(xe, own_xy[own_xy.size() - 2]);
+  EXPECT_EQ(ye, own_xy.back());
+}
+
+TEST(Exposure, NoTargetsGiveAnInfiniteMinimumAndNoTime) {
+  const PlannerSettings st;
+  const YawDynamics dyn(st.turn);
+  const std::vector<ShipState> none;
+  detail::TargetPositions tp(none, st.horizon_s, st.dt_s);
+  detail::Schedule sch;
+  std::vector<double> own_xy;
+  const detail::Exposure ex =
+      detail::min_distance_over_horizon(dyn, sch, {0, 0, 0, 7.5}, st.horizon_s, st.dt_s, tp, own_xy);
+  EXPECT_TRUE(std::isinf(ex.min_distance));
+  EXPECT_TRUE(std::isnan(ex.min_time));
+  EXPECT_NEAR(own_xy.back(), 7.5 * st.horizon_s, 1e-6);
 }
 
 }  // namespace
