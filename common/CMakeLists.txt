@@ -11,3 +11,6 @@ add_library(shipauto_runtime STATIC runtime/run_loop.cpp runtime/systemd_notifie
                                     runtime/logging.cpp)
 target_link_libraries(shipauto_runtime PUBLIC shipauto_config spdlog::spdlog CLI11::CLI11 PkgConfig::SYSTEMD
                                               Threads::Threads PRIVATE shipauto_warnings)
+
+add_library(shipauto_sqlite STATIC sqlite/sqlite.cpp)
+target_link_libraries(shipauto_sqlite PUBLIC shipauto_core SQLite::SQLite3 PRIVATE shipauto_warnings)

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <utility>
 
 namespace shipauto::cli {
 
@@ -30,18 +31,6 @@ std::optional<double> number_after(const std::string& text, const std::string& p
   const double v = std::strtod(rest.c_str(), &end);
   if (end == rest.c_str()) return std::nullopt;
   return v;
-}
-
-std::vector<std::uint8_t> blob(sqlite3_stmt* stmt, int column) {
-  const auto* data = static_cast<const std::uint8_t*>(sqlite3_column_blob(stmt, column));
-  const int size = sqlite3_column_bytes(stmt, column);
-  if (data == nullptr || size <= 0) return {};
-  return std::vector<std::uint8_t>(data, data + size);
-}
-
-std::string text(sqlite3_stmt* stmt, int column) {
-  const auto* t = sqlite3_column_text(stmt, column);
-  return t ? reinterpret_cast<const char*>(t) : "";
 }
 
 }  // namespace
@@ -74,64 +63,55 @@ RecordedQos parse_recorded_qos(const std::string& qos_text) {
 RecordingReader::RecordingReader(const std::string& file) : file_(file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) throw RecordingError(file + ": no such recording file");
-  if (sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-    const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw RecordingError(file + ": cannot open: " + message);
+  try {
+    db_ = sqlite::Database(file, SQLITE_OPEN_READONLY);
+    db_.busy_timeout(2000);
+  } catch (const sqlite::Error& e) {
+    throw RecordingError(e.what());
   }
-  sqlite3_busy_timeout(db_, 2000);
-  sqlite3_stmt* stmt = nullptr;
-  if (sqlite3_prepare_v2(db_, "SELECT id, name, type_name, keyed, qos FROM topics ORDER BY name, type_name", -1,
-                         &stmt, nullptr) != SQLITE_OK) {
-    const std::string message = sqlite3_errmsg(db_);
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw RecordingError(file + ": not a shipauto recording (" + message + ")");
+  // Both tables must be there (a shipauto recording, not any SQLite file); SQLite reads the
+  // file's header when the first statement is prepared.
+  sqlite::Statement topics;
+  try {
+    topics = db_.prepare("SELECT id, name, type_name, keyed, qos FROM topics ORDER BY name, type_name");
+    static_cast<void>(db_.prepare("SELECT id, topic_id, writer_guid, sequence_number, source_timestamp_ns, "
+                                  "reception_timestamp_ns, instance_handle, payload FROM samples LIMIT 0"));
+  } catch (const sqlite::Error& e) {
+    throw RecordingError(file + ": not a shipauto recording (" + e.sqlite_message() + ")");
   }
-  int rc = 0;
-  while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) {
-    RecordedTopic t;
-    t.id = sqlite3_column_int64(stmt, 0);
-    t.name = text(stmt, 1);
-    t.type_name = text(stmt, 2);
-    t.keyed = sqlite3_column_int(stmt, 3) != 0;
-    t.qos = text(stmt, 4);
-    topics_.push_back(std::move(t));
+  // Not required (older files may lack it): meta() is then empty for every key.
+  try {
+    static_cast<void>(db_.prepare("SELECT key, value FROM meta LIMIT 0"));
+    has_meta_ = true;
+  } catch (const sqlite::Error&) {
+    has_meta_ = false;
   }
-  sqlite3_finalize(stmt);
-  if (rc != SQLITE_DONE) {
-    const std::string message = sqlite3_errmsg(db_);
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw RecordingError(file + ": cannot read: " + message);
+  try {
+    while (topics.step()) {
+      RecordedTopic t;
+      t.id = topics.column_int64(0);
+      t.name = topics.column_text(1);
+      t.type_name = topics.column_text(2);
+      t.keyed = topics.column_int(3) != 0;
+      t.qos = topics.column_text(4);
+      topics_.push_back(std::move(t));
+    }
+  } catch (const sqlite::Error& e) {
+    throw RecordingError(file + ": cannot read: " + e.what());
   }
-  // The samples table must be there too (a shipauto recording, not any SQLite file).
-  if (sqlite3_prepare_v2(db_, "SELECT id, topic_id, writer_guid, sequence_number, source_timestamp_ns, "
-                              "reception_timestamp_ns, instance_handle, payload FROM samples LIMIT 0",
-                         -1, &stmt, nullptr) != SQLITE_OK) {
-    const std::string message = sqlite3_errmsg(db_);
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw RecordingError(file + ": not a shipauto recording (" + message + ")");
-  }
-  sqlite3_finalize(stmt);
-}
-
-RecordingReader::~RecordingReader() {
-  if (db_ != nullptr) sqlite3_close(db_);
 }
 
 std::optional<std::string> RecordingReader::meta(const std::string& key) const {
-  sqlite3_stmt* stmt = nullptr;
-  if (sqlite3_prepare_v2(db_, "SELECT value FROM meta WHERE key = ?", -1, &stmt, nullptr) != SQLITE_OK) {
-    return std::nullopt;
+  if (!has_meta_) return std::nullopt;
+  try {
+    sqlite::Statement stmt = db_.prepare("SELECT value FROM meta WHERE key = ?");
+    stmt.bind_text(1, key);
+    std::optional<std::string> value;
+    if (stmt.step() && !stmt.column_is_null(0)) value = stmt.column_text(0);
+    return value;
+  } catch (const sqlite::Error& e) {
+    throw RecordingError(e.what());
   }
-  sqlite3_bind_text(stmt, 1, key.c_str(), -1, SQLITE_TRANSIENT);
-  std::optional<std::string> value;
-  if (sqlite3_step(stmt) == SQLITE_ROW && sqlite3_column_type(stmt, 0) != SQLITE_NULL) value = text(stmt, 0);
-  sqlite3_finalize(stmt);
-  return value;
 }
 
 std::optional<int> RecordingReader::domain_id() const {
@@ -156,41 +136,32 @@ void RecordingReader::for_each_sample(const std::vector<std::int64_t>& topic_ids
       "SELECT id, topic_id, writer_guid, sequence_number, source_timestamp_ns, reception_timestamp_ns, "
       "instance_handle, payload FROM samples" +
       where(topic_ids) + " ORDER BY reception_timestamp_ns, id";
-  sqlite3_stmt* stmt = nullptr;
-  if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &stmt, nullptr) != SQLITE_OK) {
-    throw RecordingError(file_ + ": cannot read the samples: " + sqlite3_errmsg(db_));
-  }
-  int rc = 0;
-  StoredSample s;
-  while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) {
-    s.id = sqlite3_column_int64(stmt, 0);
-    s.topic_id = sqlite3_column_int64(stmt, 1);
-    s.writer_guid = text(stmt, 2);
-    s.sequence_number = sqlite3_column_int64(stmt, 3);
-    s.source_timestamp_ns = sqlite3_column_int64(stmt, 4);
-    s.reception_timestamp_ns = sqlite3_column_int64(stmt, 5);
-    s.instance_handle = blob(stmt, 6);
-    s.payload = blob(stmt, 7);
-    if (!on_sample(s)) {
-      rc = SQLITE_DONE;
-      break;
+  try {
+    sqlite::Statement stmt = db_.prepare(sql);
+    StoredSample s;
+    while (stmt.step()) {
+      s.id = stmt.column_int64(0);
+      s.topic_id = stmt.column_int64(1);
+      s.writer_guid = stmt.column_text(2);
+      s.sequence_number = stmt.column_int64(3);
+      s.source_timestamp_ns = stmt.column_int64(4);
+      s.reception_timestamp_ns = stmt.column_int64(5);
+      s.instance_handle = stmt.column_blob(6);
+      s.payload = stmt.column_blob(7);
+      if (!on_sample(s)) break;
     }
+  } catch (const sqlite::Error& e) {
+    throw RecordingError(file_ + ": cannot read the samples: " + e.what());
   }
-  const std::string message = rc == SQLITE_DONE ? "" : sqlite3_errmsg(db_);
-  sqlite3_finalize(stmt);
-  if (!message.empty()) throw RecordingError(file_ + ": cannot read the samples: " + message);
 }
 
 std::int64_t RecordingReader::count_samples(const std::vector<std::int64_t>& topic_ids) const {
-  const std::string sql = "SELECT COUNT(*) FROM samples" + where(topic_ids);
-  sqlite3_stmt* stmt = nullptr;
-  if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &stmt, nullptr) != SQLITE_OK) {
-    throw RecordingError(file_ + ": cannot count the samples: " + sqlite3_errmsg(db_));
+  try {
+    sqlite::Statement stmt = db_.prepare("SELECT COUNT(*) FROM samples" + where(topic_ids));
+    return stmt.step() ? stmt.column_int64(0) : 0;
+  } catch (const sqlite::Error& e) {
+    throw RecordingError(file_ + ": cannot count the samples: " + e.what());
   }
-  std::int64_t n = 0;
-  if (sqlite3_step(stmt) == SQLITE_ROW) n = sqlite3_column_int64(stmt, 0);
-  sqlite3_finalize(stmt);
-  return n;
 }
 
 }  // namespace shipauto::cli

@@ -1,13 +1,13 @@
 #pragma once
 
-#include <sqlite3.h>
-
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "common/sqlite/sqlite.hpp"
 
 namespace shipauto::cli {
 
@@ -58,13 +58,14 @@ class RecordingReader {
  public:
   // Throws RecordingError naming the file.
   explicit RecordingReader(const std::string& file);
-  ~RecordingReader();
   RecordingReader(const RecordingReader&) = delete;
   RecordingReader& operator=(const RecordingReader&) = delete;
 
   const std::string& file() const { return file_; }
   // Ordered by name, then type name.
   const std::vector<RecordedTopic>& topics() const { return topics_; }
+  // Empty when the key (or the meta table) is not there; throws RecordingError on a read
+  // failure.
   std::optional<std::string> meta(const std::string& key) const;
   // meta `domain_id` when it is an integer.
   std::optional<int> domain_id() const;
@@ -73,13 +74,14 @@ class RecordingReader {
   // order); `on_sample` returns false to stop. Throws RecordingError on a read failure.
   void for_each_sample(const std::vector<std::int64_t>& topic_ids,
                        const std::function<bool(const StoredSample&)>& on_sample) const;
-  std::int64_t count_samples(const std::vector<std::int64_t>& topic_ids) const;
+  [[nodiscard]] std::int64_t count_samples(const std::vector<std::int64_t>& topic_ids) const;
 
  private:
   std::string where(const std::vector<std::int64_t>& topic_ids) const;
 
   std::string file_;
-  sqlite3* db_ = nullptr;
+  mutable sqlite::Database db_;  // statements are prepared on it by the const readers
+  bool has_meta_ = false;
   std::vector<RecordedTopic> topics_;
 };
 

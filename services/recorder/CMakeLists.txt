@@ -1,5 +1,5 @@
 add_library(recorder_storage STATIC storage.cpp)
-target_link_libraries(recorder_storage PUBLIC SQLite::SQLite3 Threads::Threads PRIVATE shipauto_warnings)
+target_link_libraries(recorder_storage PUBLIC shipauto_sqlite Threads::Threads PRIVATE shipauto_warnings)
 target_include_directories(recorder_storage PUBLIC ${CMAKE_SOURCE_DIR})
 
 add_library(recorder_lib STATIC config.cpp discovery.cpp node.cpp raw_type.cpp)

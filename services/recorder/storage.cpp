@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
 
 namespace shipauto::recorder {
 
@@ -68,88 +69,80 @@ void Storage::open_file(const std::string& file) {
   std::error_code ec;
   const auto parent = std::filesystem::path(file).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  sqlite3* db = nullptr;
-  if (sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
-    const std::string message = db ? sqlite3_errmsg(db) : "out of memory";
-    sqlite3_close(db);
-    throw std::runtime_error("cannot open recording " + file + ": " + message);
+  sqlite::Database db;
+  try {
+    db = sqlite::Database(file, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  } catch (const sqlite::Error& e) {
+    const std::string& reason = e.sqlite_message();
+    throw sqlite::Error("cannot open recording " + file + ": " + reason, e.code(), reason);
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     file_ = file;
   }
-  db_ = db;
+  db_ = std::move(db);
   try {
-    sqlite3_busy_timeout(db_, 2000);
+    db_.busy_timeout(2000);
     // Only takes effect on a new file (before its first table; an existing one keeps its
     // size). 16 KiB pages hold rows of a few KiB without overflow pages: fewer WAL frames,
     // write() calls and checkpoint copies per row. Measured here (README "Design and
     // schema"): a 4 KiB row ~16 us of CPU instead of ~27 us with 4 KiB pages; 100 B rows
     // about the same. 32 KiB pages (~10 us) make an empty file ~300 KiB, too coarse for
     // rotation by size, and small commits write more.
-    exec("PRAGMA page_size=16384");
-    exec("PRAGMA journal_mode=WAL");
-    exec("PRAGMA synchronous=NORMAL");
-    exec(kSchema);
-    if (sqlite3_prepare_v2(db_,
-                           "INSERT INTO samples(topic_id, writer_guid, sequence_number, source_timestamp_ns, "
-                           "reception_timestamp_ns, instance_handle, payload) VALUES (?,?,?,?,?,?,?)",
-                           -1, &insert_, nullptr) != SQLITE_OK) {
-      throw std::runtime_error("cannot prepare the recording " + file + ": " + sqlite3_errmsg(db_));
-    }
+    db_.exec("PRAGMA page_size=16384");
+    db_.exec("PRAGMA journal_mode=WAL");
+    db_.exec("PRAGMA synchronous=NORMAL");
+    db_.exec(kSchema);
+    insert_ = db_.prepare(
+        "INSERT INTO samples(topic_id, writer_guid, sequence_number, source_timestamp_ns, "
+        "reception_timestamp_ns, instance_handle, payload) VALUES (?,?,?,?,?,?,?)");
     file_topic_ids_.clear();
     for (const auto& row : topics_) file_topic_ids_.push_back(insert_topic(row));
     for (const auto& kv : meta_) write_meta(kv.first, kv.second);
   } catch (...) {
-    sqlite3_finalize(insert_);
-    insert_ = nullptr;
-    sqlite3_close(db_);
-    db_ = nullptr;
+    insert_ = sqlite::Statement();
+    db_ = sqlite::Database();
     throw;
   }
-  opened_at_ = std::chrono::steady_clock::now();
+  opened_at_ = now();
 }
 
 void Storage::close_file() {
-  if (db_ == nullptr) return;
-  sqlite3_finalize(insert_);
-  insert_ = nullptr;
-  sqlite3_exec(db_, "PRAGMA wal_checkpoint(TRUNCATE)", nullptr, nullptr, nullptr);
-  sqlite3_close(db_);
-  db_ = nullptr;
+  if (!db_) return;
+  insert_ = sqlite::Statement();
+  std::string error;
+  try {
+    db_.exec("PRAGMA wal_checkpoint(TRUNCATE)");
+  } catch (const sqlite::Error& e) {
+    error = e.what();
+  }
+  db_.close();  // throws too; the connection is released either way
+  if (!error.empty()) throw std::runtime_error(error);
 }
 
-void Storage::exec(const std::string& sql) {
-  char* error = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
-    const std::string message = error ? error : sqlite3_errmsg(db_);
-    sqlite3_free(error);
-    throw std::runtime_error("recording " + file_ + ": " + message);
-  }
+StorageClock::time_point Storage::now() const {
+  return settings_.now ? settings_.now() : StorageClock::now();
 }
 
 std::int64_t Storage::insert_topic(const TopicRow& row) {
-  sqlite3_stmt* stmt = nullptr;
-  sqlite3_prepare_v2(db_,
-                     "INSERT INTO topics(name, type_name, keyed, qos, idl) VALUES (?,?,?,?,?) "
-                     "ON CONFLICT(name, type_name) DO UPDATE SET qos=excluded.qos, keyed=excluded.keyed, "
-                     "idl=excluded.idl RETURNING id",
-                     -1, &stmt, nullptr);
-  if (stmt == nullptr) throw std::runtime_error("recording " + file_ + ": " + sqlite3_errmsg(db_));
-  sqlite3_bind_text(stmt, 1, row.name.c_str(), -1, SQLITE_TRANSIENT);
-  sqlite3_bind_text(stmt, 2, row.type_name.c_str(), -1, SQLITE_TRANSIENT);
-  sqlite3_bind_int(stmt, 3, row.keyed ? 1 : 0);
-  sqlite3_bind_text(stmt, 4, row.qos.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite::Statement stmt = db_.prepare(
+      "INSERT INTO topics(name, type_name, keyed, qos, idl) VALUES (?,?,?,?,?) "
+      "ON CONFLICT(name, type_name) DO UPDATE SET qos=excluded.qos, keyed=excluded.keyed, "
+      "idl=excluded.idl RETURNING id");
+  stmt.bind_text(1, row.name);
+  stmt.bind_text(2, row.type_name);
+  stmt.bind_int64(3, row.keyed ? 1 : 0);
+  stmt.bind_text(4, row.qos);
   if (row.idl.empty()) {
-    sqlite3_bind_null(stmt, 5);
+    stmt.bind_null(5);
   } else {
-    sqlite3_bind_text(stmt, 5, row.idl.c_str(), -1, SQLITE_TRANSIENT);
+    stmt.bind_text(5, row.idl);
   }
-  std::int64_t id = -1;
-  if (sqlite3_step(stmt) == SQLITE_ROW) id = sqlite3_column_int64(stmt, 0);
-  const std::string message = sqlite3_errmsg(db_);
-  sqlite3_finalize(stmt);
-  if (id < 0) throw std::runtime_error("recording " + file_ + ": cannot add topic " + row.name + ": " + message);
+  if (!stmt.step()) {
+    throw std::runtime_error("recording " + file_ + ": cannot add topic " + row.name + ": no id returned");
+  }
+  const std::int64_t id = stmt.column_int64(0);
+  stmt.run();  // to its end (SQLITE_DONE), so that nothing is left unchecked
   return id;
 }
 
@@ -160,55 +153,48 @@ std::int64_t Storage::add_topic(const std::string& name, const std::string& type
   for (std::size_t i = 0; i < topics_.size(); ++i) {
     if (topics_[i].name == name && topics_[i].type_name == type_name) {
       topics_[i] = row;
-      if (db_ != nullptr) insert_topic(row);
+      if (db_) static_cast<void>(insert_topic(row));  // same row, so the same id as before
       return static_cast<std::int64_t>(i + 1);
     }
   }
-  if (db_ == nullptr) throw std::runtime_error("recording " + file_ + " is closed");
+  if (!db_) throw std::runtime_error("recording " + file_ + " is closed");
   file_topic_ids_.push_back(insert_topic(row));
   topics_.push_back(row);
   return static_cast<std::int64_t>(topics_.size());
 }
 
 void Storage::write_meta(const std::string& key, const std::string& value) {
-  sqlite3_stmt* stmt = nullptr;
-  sqlite3_prepare_v2(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?,?)", -1, &stmt, nullptr);
-  if (stmt == nullptr) return;
-  sqlite3_bind_text(stmt, 1, key.c_str(), -1, SQLITE_TRANSIENT);
-  sqlite3_bind_text(stmt, 2, value.c_str(), -1, SQLITE_TRANSIENT);
-  sqlite3_step(stmt);
-  sqlite3_finalize(stmt);
+  sqlite::Statement stmt = db_.prepare("INSERT OR REPLACE INTO meta(key, value) VALUES (?,?)");
+  stmt.bind_text(1, key);
+  stmt.bind_text(2, value);
+  stmt.run();
 }
 
 void Storage::set_meta(const std::string& key, const std::string& value) {
   std::lock_guard<std::mutex> lock(db_mutex_);
   meta_[key] = value;
-  if (db_ != nullptr) write_meta(key, value);
+  if (db_) write_meta(key, value);
 }
 
 void Storage::set_writer_stats(const std::vector<WriterStats>& writers) {
   std::lock_guard<std::mutex> lock(db_mutex_);
-  if (db_ == nullptr) return;
-  sqlite3_stmt* stmt = nullptr;
-  sqlite3_prepare_v2(db_,
-                     "INSERT OR REPLACE INTO writers(topic_id, writer_guid, vendor, qos, samples, first_sequence, "
-                     "last_sequence, gaps) VALUES (?,?,?,?,?,?,?,?)",
-                     -1, &stmt, nullptr);
-  if (stmt == nullptr) return;
+  if (!db_) return;
+  sqlite::Statement stmt = db_.prepare(
+      "INSERT OR REPLACE INTO writers(topic_id, writer_guid, vendor, qos, samples, first_sequence, "
+      "last_sequence, gaps) VALUES (?,?,?,?,?,?,?,?)");
   for (const auto& w : writers) {
     if (w.topic_id < 1 || static_cast<std::size_t>(w.topic_id) > file_topic_ids_.size()) continue;
-    sqlite3_reset(stmt);
-    sqlite3_bind_int64(stmt, 1, file_topic_ids_[static_cast<std::size_t>(w.topic_id - 1)]);
-    sqlite3_bind_text(stmt, 2, w.writer_guid.c_str(), -1, SQLITE_TRANSIENT);
-    sqlite3_bind_text(stmt, 3, w.vendor.c_str(), -1, SQLITE_TRANSIENT);
-    sqlite3_bind_text(stmt, 4, w.qos.c_str(), -1, SQLITE_TRANSIENT);
-    sqlite3_bind_int64(stmt, 5, static_cast<std::int64_t>(w.samples));
-    sqlite3_bind_int64(stmt, 6, w.first_sequence);
-    sqlite3_bind_int64(stmt, 7, w.last_sequence);
-    sqlite3_bind_int64(stmt, 8, static_cast<std::int64_t>(w.gaps));
-    sqlite3_step(stmt);
+    stmt.reset();
+    stmt.bind_int64(1, file_topic_ids_[static_cast<std::size_t>(w.topic_id - 1)]);
+    stmt.bind_text(2, w.writer_guid);
+    stmt.bind_text(3, w.vendor);
+    stmt.bind_text(4, w.qos);
+    stmt.bind_int64(5, static_cast<std::int64_t>(w.samples));
+    stmt.bind_int64(6, w.first_sequence);
+    stmt.bind_int64(7, w.last_sequence);
+    stmt.bind_int64(8, static_cast<std::int64_t>(w.gaps));
+    stmt.run();
   }
-  sqlite3_finalize(stmt);
 }
 
 std::string Storage::current_file() const {
@@ -260,47 +246,50 @@ void Storage::commit(std::deque<RecordedSample>& batch) {
   std::lock_guard<std::mutex> lock(db_mutex_);
   // Before the batch, so that no empty file is left behind at the end.
   maybe_rotate();
-  exec("BEGIN");
-  for (const auto& s : batch) {
-    sqlite3_reset(insert_);
-    const auto index = static_cast<std::size_t>(s.topic_id - 1);
-    sqlite3_bind_int64(insert_, 1, index < file_topic_ids_.size() ? file_topic_ids_[index] : s.topic_id);
-    sqlite3_bind_text(insert_, 2, s.writer_guid.c_str(), -1, SQLITE_STATIC);
-    sqlite3_bind_int64(insert_, 3, s.sequence_number);
-    sqlite3_bind_int64(insert_, 4, s.source_timestamp_ns);
-    sqlite3_bind_int64(insert_, 5, s.reception_timestamp_ns);
-    if (s.instance_handle.empty()) {
-      sqlite3_bind_null(insert_, 6);
-    } else {
-      sqlite3_bind_blob(insert_, 6, s.instance_handle.data(), static_cast<int>(s.instance_handle.size()), SQLITE_STATIC);
+  db_.exec("BEGIN");
+  try {
+    for (const auto& s : batch) {
+      insert_.reset();
+      const auto index = static_cast<std::size_t>(s.topic_id - 1);
+      insert_.bind_int64(1, index < file_topic_ids_.size() ? file_topic_ids_[index] : s.topic_id);
+      insert_.bind_text_static(2, s.writer_guid);
+      insert_.bind_int64(3, s.sequence_number);
+      insert_.bind_int64(4, s.source_timestamp_ns);
+      insert_.bind_int64(5, s.reception_timestamp_ns);
+      if (s.instance_handle.empty()) {
+        insert_.bind_null(6);
+      } else {
+        insert_.bind_blob_static(6, s.instance_handle.data(), s.instance_handle.size());
+      }
+      insert_.bind_blob_static(7, s.payload.data(), s.payload.size());
+      insert_.run();
     }
-    sqlite3_bind_blob(insert_, 7, s.payload.data(), static_cast<int>(s.payload.size()), SQLITE_STATIC);
-    if (sqlite3_step(insert_) != SQLITE_DONE) {
-      const std::string message = sqlite3_errmsg(db_);
-      sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-      throw std::runtime_error("recording " + file_ + ": cannot store a sample: " + message);
+  } catch (const sqlite::Error& e) {
+    // None of the batch is kept. Some errors (disk full, I/O) make SQLite roll back by itself.
+    std::string message = "recording " + std::string(e.what());
+    if (sqlite3_get_autocommit(db_.get()) == 0) {
+      try {
+        db_.exec("ROLLBACK");
+      } catch (const sqlite::Error& rollback) {
+        message += "; then " + std::string(rollback.what());
+      }
     }
+    throw sqlite::Error(message, e.code(), e.sqlite_message());
   }
-  exec("COMMIT");
+  db_.exec("COMMIT");
 }
 
 // db_mutex_ held, before a commit.
 void Storage::maybe_rotate() {
   bool rotate = false;
-  if (settings_.rotate_s > 0 &&
-      std::chrono::steady_clock::now() - opened_at_ >= std::chrono::duration<double>(settings_.rotate_s)) {
+  if (settings_.rotate_s > 0 && now() - opened_at_ >= std::chrono::duration<double>(settings_.rotate_s)) {
     rotate = true;
   }
   if (!rotate && settings_.rotate_bytes > 0) {
     // The logical size of the database, WAL content included.
-    sqlite3_stmt* stmt = nullptr;
-    std::int64_t bytes = 0;
-    if (sqlite3_prepare_v2(db_, "SELECT page_count * page_size FROM pragma_page_count(), pragma_page_size()", -1,
-                           &stmt, nullptr) == SQLITE_OK &&
-        sqlite3_step(stmt) == SQLITE_ROW) {
-      bytes = sqlite3_column_int64(stmt, 0);
-    }
-    sqlite3_finalize(stmt);
+    sqlite::Statement stmt =
+        db_.prepare("SELECT page_count * page_size FROM pragma_page_count(), pragma_page_size()");
+    const std::int64_t bytes = stmt.step() ? stmt.column_int64(0) : 0;
     rotate = static_cast<std::uint64_t>(bytes) >= settings_.rotate_bytes;
   }
   if (!rotate) return;
@@ -361,7 +350,7 @@ void Storage::run() {
 void Storage::close() {
   {
     std::lock_guard<std::mutex> lock(db_mutex_);
-    if (db_ == nullptr && !thread_.joinable()) return;
+    if (!db_ && !thread_.joinable()) return;
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);

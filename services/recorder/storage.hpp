@@ -1,7 +1,5 @@
 #pragma once
 
-#include <sqlite3.h>
-
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -13,6 +11,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "common/sqlite/sqlite.hpp"
 
 namespace shipauto::recorder {
 
@@ -27,6 +27,8 @@ struct RecordedSample {
   std::vector<std::uint8_t> payload;
 };
 
+using StorageClock = std::chrono::steady_clock;
+
 struct StorageSettings {
   std::string file;
   int flush_interval_ms = 200;
@@ -40,6 +42,9 @@ struct StorageSettings {
   double rotate_s = 0;
   // Told the name of each new file (from the writer thread), e.g. to log it.
   std::function<void(const std::string& closed, const std::string& opened)> on_rotate{};
+  // The clock of rotate_s (read by the writer thread before each commit); empty:
+  // StorageClock::now. A test sets its own to advance time without waiting.
+  std::function<StorageClock::time_point()> now{};
 };
 
 // Per writer of a topic, what the recorder saw (stored at stop in `writers`).
@@ -71,20 +76,22 @@ std::string rotated_file_name(const std::string& file, int n);
 // file maps them to its own rows, so rotation and appending to an old file work alike.
 class Storage {
  public:
-  // Throws std::runtime_error naming the file and SQLite's message.
+  // Throws std::runtime_error (sqlite::Error) naming the file and SQLite's message.
   explicit Storage(StorageSettings settings);
   ~Storage();
   Storage(const Storage&) = delete;
   Storage& operator=(const Storage&) = delete;
 
+  // Throws (sqlite::Error) when the topic cannot be stored.
   std::int64_t add_topic(const std::string& name, const std::string& type_name, bool keyed, const std::string& qos,
                          const std::string& idl);
-  // Stored in the current file and repeated in every later one.
+  // Stored in the current file and repeated in every later one. Throws (sqlite::Error).
   void set_meta(const std::string& key, const std::string& value);
-  // Replaces the current file's `writers` rows (at stop).
+  // Replaces the current file's `writers` rows (at stop). Throws (sqlite::Error).
   void set_writer_stats(const std::vector<WriterStats>& writers);
 
-  // Thread-safe; false (and counted) when the buffer limit is reached.
+  // Thread-safe; false (and counted in dropped()) when the buffer limit is reached or the
+  // storage has failed. Not [[nodiscard]]: the loss is counted here, most callers go on.
   bool push(RecordedSample sample);
   // Blocks until everything queued so far is committed.
   void flush();
@@ -95,7 +102,7 @@ class Storage {
   std::uint64_t dropped() const { return dropped_; }
   std::size_t buffered_bytes() const;
   // Empty while healthy; the first error of the writer thread (disk full, I/O error).
-  std::string failure() const;
+  [[nodiscard]] std::string failure() const;
   // The file samples go to now, and how many files this recording has used.
   std::string current_file() const;
   int files() const;
@@ -106,19 +113,21 @@ class Storage {
     bool keyed = false;
   };
   void run();
-  void exec(const std::string& sql);
   void commit(std::deque<RecordedSample>& batch);
   // Opens `file` (schema, pragmas, statement) and writes every known topic and meta value
   // into it; db_mutex_ held. Throws runtime_error naming the file.
   void open_file(const std::string& file);
+  // Checkpoints the WAL into the file and closes it; db_mutex_ held. Throws when SQLite
+  // cannot (the connection is released all the same).
   void close_file();
+  StorageClock::time_point now() const;
   std::int64_t insert_topic(const TopicRow& row);
   void write_meta(const std::string& key, const std::string& value);
   void maybe_rotate();
 
   StorageSettings settings_;
-  sqlite3* db_ = nullptr;
-  sqlite3_stmt* insert_ = nullptr;
+  sqlite::Database db_;      // db_mutex_
+  sqlite::Statement insert_;  // db_mutex_: the INSERT of a sample
   mutable std::mutex mutex_;     // queue, counters, failure
   std::mutex db_mutex_;          // the SQLite connection (writer thread, add_topic, set_meta)
   std::condition_variable cv_;
@@ -137,7 +146,7 @@ class Storage {
   std::map<std::string, std::string> meta_;   // db_mutex_
   std::string file_;                          // db_mutex_ (written), mutex_ for readers
   int file_index_ = 0;
-  std::chrono::steady_clock::time_point opened_at_;
+  StorageClock::time_point opened_at_;
   std::thread thread_;
 };
 

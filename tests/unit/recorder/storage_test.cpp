@@ -5,9 +5,11 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
-#include <thread>
+#include <string>
+#include <vector>
 
 #include "services/cli/record_info.hpp"
 #include "services/recorder/storage.hpp"
@@ -177,16 +179,27 @@ TEST(Storage, RotatesByDuration) {
   for (int n = 1; n < 50; ++n) std::filesystem::remove(rotated_file_name(file, n));
   auto st = settings(file, 10, 100, 64 << 20);
   st.rotate_s = 0.2;
+  // The storage's own clock, advanced by the test: 60 ms between commits.
+  std::atomic<std::int64_t> now_ms{0};
+  const auto t0 = StorageClock::now();
+  st.now = [&] { return t0 + std::chrono::milliseconds(now_ms.load()); };
+  std::vector<std::string> rotations;
+  st.on_rotate = [&](const std::string&, const std::string& opened) { rotations.push_back(opened); };
   Storage storage(st);
   const auto a = storage.add_topic("A", "shipauto::A", true, "", "");
   for (int i = 1; i <= 10; ++i) {
     ASSERT_TRUE(storage.push(sample(a, i, {0, 1, 0, 0})));
-    storage.flush();
-    std::this_thread::sleep_for(std::chrono::milliseconds(60));
+    storage.flush();  // committed at now_ms, before the clock moves on
+    now_ms += 60;
   }
   storage.close();
-  EXPECT_GE(storage.files(), 2);
-  EXPECT_LE(storage.files(), 5);
+  // Commits at 0, 60, ..., 540 ms: the one at 240 ms (>= 200 ms after the open at 0) opens a
+  // new file, the one at 480 ms (>= 200 ms after 240 ms) the next.
+  EXPECT_EQ(storage.files(), 3);
+  EXPECT_EQ(rotations, (std::vector<std::string>{rotated_file_name(file, 1), rotated_file_name(file, 2)}));
+  EXPECT_EQ(count(file, "SELECT COUNT(*) FROM samples"), 4);
+  EXPECT_EQ(count(rotated_file_name(file, 1), "SELECT COUNT(*) FROM samples"), 4);
+  EXPECT_EQ(count(rotated_file_name(file, 2), "SELECT COUNT(*) FROM samples"), 2);
 }
 
 TEST(Storage, WriterStatsAreStored) {
