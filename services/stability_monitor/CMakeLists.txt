@@ -1,10 +1,18 @@
-shipauto_core_library(stability_monitor_core core/restoring_moment.cpp core/assessment.cpp)
+shipauto_core_library(stability_monitor_core core/level.cpp core/restoring_moment.cpp core/assessment.cpp
+                      core/level_decision.cpp)
+
+# The one mapping core Level <-> IDL StabilityLevel and the one level name (level_idl.hpp),
+# for the monitor and the CLI.
+add_library(stability_monitor_level STATIC level_idl.cpp)
+target_link_libraries(stability_monitor_level PUBLIC stability_monitor_core shipauto_idl
+                      PRIVATE shipauto_warnings)
 
 # The checks of incoming samples: pure functions of the IDL structs (unit tests, fuzz targets).
 add_library(stability_monitor_validation STATIC validation.cpp)
 target_link_libraries(stability_monitor_validation PUBLIC shipauto_core shipauto_idl PRIVATE shipauto_warnings)
 
 add_library(stability_monitor_lib STATIC config.cpp node.cpp)
-target_link_libraries(stability_monitor_lib PUBLIC stability_monitor_core stability_monitor_validation shipauto_config shipauto_dds
-                      shipauto_runtime shipauto_idl PRIVATE shipauto_warnings)
+target_link_libraries(stability_monitor_lib PUBLIC stability_monitor_core stability_monitor_level
+                      stability_monitor_validation shipauto_config shipauto_dds shipauto_runtime shipauto_idl
+                      PRIVATE shipauto_warnings)
 shipauto_service(shipauto-stability-monitor stability_monitor_lib)

@@ -3,36 +3,24 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <utility>
+
 #include "common/core/angles.hpp"
 #include "common/core/finite.hpp"
+#include "services/stability_monitor/core/level_decision.hpp"
+#include "services/stability_monitor/level_idl.hpp"
 #include "services/stability_monitor/validation.hpp"
 
 namespace shipauto::stability_monitor {
 
 namespace {
 
-shipauto::StabilityLevel to_idl(stability::Level level) {
-  switch (level) {
-    case stability::Level::kNormal: return shipauto::STABILITY_NORMAL;
-    case stability::Level::kCaution: return shipauto::STABILITY_CAUTION;
-    case stability::Level::kWarning: return shipauto::STABILITY_WARNING;
-    case stability::Level::kAlarm: return shipauto::STABILITY_ALARM;
-  }
-  return shipauto::STABILITY_ALARM;
-}
-
-const char* level_name(shipauto::StabilityLevel level) {
-  switch (level) {
-    case shipauto::STABILITY_NORMAL: return "NORMAL";
-    case shipauto::STABILITY_CAUTION: return "CAUTION";
-    case shipauto::STABILITY_WARNING: return "WARNING";
-    case shipauto::STABILITY_ALARM: return "ALARM";
-  }
-  return "?";
-}
-
 bool usable(const shipauto::WaveEstimate& w) {
   return w.status() == shipauto::WAVE_TRACKING;
+}
+
+stability::InputState input_state(const std::string& topic, const InputFreshness& in, bool fresh) {
+  return {topic, fresh, in.received, in.rejected_since_accepted, in.last_rejection};
 }
 
 }  // namespace
@@ -132,10 +120,11 @@ void StabilityMonitorNode::assess_and_publish() {
     hull.draft_m = own_->draft_m();
     heel_rad = deg_to_rad(own_->heel_deg());
   }
-  stability::WaveState wave{0.0, 100.0, 0.0, 0.0, 0.0};
+  // Without a usable estimate the assessment is made in calm water; decide_level() says so.
+  const bool wave_usable = wave_ && usable(*wave_);
+  stability::WaveState wave = stability::kCalmWater;
   double since_stamp_s = 0.0;
-  std::string wave_note;
-  if (wave_ && usable(*wave_)) {
+  if (wave_usable) {
     // The estimator's measured ω_e; without one, deep-water dispersion at own ship's speed.
     const double q = deg_to_rad(wave_->relative_heading_deg());
     const double omega_e = wave_->encounter_frequency_radps() != 0.0
@@ -144,12 +133,20 @@ void StabilityMonitorNode::assess_and_publish() {
                                                                 config_.water.gravity_mps2);
     wave = stability::WaveState{wave_->amplitude_m(), wave_->wavelength_m(), q, wave_->phase_rad(), omega_e};
     since_stamp_s = ns_to_s(now - wave_->stamp_ns());
-  } else {
-    wave_note = wave_ ? fmt::format("no usable wave estimate ({}): assessed in calm water",
-                                    wave_->reason().empty() ? "estimator not tracking" : wave_->reason())
-                      : "no wave estimate yet: assessed in calm water";
   }
-  const stability::Assessment a = stability::assess(hull, heel_rad, wave, since_stamp_s, config_.assessment, config_.water, &assess_cache_);
+  stability::Assessment a = stability::assess(hull, heel_rad, wave, since_stamp_s, config_.assessment,
+                                              config_.water, &assess_cache_);
+
+  stability::LevelInputs in;
+  in.assessed_level = a.level;
+  in.assessed_reason = std::move(a.reason);
+  in.wave = !wave_        ? stability::WaveUse::kNoneYet
+            : wave_usable ? stability::WaveUse::kUsable
+                          : stability::WaveUse::kNotUsable;
+  if (in.wave == stability::WaveUse::kNotUsable) in.wave_not_usable_reason = wave_->reason();
+  in.wave_input = input_state(config_.wave_topic.name, wave_fresh_, wave_fresh);
+  in.own_ship_input = input_state(config_.own_ship_topic.name, own_fresh_, own_fresh);
+  const stability::LevelDecision d = stability::decide_level(in);
 
   shipauto::StabilityStatus out;
   out.vessel_id(config_.vessel_id);
@@ -165,36 +162,17 @@ void StabilityMonitorNode::assess_and_publish() {
     out.reference_moment_min_Nm().push_back(r.moment_min_Nm);
     out.reference_reduction_pct().push_back(std::isfinite(r.reduction_pct) ? r.reduction_pct : 0.0);
   }
-  shipauto::StabilityLevel level = to_idl(a.level);
-  std::string reason = a.reason;
-  if (!wave_note.empty()) {
-    reason = wave_note + "; " + reason;
-    level = std::max(level, shipauto::STABILITY_CAUTION);
+  if (d.inputs_fresh != last_fresh_) {
+    d.inputs_fresh ? spdlog::info("inputs fresh again") : spdlog::warn("inputs not fresh: {}", d.stale);
+    last_fresh_ = d.inputs_fresh;
   }
-  // Why an input is stale: never received, or its samples arrive but are rejected.
-  const auto why_stale = [](const InputFreshness& in) -> std::string {
-    if (in.rejected_since_accepted > 0) {
-      return fmt::format(" ({} sample(s) rejected{}; last: {})", in.rejected_since_accepted,
-                         in.received ? " since the last accepted one" : ", none accepted", in.last_rejection);
-    }
-    return in.received ? "" : " (never received)";
-  };
-  std::string stale;
-  if (!wave_fresh) stale += config_.wave_topic.name + why_stale(wave_fresh_);
-  if (!own_fresh) stale += (stale.empty() ? "" : " and ") + config_.own_ship_topic.name + why_stale(own_fresh_);
-  if (!stale.empty()) {
-    reason = "stale input: " + stale + "; " + reason;
-    level = std::max(level, shipauto::STABILITY_CAUTION);
+  const shipauto::StabilityLevel level = to_idl(d.level);
+  if (level != last_.level()) {
+    spdlog::info("level {} -> {}: {}", level_name(last_.level()), level_name(level), d.reason);
   }
-  const bool fresh = stale.empty();
-  if (fresh != last_fresh_) {
-    fresh ? spdlog::info("inputs fresh again") : spdlog::warn("inputs not fresh: {}", stale);
-    last_fresh_ = fresh;
-  }
-  if (level != last_.level()) spdlog::info("level {} -> {}: {}", level_name(last_.level()), level_name(level), reason);
   out.level(level);
-  out.inputs_fresh(fresh);
-  out.reason(reason);
+  out.inputs_fresh(d.inputs_fresh);
+  out.reason(d.reason);
   status_writer_.write(out);
   last_ = out;
 }

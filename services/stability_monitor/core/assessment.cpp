@@ -1,5 +1,6 @@
 #include "services/stability_monitor/core/assessment.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -25,6 +26,14 @@ std::string describe(const char* field, double value, const char* range) {
   os.precision(17);
   os << field << " = " << value << " is out of range: " << range;
   return os.str();
+}
+
+// The level's name (to_string, the one table) in lower case, as the reason's prose uses it:
+// "caution: at ...", "(warning threshold 20.0 %)".
+std::string prose(Level level) {
+  std::string name = to_string(level);
+  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return name;
 }
 
 double reduction(double calm, double min) {
@@ -67,7 +76,7 @@ std::string explain(const Judged& j, const AssessmentSettings& s) {
   } else if (j.min_Nm <= s.alarm_min_moment_Nm && !(j.reduction_pct >= s.alarm_reduction_pct)) {
     r += " (minimum at or below the alarm limit " + nm(s.alarm_min_moment_Nm) + ")";
   } else {
-    r += " (" + std::string(to_string(j.level)) + " threshold " +
+    r += " (" + prose(j.level) + " threshold " +
          pct(threshold_of(j.level, s)) + ")";
   }
   return r;
@@ -84,20 +93,6 @@ Assessment invalid_assessment(const std::string& why) {
 }
 
 }  // namespace
-
-const char* to_string(Level level) {
-  switch (level) {
-    case Level::kNormal:
-      return "normal";
-    case Level::kCaution:
-      return "caution";
-    case Level::kWarning:
-      return "warning";
-    case Level::kAlarm:
-      return "alarm";
-  }
-  return "unknown";
-}
 
 std::optional<std::string> validate(const WaveState& wave) {
   if (!(std::isfinite(wave.amplitude_m) && wave.amplitude_m >= 0.0))
@@ -243,7 +238,7 @@ Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
   }
   if (driver != nullptr) {
     out.level = driver->level;
-    out.reason = std::string(to_string(out.level)) + ": " + explain(*driver, settings);
+    out.reason = prose(out.level) + ": " + explain(*driver, settings);
   } else {
     out.reason = "normal: upright and no reference heels configured, nothing to judge";
   }

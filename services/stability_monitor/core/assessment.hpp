@@ -2,8 +2,9 @@
 // Stability status from the restoring-moment model (docs/MODELS.md section 4; seed 000).
 //
 // Pure: plain values in, plain values out. The caller (the stability_monitor service)
-// supplies the latest wave estimate, the current heel and the age of the estimate, and
-// handles freshness/deadlines itself.
+// supplies the latest wave estimate, the current heel and the age of the estimate; the
+// raises for calm water and stale inputs on top of the assessment are decide_level()'s
+// (level_decision.hpp).
 //
 // What assess() does, in order:
 //  1. Propagates the wave phase to now (seed 000, eqs. 3–4): Δ(t) = Δ(t0) + ω_e (t − t0),
@@ -48,14 +49,10 @@
 #include <vector>
 
 #include "common/core/angles.hpp"
+#include "services/stability_monitor/core/level.hpp"
 #include "services/stability_monitor/core/restoring_moment.hpp"
 
 namespace shipauto::stability {
-
-enum class Level { kNormal, kCaution, kWarning, kAlarm };  // ordered: worse is larger
-
-// "normal", "caution", "warning", "alarm".
-const char* to_string(Level level);
 
 struct WaveState {      // from the wave estimator
   double amplitude_m;   // A ≥ 0
@@ -103,7 +100,9 @@ struct Assessment {
   double reduction_pct;                   // NaN when |θ| < min_current_heel_rad
   std::vector<HeelAssessment> reference;  // one per reference heel, in settings order
   Level level;
-  std::string reason;             // what drove the level (heel, reduction, threshold) plus notes
+  // What drove the level (heel, reduction, threshold) plus notes; starts with the level's
+  // name in lower case ("caution: at reference heel 20.0 deg: ...").
+  std::string reason;
   double phase_now_rad;           // Δ(now) at x = 0 in the wave's own frame, [0, 2π)
   double effective_wavelength_m;  // λ_eff = λ / max(|cos q|, min_abs_cos_heading)
   // Added detail:
@@ -115,11 +114,11 @@ struct Assessment {
 };
 
 // Empty if usable: finite values, A ≥ 0, λ > 0.
-std::optional<std::string> validate(const WaveState& wave);
+[[nodiscard]] std::optional<std::string> validate(const WaveState& wave);
 // Empty if usable: reference heels in (0, π/2), thresholds finite and ordered
 // 0 ≤ caution ≤ warning ≤ alarm, min_abs_cos_heading in (0, 1], min_current_heel_rad ≥ 0,
 // alarm_min_moment_Nm finite.
-std::optional<std::string> validate(const AssessmentSettings& settings);
+[[nodiscard]] std::optional<std::string> validate(const AssessmentSettings& settings);
 
 // Level for one heel from its reduction and minimum (NaN reduction: only the minimum counts).
 Level level_for(double reduction_pct, double moment_min_Nm, const AssessmentSettings& settings);
@@ -158,9 +157,10 @@ class AssessmentCache {
   std::uint64_t misses_ = 0;
 };
 
-// `cache` (optional): see AssessmentCache; the result does not depend on it.
-Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
-                  double seconds_since_wave_stamp, const AssessmentSettings& settings,
-                  const Water& water = {}, AssessmentCache* cache = nullptr);
+// `cache` (optional): see AssessmentCache; the result does not depend on it. Invalid input
+// gives `valid` = false (see the header comment), hence [[nodiscard]].
+[[nodiscard]] Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
+                                double seconds_since_wave_stamp, const AssessmentSettings& settings,
+                                const Water& water = {}, AssessmentCache* cache = nullptr);
 
 }  // namespace shipauto::stability

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -50,6 +51,13 @@ double brute_force_moment(const Hull& hull, double heel, double amp, double kx, 
 
 const Hull kShip{100, 13, 10, 4};
 
+// The reason's prose names the level in lower case ("warning: at reference heel ...").
+std::string prose(Level level) {
+  std::string name = to_string(level);
+  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return name;
+}
+
 AssessmentSettings only_reference(double heel_rad) {
   AssessmentSettings s;
   s.reference_heels_rad = {heel_rad};
@@ -57,10 +65,14 @@ AssessmentSettings only_reference(double heel_rad) {
 }
 
 TEST(Assessment, LevelNames) {
-  EXPECT_STREQ(to_string(Level::kNormal), "normal");
-  EXPECT_STREQ(to_string(Level::kCaution), "caution");
-  EXPECT_STREQ(to_string(Level::kWarning), "warning");
-  EXPECT_STREQ(to_string(Level::kAlarm), "alarm");
+  // The one name table: what the monitor logs and watch, echo and export print.
+  EXPECT_STREQ(to_string(Level::kNormal), "NORMAL");
+  EXPECT_STREQ(to_string(Level::kCaution), "CAUTION");
+  EXPECT_STREQ(to_string(Level::kWarning), "WARNING");
+  EXPECT_STREQ(to_string(Level::kAlarm), "ALARM");
+  EXPECT_STREQ(to_string(static_cast<Level>(7)), "UNKNOWN");
+  ASSERT_EQ(kAllLevels.size(), 4u);
+  for (std::size_t i = 0; i < kAllLevels.size(); ++i) EXPECT_EQ(static_cast<std::size_t>(kAllLevels[i]), i);
   EXPECT_LT(Level::kNormal, Level::kCaution);
   EXPECT_LT(Level::kWarning, Level::kAlarm);
 }
@@ -105,7 +117,7 @@ TEST(Assessment, LevelsFromReferenceHeelThresholds) {
     EXPECT_NEAR(a.reference[0].moment_calm_Nm, calm, 1e-6);
     EXPECT_NEAR(a.reference[0].moment_min_Nm, min, 1e-6);
     EXPECT_EQ(a.reference[0].level, row.expected);
-    EXPECT_TRUE(contains(a.reason, to_string(row.expected))) << a.reason;
+    EXPECT_TRUE(contains(a.reason, prose(row.expected))) << a.reason;
     EXPECT_TRUE(contains(a.reason, "reference heel 20.0 deg")) << a.reason;
   }
 }
@@ -121,7 +133,7 @@ TEST(Assessment, WorstHeelDrivesTheLevel) {
   Level worst = level_for(a.reduction_pct, a.moment_min_Nm, AssessmentSettings{});
   for (const HeelAssessment& h : a.reference) worst = std::max(worst, h.level);
   EXPECT_EQ(a.level, worst);
-  EXPECT_TRUE(contains(a.reason, std::string(to_string(a.level)) + ": at ")) << a.reason;
+  EXPECT_TRUE(contains(a.reason, prose(a.level) + ": at ")) << a.reason;
   EXPECT_NEAR(a.moment_calm_Nm, calm_water_moment(kShip, deg(25)), 1e-6);
   EXPECT_NEAR(a.reduction_pct, (a.moment_calm_Nm - a.moment_min_Nm) / a.moment_calm_Nm * 100, 1e-9);
   EXPECT_LE(a.moment_min_Nm, a.moment_now_Nm + 1e-6);
