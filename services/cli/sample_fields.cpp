@@ -7,6 +7,8 @@
 #include <functional>
 #include <map>
 
+#include "services/stability_monitor/level_idl.hpp"
+#include "services/wave_estimator/status_idl.hpp"
 #include "shipauto_idl/OwnShipStatePubSubTypes.h"
 #include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
 #include "shipauto_idl/ReturnPlanPubSubTypes.h"
@@ -18,26 +20,6 @@
 namespace shipauto::cli {
 
 namespace {
-
-std::string level_name(shipauto::StabilityLevel level) {
-  switch (level) {
-    case shipauto::STABILITY_NORMAL: return "STABILITY_NORMAL";
-    case shipauto::STABILITY_CAUTION: return "STABILITY_CAUTION";
-    case shipauto::STABILITY_WARNING: return "STABILITY_WARNING";
-    case shipauto::STABILITY_ALARM: return "STABILITY_ALARM";
-  }
-  return std::to_string(static_cast<std::uint32_t>(level));
-}
-
-std::string status_name(shipauto::WaveEstimateStatus status) {
-  switch (status) {
-    case shipauto::WAVE_INITIALIZING: return "WAVE_INITIALIZING";
-    case shipauto::WAVE_TRACKING: return "WAVE_TRACKING";
-    case shipauto::WAVE_AMBIGUOUS: return "WAVE_AMBIGUOUS";
-    case shipauto::WAVE_LOST: return "WAVE_LOST";
-  }
-  return std::to_string(static_cast<std::uint32_t>(status));
-}
 
 Fields fields_of(const shipauto::OwnShipState& s) {
   return {{"vessel_id", s.vessel_id()},   {"stamp_ns", std::int64_t{s.stamp_ns()}},
@@ -84,7 +66,7 @@ Fields fields_of(const shipauto::StabilityStatus& s) {
           {"reference_heel_deg", s.reference_heel_deg()},
           {"reference_moment_min_Nm", s.reference_moment_min_Nm()},
           {"reference_reduction_pct", s.reference_reduction_pct()},
-          {"level", level_name(s.level())},
+          {"level", stability_monitor::level_name(s.level())},
           {"inputs_fresh", s.inputs_fresh()},
           {"reason", s.reason()}};
 }
@@ -115,7 +97,7 @@ Fields fields_of(const shipauto::WaveEstimate& s) {
           {"relative_heading_deg", s.relative_heading_deg()},
           {"phase_rad", s.phase_rad()},
           {"quality", s.quality()},
-          {"status", status_name(s.status())},
+          {"status", wave_estimator::status_name(s.status())},
           {"reason", s.reason()}};
 }
 

@@ -16,6 +16,8 @@
 #include "common/runtime/signal_watcher.hpp"
 #include "common/runtime/systemd_notifier.hpp"
 #include "services/cli/finite.hpp"
+#include "services/stability_monitor/level_idl.hpp"
+#include "services/wave_estimator/status_idl.hpp"
 #include "shipauto_idl/ReturnPlanPubSubTypes.h"
 #include "shipauto_idl/StabilityStatusPubSubTypes.h"
 #include "shipauto_idl/WaveEstimatePubSubTypes.h"
@@ -24,15 +26,9 @@ namespace shipauto::cli {
 
 namespace {
 
-const char* level_name(int level) {
-  static const char* names[] = {"NORMAL", "CAUTION", "WARNING", "ALARM"};
-  return level >= 0 && level < 4 ? names[level] : "?";
-}
-
-const char* wave_status_name(int status) {
-  static const char* names[] = {"INITIALIZING", "TRACKING", "AMBIGUOUS", "LOST"};
-  return status >= 0 && status < 4 ? names[status] : "?";
-}
+// The one name table of each enum (also that of `echo` and `export`).
+using stability_monitor::level_name;
+using wave_estimator::status_name;
 
 config::TopicSettings latest(const std::string& name) {
   config::TopicSettings t;
@@ -55,8 +51,8 @@ class Watcher {
     status_reader_.take([this](const shipauto::StabilityStatus& s, const auto&) {
       status_ = s;
       ++status_count_;
-      const int level = static_cast<int>(s.level());
-      if (level >= 0 && level < 4) ++levels_[level];
+      const auto level = stability_monitor::from_idl(s.level());
+      if (level) ++levels_[static_cast<std::size_t>(*level)];
       if (!s.inputs_fresh()) {
         ++stale_count_;
         return;  // the range below is of assessed moments only
@@ -86,7 +82,7 @@ class Watcher {
       out += "stability: waiting";
     }
     if (wave_) {
-      out += fmt::format(" | wave {} A {:.2f} m lambda {:.1f} m q {:.0f} deg", wave_status_name(wave_->status()),
+      out += fmt::format(" | wave {} A {:.2f} m lambda {:.1f} m q {:.0f} deg", status_name(wave_->status()),
                          wave_->amplitude_m(), wave_->wavelength_m(), wave_->relative_heading_deg());
     } else {
       out += " | wave: waiting";
@@ -105,8 +101,13 @@ class Watcher {
 
   std::string summary() const {
     std::string out = fmt::format("shipauto watch summary (domain {})\n", options_.domain_id);
-    out += fmt::format("StabilityStatus samples: {} (NORMAL {}, CAUTION {}, WARNING {}, ALARM {}; not fresh {})\n",
-                       status_count_, levels_[0], levels_[1], levels_[2], levels_[3], stale_count_);
+    std::string per_level;
+    for (const stability::Level level : stability::kAllLevels) {
+      per_level += fmt::format("{}{} {}", per_level.empty() ? "" : ", ", stability::to_string(level),
+                               levels_[static_cast<std::size_t>(level)]);
+    }
+    out += fmt::format("StabilityStatus samples: {} ({}; not fresh {})\n", status_count_, per_level,
+                       stale_count_);
     if (min_moment_) {
       out += fmt::format("restoring moment M_x seen with fresh inputs: {:.4e} .. {:.4e} N·m\n", *min_moment_, *max_moment_);
     }
@@ -114,7 +115,7 @@ class Watcher {
     out += fmt::format("WaveEstimate samples: {}\n", wave_count_);
     if (wave_) {
       out += fmt::format("last wave estimate: {} A={:.3f} m lambda={:.2f} m Te={:.3f} s q={:.1f} deg quality {:.2f}\n",
-                         wave_status_name(wave_->status()), wave_->amplitude_m(), wave_->wavelength_m(),
+                         status_name(wave_->status()), wave_->amplitude_m(), wave_->wavelength_m(),
                          wave_->encounter_period_s(), wave_->relative_heading_deg(), wave_->quality());
     }
     out += fmt::format("ReturnPlan samples: {}\n", plan_count_);
@@ -146,7 +147,7 @@ class Watcher {
   std::optional<shipauto::WaveEstimate> wave_;
   std::optional<shipauto::ReturnPlan> plan_;
   std::uint64_t status_count_ = 0, wave_count_ = 0, plan_count_ = 0, stale_count_ = 0;
-  std::array<std::uint64_t, 4> levels_{};
+  std::array<std::uint64_t, stability::kAllLevels.size()> levels_{};  // by stability::Level
   std::optional<double> min_moment_, max_moment_;
 };
 

@@ -16,6 +16,8 @@
 #include "services/cli/replay.hpp"
 #include "services/cli/sample_fields.hpp"
 #include "services/recorder/storage.hpp"
+#include "services/stability_monitor/level_idl.hpp"
+#include "services/wave_estimator/status_idl.hpp"
 #include "shipauto_idl/OwnShipStatePubSubTypes.h"
 #include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
 #include "shipauto_idl/ReturnPlanPubSubTypes.h"
@@ -222,6 +224,37 @@ TEST(SampleFields, DecodesEveryTypeWithItsFieldNames) {
   EXPECT_EQ(default_type_of_topic("Foo"), "");
 }
 
+TEST(SampleFields, EnumsUseTheOneNameTableOfEach) {
+  // echo and export print the names the monitor logs and watch prints: the core's to_string
+  // through the one IDL mapping of each enum; a value outside the enum as its number.
+  for (const stability::Level level : stability::kAllLevels) {
+    const shipauto::StabilityLevel idl = stability_monitor::to_idl(level);
+    EXPECT_EQ(stability_monitor::from_idl(idl), level);
+    EXPECT_EQ(stability_monitor::level_name(idl), stability::to_string(level));
+  }
+  EXPECT_EQ(stability_monitor::level_name(STABILITY_NORMAL), "NORMAL");
+  EXPECT_EQ(stability_monitor::level_name(STABILITY_ALARM), "ALARM");
+  EXPECT_EQ(stability_monitor::level_name(static_cast<shipauto::StabilityLevel>(7)), "7");
+  EXPECT_FALSE(stability_monitor::from_idl(static_cast<shipauto::StabilityLevel>(7)).has_value());
+
+  for (const WaveEstimateStatus st : {WAVE_INITIALIZING, WAVE_TRACKING, WAVE_AMBIGUOUS, WAVE_LOST}) {
+    const auto core = wave_estimator::from_idl(st);
+    ASSERT_TRUE(core.has_value());
+    EXPECT_EQ(wave_estimator::to_idl(*core), st);
+    EXPECT_EQ(wave_estimator::status_name(st), wave::to_string(*core));
+  }
+  EXPECT_EQ(wave_estimator::status_name(WAVE_TRACKING), "TRACKING");
+  EXPECT_EQ(wave_estimator::status_name(static_cast<shipauto::WaveEstimateStatus>(9)), "9");
+
+  // The level field of a decoded StabilityStatus, in every output form.
+  StabilityStatus s;
+  s.level(STABILITY_CAUTION);
+  const auto fields = decode_payload("shipauto::StabilityStatus", serialize<StabilityStatusPubSubType>(s));
+  ASSERT_TRUE(fields.ok());
+  EXPECT_EQ(fields_to_json("StabilityStatus", fields.value()).at("level"), "CAUTION");
+  EXPECT_NE(fields_to_text("StabilityStatus", fields.value()).find(" level=\"CAUTION\" "), std::string::npos);
+}
+
 TEST(EchoFrom, JsonLinesHoldEveryFieldExactly) {
   const auto r = make_recording("echo-json");
   std::ostringstream out, err;
@@ -252,7 +285,7 @@ TEST(EchoFrom, JsonLinesHoldEveryFieldExactly) {
   ASSERT_EQ(echo_command(o, out2, err), 0) << err.str();
   const auto j = nlohmann::json::parse(lines(out2.str()).at(0));
   const auto s = status();
-  EXPECT_EQ(j.at("level"), "STABILITY_WARNING");
+  EXPECT_EQ(j.at("level"), "WARNING");  // the names watch prints
   EXPECT_EQ(j.at("inputs_fresh"), true);
   EXPECT_EQ(j.at("reason"), s.reason());
   EXPECT_EQ(j.at("restoring_moment_Nm").get<double>(), s.restoring_moment_Nm());
@@ -264,7 +297,7 @@ TEST(EchoFrom, JsonLinesHoldEveryFieldExactly) {
   std::ostringstream out3;
   o.topic = "WaveEstimate";
   ASSERT_EQ(echo_command(o, out3, err), 0) << err.str();
-  EXPECT_EQ(nlohmann::json::parse(lines(out3.str()).at(0)).at("status"), "WAVE_AMBIGUOUS");
+  EXPECT_EQ(nlohmann::json::parse(lines(out3.str()).at(0)).at("status"), "AMBIGUOUS");
 }
 
 TEST(EchoFrom, TextCountUnknownTypeAndErrors) {
@@ -342,7 +375,7 @@ TEST(ExportCsv, OneFilePerTopicOfOurTypes) {
   EXPECT_EQ(st[1][4 + 8], "0;10;20");
   EXPECT_EQ(st[1][4 + 9], "0;5000000;1e-300");
   EXPECT_EQ(st[1][4 + 10], "");
-  EXPECT_EQ(st[1][4 + 11], "STABILITY_WARNING");
+  EXPECT_EQ(st[1][4 + 11], "WARNING");
   EXPECT_EQ(st[1][4 + 12], "1");
   EXPECT_EQ(st[1][4 + 13], status().reason());  // quoted: commas and quotes survive
   EXPECT_EQ(std::stod(st[1][4 + 4]), status().restoring_moment_Nm());
@@ -350,7 +383,7 @@ TEST(ExportCsv, OneFilePerTopicOfOurTypes) {
   const auto pl = parse_csv(read(dir + "/ReturnPlan.csv"));
   ASSERT_EQ(pl.size(), 2u);
   EXPECT_EQ(pl[1].back(), "line1\nline2");
-  EXPECT_EQ(parse_csv(read(dir + "/WaveEstimate.csv")).at(1).at(4 + 12), "WAVE_AMBIGUOUS");
+  EXPECT_EQ(parse_csv(read(dir + "/WaveEstimate.csv")).at(1).at(4 + 12), "AMBIGUOUS");
 
   std::ostringstream bad;
   EXPECT_EQ(export_csv_command(r.dir + "/missing.db", dir, out, bad), 2);
