@@ -26,9 +26,6 @@ namespace {
 using config::Range;
 using nlohmann::json;
 
-// Reason strings of planner::plan_return that are not invalid input (planner.cpp).
-const char* const kAlreadyOnTrack = "own ship is already on the programmed track and course";
-
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 std::string fmt(const char* f, double v) {
@@ -348,13 +345,13 @@ void print_plan_text(const Scenario& sc, const planner::Plan& p, std::ostream& o
   } else {
     out << "no plan: " << p.reason << "\n";
   }
-  if (!p.situation.empty()) {
+  if (p.situation_target >= 0) {  // classified or not, for that target
     out << "situation (Table 1";
     if (p.situation_target >= 0 && static_cast<std::size_t>(p.situation_target) < sc.targets.size()) {
       out << ", target " << sc.targets[p.situation_target].id;
     }
     out << "): " << p.situation;
-    if (!p.paired_maneuver.empty()) {
+    if (p.situation_details.classified) {
       const auto& d = p.situation_details;
       out << ", paired manoeuvre " << p.paired_maneuver << ", own type "
           << (d.own_type ? std::to_string(d.own_type) : std::string("-")) << ", target type "
@@ -382,13 +379,16 @@ int calc_plan(const PlanArgs& a, bool as_json, std::ostream& out, std::ostream& 
   }
   const planner::Plan plan = plan_scenario(sc);
   int rc = runtime::kExitOk;
-  if (!plan.ok) {
-    if (!plan.trials.empty()) {
-      rc = runtime::kExitRuntimeFailure;  // simulated, but no admissible return
-    } else if (plan.reason != kAlreadyOnTrack) {
+  switch (plan.outcome) {
+    case planner::PlanOutcome::kPlanned:
+    case planner::PlanOutcome::kAlreadyOnTrack:  // nothing to do: ok, the plan says why
+      break;
+    case planner::PlanOutcome::kNoAdmissibleReturn:
+      rc = runtime::kExitRuntimeFailure;  // simulated (the trials are printed), none admissible
+      break;
+    case planner::PlanOutcome::kInvalidInput:
       err << "shipauto calc plan: " << sc.file << ": " << plan.reason << std::endl;
       return runtime::kExitBadConfig;  // the core rejected the input
-    }
   }
   if (as_json) {
     out << plan_to_json(sc, plan).dump(2) << "\n";

@@ -179,9 +179,7 @@ void ReturnPlannerNode::replan(StampNs now) {
   std::string reason = p.reason;
   if (p.situation_target >= 0 && static_cast<std::size_t>(p.situation_target) < target_ids.size()) {
     const std::string& id = target_ids[static_cast<std::size_t>(p.situation_target)];
-    std::string why = p.situation;
-    const std::string prefix = "unclassified: ";
-    if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
+    std::string why = p.situation_details.reason;
     if (!target_tracks[static_cast<std::size_t>(p.situation_target)]) {
       why = "no ProgrammedTrack with vessel_id '" + id + "' (q_c undefined)";
     }

@@ -44,6 +44,7 @@ bool finite_ship(const ShipState& s) {
 // A plan rejected before any simulation: reason names the problem.
 Plan invalid_input(const PlannerSettings& settings, std::string why) {
   Plan bad;
+  bad.outcome = PlanOutcome::kInvalidInput;
   bad.safe_distance_m = settings.safe_distance_m;
   bad.reason = std::move(why);
   return bad;
@@ -79,6 +80,20 @@ class TraceRecorder final : public detail::OwnShipSink {
 };
 
 }  // namespace
+
+const char* to_string(PlanOutcome outcome) {
+  switch (outcome) {
+    case PlanOutcome::kPlanned:
+      return "planned";
+    case PlanOutcome::kAlreadyOnTrack:
+      return "own ship is already on the programmed track and course";
+    case PlanOutcome::kNoAdmissibleReturn:
+      return "no admissible return within the horizon";
+    case PlanOutcome::kInvalidInput:
+      return "invalid input";
+  }
+  return "unknown plan outcome";
+}
 
 double cross_track_offset(const Track& track, double x_m, double y_m) {
   // Starboard normal of the track direction (sin K0, cos K0) is (cos K0, −sin K0).
@@ -116,7 +131,8 @@ Plan plan_return(const ShipState& own, const Track& programmed,
   plan.safe_distance_m = settings.safe_distance_m;
   plan.cross_track_m = cross_track_offset(programmed, own.x_m, own.y_m);
   if (detail::side_to_track(programmed, own.x_m, own.y_m, own.course_rad) == 0) {
-    plan.reason = "own ship is already on the programmed track and course";
+    plan.outcome = PlanOutcome::kAlreadyOnTrack;
+    plan.reason = to_string(plan.outcome);
     return plan;
   }
   const YawDynamics dyn(settings.turn);
@@ -143,6 +159,7 @@ Plan plan_return(const ShipState& own, const Track& programmed,
     return trial.admissible;
   };
   auto accept = [&](int type, int iterations, const Candidate& c) {
+    plan.outcome = PlanOutcome::kPlanned;
     plan.ok = true;
     plan.reason.clear();
     plan.trajectory_type = type;
@@ -173,8 +190,9 @@ Plan plan_return(const ShipState& own, const Track& programmed,
     if (try_candidate(3, hold, c)) return accept(3, n, c);
     if (c.beyond_horizon) break;  // a longer hold ends later still
   }
+  plan.outcome = PlanOutcome::kNoAdmissibleReturn;
   plan.ok = false;
-  plan.reason = "no admissible return within the horizon";
+  plan.reason = to_string(plan.outcome);
   plan.admissible = false;
   plan.min_distance_m = best_min == -kInf ? kNaN : best_min;
   plan.min_distance_time_s = kNaN;
@@ -196,8 +214,7 @@ Plan plan_return(const ShipState& own, const Track& programmed,
     }
   }
   Plan plan = plan_return(own, programmed, targets, settings);
-  if (target_tracks.empty() || targets.empty() ||
-      !validate_inputs(own, programmed, targets, settings).empty()) {
+  if (target_tracks.empty() || targets.empty() || plan.outcome == PlanOutcome::kInvalidInput) {
     return plan;
   }
   // Table 1 (situation.hpp): q_v, q_c = −sign(offset) from each ship's own track at t = 0.
@@ -206,14 +223,14 @@ Plan plan_return(const ShipState& own, const Track& programmed,
   const auto& tr = target_tracks[i];
   if (!tr) {
     plan.situation_details = Situation{};
-    plan.situation_details.name =
-        "unclassified: programmed track of target " + std::to_string(i) + " not given (q_c undefined)";
+    plan.situation_details.reason =
+        "programmed track of target " + std::to_string(i) + " not given (q_c undefined)";
   } else {
     const int q_v = side_from_offset(cross_track_offset(programmed, own.x_m, own.y_m));
     const int q_c = side_from_offset(cross_track_offset(*tr, targets[i].x_m, targets[i].y_m));
     plan.situation_details = classify_situation(make_situation_input(own, q_v, targets[i], q_c));
   }
-  plan.situation = plan.situation_details.name;
+  plan.situation = to_string(plan.situation_details);
   plan.paired_maneuver =
       plan.situation_details.classified ? maneuver_name(plan.situation_details.maneuver) : std::string();
   return plan;

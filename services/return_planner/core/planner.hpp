@@ -56,6 +56,9 @@
 // simulation as above. See situation.hpp for the reading of γ, K_1, K_vmin/max and the
 // typos of G4 and G7 (docs/MODELS.md: "G4 looks column-swapped, G7 repeats G8").
 //
+// Outcomes are typed (PlanOutcome; Situation::classified and g): code decides on those;
+// Plan::reason, Plan::situation and the notes are the texts for people and the outputs.
+//
 // Pure: no clocks, no logging, no global state; thread-safe.
 //
 // The pieces (services/return_planner/README.md "Planner internals"): rudder_schedule.hpp
@@ -104,9 +107,23 @@ struct TypeTrial {
 
 // TurnCommand, one two-phase rudder turn of a plan: rudder_schedule.hpp.
 
+// How plan_return ended.
+enum class PlanOutcome {
+  kPlanned,             // an admissible return (Plan::ok)
+  kAlreadyOnTrack,      // own ship on the programmed track and course: nothing to do
+  kNoAdmissibleReturn,  // simulated (trials filled), no return admissible within the horizon
+  kInvalidInput,        // rejected before any simulation (no trials); Plan::reason names why
+};
+
+// The name table of PlanOutcome: what Plan::reason says for it ("invalid input" for
+// kInvalidInput, whose reason names the problem instead; "planned" for kPlanned, whose
+// reason is empty).
+const char* to_string(PlanOutcome outcome);
+
 struct Plan {
-  bool ok = false;
-  std::string reason;  // ok = false: invalid input, nothing to do, or no admissible return
+  PlanOutcome outcome = PlanOutcome::kInvalidInput;
+  bool ok = false;     // outcome == kPlanned
+  std::string reason;  // "" if ok; else to_string(outcome), or the problem of invalid input
   int trajectory_type = 0;        // 1..3 (0 if none)
   double return_course_rad = 0;   // K_b in [0, 2π)
   double t_bn_s = 0;
@@ -118,7 +135,8 @@ struct Plan {
   double safe_distance_m = 0;     // L_d used
   bool admissible = false;
   int iterations = 0;             // type-3 lengthening iterations (0 for types 1, 2)
-  std::string situation;          // Table 1 "G1".."G18" / "unclassified: <why>"; "" if not asked
+  std::string situation;          // to_string(situation_details) ("G1".."G18" / "unclassified:
+                                  // <why>"); "" if not asked
   std::string paired_maneuver;    // Table 1 "M(+,-)" etc.; "" if unclassified or not asked
   int situation_target = -1;      // index of the target classified (-1: none)
   Situation situation_details;    // the full classification (classified = false if none)

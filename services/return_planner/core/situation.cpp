@@ -136,7 +136,7 @@ Situation classify_rows(const SituationInput& in);
 
 Situation unclassified(const std::string& why, double dk_deg, double gamma_deg) {
   Situation s;
-  s.name = "unclassified: " + why;
+  s.reason = why;
   s.delta_k_deg = dk_deg;
   s.gamma_deg = gamma_deg;
   return s;
@@ -163,6 +163,10 @@ int trajectory_type_for(int q, int turn) {
 int side_from_offset(double offset_m) {
   if (!(std::fabs(offset_m) > kOnTrackM)) return 0;  // also NaN → 0 (callers check finiteness)
   return offset_m > 0.0 ? -1 : 1;
+}
+
+std::string to_string(const Situation& s) {
+  return s.classified ? "G" + std::to_string(s.g) : "unclassified: " + s.reason;
 }
 
 Situation classify_situation(const SituationInput& in) {
@@ -212,7 +216,6 @@ Situation classify_rows(const SituationInput& in) {
     }
     out.classified = true;
     out.g = r.g;
-    out.name = "G" + std::to_string(r.g);
     out.maneuver = r.maneuver;
     out.own_type = r.tr_v;
     out.target_type = r.tr_c;

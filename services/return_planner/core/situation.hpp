@@ -46,10 +46,11 @@
 // the same q (G2 after G1, G4 after G3) takes the rest, and a value on a shared boundary
 // (γ = 180°, an arc end point) goes to the earlier row.
 //
-// Not covered by Table 1 (classified as "unclassified: <why>"): q_v = q_c = 0 (no pair);
-// a target forward of the beam (γ outside the rows' ranges); the combinations the table does
-// not list (e.g. q_v = 0, q_c = +1, γ in [90°, 180°], Vv > Vc, Kc in the open arc
-// (K_cmax, K_cmin); the mirror images of G11 and G16 are missing from the table).
+// Not covered by Table 1 (unclassified, Situation::reason says why; named "unclassified:
+// <why>"): q_v = q_c = 0 (no pair); a target forward of the beam (γ outside the rows'
+// ranges); the combinations the table does not list (e.g. q_v = 0, q_c = +1, γ in [90°,
+// 180°], Vv > Vc, Kc in the open arc (K_cmax, K_cmin); the mirror images of G11 and G16 are
+// missing from the table).
 //
 // The classification is a first approximation of which pair opens the distance; the planner
 // still chooses own ship's trajectory type by simulation (planner.hpp). Pure, no state.
@@ -134,7 +135,7 @@ struct Situation {
   int g = 0;                       // 1..18; 0 when unclassified
   int q_v = 0;                     // the sides evaluated (copied from the input)
   int q_c = 0;
-  std::string name;                // "G5", or "unclassified: <why>"
+  std::string reason;              // unclassified: why no row applies ("" when classified)
   PairedManeuver maneuver;         // M_{i,j} (0, 0 when unclassified)
   int own_type = 0;                // Tr_v: 1, 2, or 0 when own ship holds its course
   int target_type = 0;             // Tr_c
@@ -147,6 +148,10 @@ struct Situation {
 
 // Table 1, first match in table order; total and deterministic (see the header comment).
 Situation classify_situation(const SituationInput& in);
+
+// The name of a situation, the one place it is spelt: "G5" when classified, else
+// "unclassified: " + s.reason.
+std::string to_string(const Situation& s);
 
 // q = −sign(offset) with |offset| ≤ 1 mm → 0 (seed 001: q = −sign(Δ_y)).
 int side_from_offset(double cross_track_offset_m);

@@ -116,6 +116,7 @@ Resim resimulate(const ShipState& own, const Track& track, const std::vector<Shi
 void check_plan(const ShipState& own, const Track& track, const std::vector<ShipState>& targets,
                 const PlannerSettings& st, const Plan& plan) {
   ASSERT_TRUE(plan.ok) << plan.reason;
+  EXPECT_EQ(plan.outcome, PlanOutcome::kPlanned);
   EXPECT_TRUE(plan.reason.empty());
   EXPECT_TRUE(plan.admissible);
   EXPECT_GE(plan.min_distance_m, st.safe_distance_m);
@@ -275,7 +276,9 @@ TEST(Planner, NoAdmissibleReturnWithinTheHorizon) {
   const PlannerSettings st;
   const Plan plan = plan_return(own, kTrackNorth, targets, st);
   EXPECT_FALSE(plan.ok);
+  EXPECT_EQ(plan.outcome, PlanOutcome::kNoAdmissibleReturn);
   EXPECT_EQ(plan.reason, "no admissible return within the horizon");
+  EXPECT_EQ(plan.reason, to_string(plan.outcome));
   EXPECT_FALSE(plan.admissible);
   EXPECT_LT(plan.min_distance_m, st.safe_distance_m);
   EXPECT_GT(plan.trials.size(), 2u);
@@ -386,8 +389,10 @@ TEST(Planner, OnTrackButOffCourse) {
 TEST(Planner, AlreadyOnTrackAndCourse) {
   const Plan plan = plan_return({0, 100, 0, 7.5}, kTrackNorth, {}, PlannerSettings{});
   EXPECT_FALSE(plan.ok);
+  EXPECT_EQ(plan.outcome, PlanOutcome::kAlreadyOnTrack);
   EXPECT_EQ(plan.reason, "own ship is already on the programmed track and course");
-
+  EXPECT_EQ(plan.reason, to_string(plan.outcome));
+  EXPECT_TRUE(plan.trials.empty());
 }
 
 TEST(Planner, InvalidInputsGiveReasons) {
@@ -399,6 +404,7 @@ TEST(Planner, InvalidInputsGiveReasons) {
                         const PlannerSettings& s) {
     const Plan p = plan_return(o, tr, t, s);
     EXPECT_FALSE(p.ok);
+    EXPECT_EQ(p.outcome, PlanOutcome::kInvalidInput);
     EXPECT_FALSE(p.reason.empty());
     EXPECT_TRUE(p.trials.empty());
   };
@@ -467,6 +473,14 @@ TEST(Planner, TraceFollowsThePlan) {
 
 
 // ------------------------------------------------------------------ the pieces of the planner
+
+TEST(PlanOutcomeNames, OneNamePerOutcome) {
+  EXPECT_STREQ(to_string(PlanOutcome::kPlanned), "planned");
+  EXPECT_STREQ(to_string(PlanOutcome::kAlreadyOnTrack),
+               "own ship is already on the programmed track and course");
+  EXPECT_STREQ(to_string(PlanOutcome::kNoAdmissibleReturn), "no admissible return within the horizon");
+  EXPECT_STREQ(to_string(PlanOutcome::kInvalidInput), "invalid input");
+}
 
 TEST(RootFinder, FirstCrossingAtTheResolutionOfT) {
   const double root = std::sqrt(2.0);

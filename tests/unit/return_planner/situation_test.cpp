@@ -60,9 +60,10 @@ TEST(Situation, EveryRowConstructedFromItsConditionsIsClassifiedBack) {
   for (const Case& c : row_cases()) {
     SCOPED_TRACE("G" + std::to_string(c.expected_g));
     const Situation s = classify_situation(c.input);
-    ASSERT_TRUE(s.classified) << s.name;
+    ASSERT_TRUE(s.classified) << s.reason;
     EXPECT_EQ(s.g, c.expected_g);
-    EXPECT_EQ(s.name, "G" + std::to_string(c.expected_g));
+    EXPECT_EQ(to_string(s), "G" + std::to_string(c.expected_g));
+    EXPECT_TRUE(s.reason.empty()) << s.reason;
     const Table1Row& row = table1()[c.expected_g - 1];
     EXPECT_EQ(row.g, c.expected_g);
     EXPECT_EQ(s.maneuver, row.maneuver);
@@ -240,9 +241,10 @@ TEST(Situation, UnclassifiedInputsSayWhy) {
     const Situation r = classify_situation(s);
     EXPECT_FALSE(r.classified);
     EXPECT_EQ(r.g, 0);
-    EXPECT_EQ(r.name.rfind("unclassified: ", 0), 0u) << r.name;
+    EXPECT_FALSE(r.reason.empty());
+    EXPECT_EQ(to_string(r), "unclassified: " + r.reason);
     EXPECT_EQ(maneuver_name(r.maneuver), "M(0,0)");
-    return r.name;
+    return r.reason;
   };
   EXPECT_NE(why(in(0, 0, 0, 0, 8, 6, 180)).find("q_v = q_c = 0"), std::string::npos);
   // Target forward of the beam: no row lists γ outside [90, 270].
@@ -275,7 +277,7 @@ TEST(Situation, TotalAndDeterministic) {
             const Situation a = classify_situation(s);
             const Situation b = classify_situation(s);
             ++total;
-            EXPECT_EQ(a.name, b.name);
+            EXPECT_EQ(to_string(a), to_string(b));
             EXPECT_EQ(a.g, b.g);
             if (a.classified) {
               ++classified;
@@ -283,14 +285,15 @@ TEST(Situation, TotalAndDeterministic) {
               ASSERT_LE(a.g, 18);
               EXPECT_NE(a.g, 6);
               EXPECT_NE(a.g, 8);
-              EXPECT_EQ(a.name, "G" + std::to_string(a.g));
+              EXPECT_EQ(to_string(a), "G" + std::to_string(a.g));
               const Table1Row& r = table1()[a.g - 1];
               EXPECT_EQ(r.q_v, qv);
               EXPECT_EQ(r.q_c, qc);
               EXPECT_TRUE(a.gamma_deg >= r.gamma_lo_deg - 1e-9 && a.gamma_deg <= r.gamma_hi_deg + 1e-9);
               for (int later : a.also_matching) EXPECT_GT(later, a.g);
             } else {
-              EXPECT_EQ(a.name.rfind("unclassified: ", 0), 0u);
+              EXPECT_EQ(a.g, 0);
+              EXPECT_EQ(to_string(a), "unclassified: " + a.reason);
             }
           }
         }
@@ -363,7 +366,9 @@ TEST(Situation, PlanReturnFillsTheSituationOfTheNearestTarget) {
   EXPECT_DOUBLE_EQ(p.min_distance_m, q.min_distance_m);
   // Unknown target track: unclassified, with the reason.
   const Plan r = plan_return(own, own_track, {tgt}, {std::nullopt}, st);
-  EXPECT_EQ(r.situation.rfind("unclassified: programmed track of target 0", 0), 0u) << r.situation;
+  EXPECT_FALSE(r.situation_details.classified);
+  EXPECT_EQ(r.situation_details.reason, "programmed track of target 0 not given (q_c undefined)");
+  EXPECT_EQ(r.situation, "unclassified: programmed track of target 0 not given (q_c undefined)");
   EXPECT_TRUE(r.paired_maneuver.empty());
   // The nearest by CPA is classified: a far target first in the list does not count.
   const ShipState far{60000, 60000, 0, 5};
@@ -373,7 +378,9 @@ TEST(Situation, PlanReturnFillsTheSituationOfTheNearestTarget) {
   // Wrong number of tracks: invalid input.
   const Plan bad = plan_return(own, own_track, {tgt}, {tgt_track, tgt_track}, st);
   EXPECT_FALSE(bad.ok);
+  EXPECT_EQ(bad.outcome, PlanOutcome::kInvalidInput);
   EXPECT_NE(bad.reason.find("target_tracks"), std::string::npos);
+  EXPECT_EQ(bad.situation_target, -1);
   // No targets: nothing to classify.
   const Plan none = plan_return(own, own_track, {}, {}, st);
   EXPECT_TRUE(none.ok);
