@@ -22,8 +22,8 @@ shipauto_test(unique_fd_test unit SOURCES unit/common/unique_fd_test.cpp LIBS sh
 shipauto_test(sqlite_test unit SOURCES unit/common/sqlite_test.cpp LIBS shipauto_sqlite)
 target_link_libraries(config_test PRIVATE wave_estimator_lib return_planner_lib)
 shipauto_test(stability_core_test unit SOURCES unit/stability_monitor/restoring_moment_test.cpp
-              unit/stability_monitor/assessment_test.cpp support/moment_oracle.cpp
-              LIBS stability_monitor_core)
+              unit/stability_monitor/assessment_test.cpp unit/stability_monitor/level_decision_test.cpp
+              support/moment_oracle.cpp LIBS stability_monitor_core)
 shipauto_test(wave_core_test unit SOURCES unit/wave_estimator/wave_estimator_test.cpp
               unit/simulator/wave_field_test.cpp LIBS wave_estimator_core simulator_core)
 shipauto_test(wave_phase_advance_test unit SOURCES unit/wave_estimator/wave_phase_advance_test.cpp
@@ -56,6 +56,10 @@ shipauto_test(input_driven_test integration SOURCES integration/input_driven_tes
 add_dependencies(input_driven_test shipauto-wave-estimator shipauto-stability-monitor shipauto-return-planner)
 shipauto_test(calc_plan_test unit SOURCES unit/cli/calc_plan_test.cpp LIBS cli_lib)
 shipauto_test(calc_moment_test unit SOURCES unit/cli/calc_moment_test.cpp support/moment_oracle.cpp LIBS cli_lib)
+shipauto_test(cli_args_test unit SOURCES unit/cli/echo_args_test.cpp unit/cli/topic_format_test.cpp LIBS cli_lib)
+shipauto_test(topic_test integration SOURCES integration/topic_test.cpp integration/process.cpp
+              LIBS cli_lib TIMEOUT 240)
+add_dependencies(topic_test shipauto shipauto-simulator)
 
 # Benchmarks: programs, run by `make bench` (ctest label bench), never in the default run.
 find_package(benchmark REQUIRED)

@@ -6,20 +6,12 @@
 #include "common/core/angles.hpp"
 #include "common/core/finite.hpp"
 #include "services/wave_estimator/core/phase_advance.hpp"
+#include "services/wave_estimator/status_idl.hpp"
 #include "services/wave_estimator/validation.hpp"
 
 namespace shipauto::wave_estimator {
 
 namespace {
-shipauto::WaveEstimateStatus to_idl(wave::Status s) {
-  switch (s) {
-    case wave::Status::kInitializing: return shipauto::WAVE_INITIALIZING;
-    case wave::Status::kTracking: return shipauto::WAVE_TRACKING;
-    case wave::Status::kAmbiguous: return shipauto::WAVE_AMBIGUOUS;
-    case wave::Status::kLost: return shipauto::WAVE_LOST;
-  }
-  return shipauto::WAVE_LOST;
-}
 double or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
 }  // namespace
 
