@@ -5,35 +5,23 @@
 #include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
 #include <spdlog/spdlog.h>
 
-#include <cstdio>
 #include <sstream>
+
+#include "common/dds/discovery_endpoint.hpp"
 
 namespace shipauto::recorder {
 
 namespace rtps = eprosima::fastrtps::rtps;
 
-namespace {
-std::string prefix_text(const rtps::GuidPrefix_t& prefix) {
-  std::ostringstream s;
-  s << prefix;
-  return s.str();
-}
-}  // namespace
-
-std::string vendor_name(const std::string& vendor_id) {
-  if (vendor_id == "01.0f") return "eProsima";
-  if (vendor_id == "01.10") return "Eclipse Cyclone DDS";
-  return vendor_id;
-}
+std::string vendor_name(const std::string& vendor_id) { return dds::vendor_name(vendor_id); }
 
 void DiscoveryListener::on_participant_discovery(fdds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) {
   try {
     using Status = rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
     if (info.status != Status::DISCOVERED_PARTICIPANT && info.status != Status::CHANGED_QOS_PARTICIPANT) return;
-    char vendor[8];
-    std::snprintf(vendor, sizeof(vendor), "%02x.%02x", info.info.m_VendorId[0], info.info.m_VendorId[1]);
+    const std::string vendor = dds::vendor_id_text(info.info.m_VendorId);
     std::lock_guard<std::mutex> lock(mutex_);
-    vendors_[prefix_text(info.info.m_guid.guidPrefix)] = vendor;
+    vendors_[dds::guid_prefix_text(info.info.m_guid.guidPrefix)] = vendor;
   } catch (...) {
     // Never let an exception into Fast DDS's thread.
   }
@@ -42,18 +30,17 @@ void DiscoveryListener::on_participant_discovery(fdds::DomainParticipant*, rtps:
 void DiscoveryListener::on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) {
   try {
     if (info.status != rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) return;
+    const dds::DiscoveredEndpoint e = dds::discovered_endpoint(info.info);
     DiscoveredWriter w;
-    w.topic_name = info.info.topicName().to_string();
-    w.type_name = info.info.typeName().to_string();
-    w.keyed = info.info.topicKind() == rtps::WITH_KEY;
-    w.reliable = info.info.m_qos.m_reliability.kind == fdds::RELIABLE_RELIABILITY_QOS;
-    w.transient_local = info.info.m_qos.m_durability.kind != fdds::VOLATILE_DURABILITY_QOS;
-    std::ostringstream guid;
-    guid << info.info.guid();
-    w.guid = guid.str();
+    w.topic_name = e.topic_name;
+    w.type_name = e.type_name;
+    w.keyed = e.keyed;
+    w.reliable = e.reliable;
+    w.transient_local = e.transient_local;
+    w.guid = e.guid;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      auto it = vendors_.find(prefix_text(info.info.guid().guidPrefix));
+      auto it = vendors_.find(e.participant);
       const std::string id = it != vendors_.end() ? it->second : "";
       w.vendor = id.empty() ? "unknown" : vendor_name(id);
       w.eprosima = id == "01.0f";

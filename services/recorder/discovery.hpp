@@ -13,7 +13,8 @@ namespace shipauto::recorder {
 
 namespace fdds = eprosima::fastdds::dds;
 
-// What the recorder needs of a remote writer, copied out of Fast DDS's discovery data.
+// What the recorder needs of a remote writer, copied out of Fast DDS's discovery data
+// (common/dds/discovery_endpoint.hpp, shared with `shipauto topic`) plus its vendor.
 struct DiscoveredWriter {
   std::string topic_name;
   std::string type_name;
@@ -54,7 +55,7 @@ class DiscoveryListener : public fdds::DomainParticipantListener {
   std::vector<DiscoveredWriter> queue_;
 };
 
-// "eProsima" for 01.0f, "Eclipse Cyclone DDS" for 01.10, else the id as hex.
+// "eProsima" for 01.0f, "Eclipse Cyclone DDS" for 01.10, else the id as hex (dds::vendor_name).
 std::string vendor_name(const std::string& vendor_id);
 
 }  // namespace shipauto::recorder
