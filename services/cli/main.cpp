@@ -11,6 +11,7 @@
 #include "services/cli/launch.hpp"
 #include "services/cli/record_info.hpp"
 #include "services/cli/replay.hpp"
+#include "services/cli/topic.hpp"
 #include "services/cli/validate_config.hpp"
 #include "services/cli/watch.hpp"
 
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   cli::add_replay_command(app, action);
   cli::add_echo_command(app, action);
   cli::add_export_command(app, action);
+  cli::add_topic_command(app, action);
   auto* calc = app.add_subcommand("calc", "compute with the models, offline: moment, wave, turn, relative, plan");
   calc->require_subcommand(1);
   cli::add_calc_moment_command(*calc, action);
