@@ -5,8 +5,10 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "common/dds/endpoint_status.hpp"
 #include "common/dds/participant.hpp"
@@ -92,7 +94,16 @@ int echo_from_file(const EchoOptions& o, std::ostream& out, std::ostream& err) {
     out.flush();
     return failed > 0 ? runtime::kExitRuntimeFailure : runtime::kExitOk;
   } catch (const RecordingError& e) {
-    err << "shipauto echo: " << e.what() << std::endl;
+    // A missing file: say how the arguments were read (`echo A B` is recording A, topic B),
+    // and that the recording comes first when B is the file.
+    std::error_code ec;
+    std::string how;
+    if (!std::filesystem::exists(o.from_file, ec)) {
+      how = std::filesystem::is_regular_file(o.topic, ec)
+                ? " (echo FILE TOPIC takes the recording first)"
+                : " (reading topic " + o.topic + " from the recording " + o.from_file + ")";
+    }
+    err << "shipauto echo: " << e.what() << how << std::endl;
     return runtime::kExitBadConfig;
   }
 }
@@ -159,9 +170,11 @@ class LiveEcho {
 int echo_live(const EchoOptions& o, std::ostream& out, std::ostream& err) {
   const std::string type_name = default_type_of_topic(o.topic);
   if (type_name.empty()) {
+    std::error_code ec;
     err << "shipauto echo: " << o.topic
         << " is not a shipauto type (live echo knows the topics OwnShipState, WaveElevation, TargetTrack, "
            "ProgrammedTrack, WaveEstimate, StabilityStatus, ReturnPlan)"
+        << (std::filesystem::is_regular_file(o.topic, ec) ? "; to read a recording: shipauto echo FILE TOPIC" : "")
         << std::endl;
     return runtime::kExitBadConfig;
   }
@@ -194,6 +207,23 @@ int echo_live(const EchoOptions& o, std::ostream& out, std::ostream& err) {
 
 }  // namespace
 
+std::string resolve_echo_arguments(const std::vector<std::string>& positionals, const std::string& from,
+                                   EchoOptions& options) {
+  if (positionals.empty() || positionals.size() > 2) {
+    return "expected TOPIC (live) or FILE TOPIC (a recording), got " + std::to_string(positionals.size()) +
+           " argument(s)";
+  }
+  if (positionals.size() == 2 && !from.empty()) {
+    return "the recording is given twice (" + positionals[0] + " and --from " + from +
+           "): use either echo FILE TOPIC or echo TOPIC --from FILE";
+  }
+  options.from_file = positionals.size() == 2 ? positionals[0] : from;
+  options.topic = positionals.back();
+  if (options.topic.empty()) return "the topic name is empty";
+  if (positionals.size() == 2 && options.from_file.empty()) return "the recording's file name is empty";
+  return "";
+}
+
 int echo_command(const EchoOptions& options, std::ostream& out, std::ostream& err) {
   return options.from_file.empty() ? echo_live(options, out, err) : echo_from_file(options, out, err);
 }
@@ -201,15 +231,27 @@ int echo_command(const EchoOptions& options, std::ostream& out, std::ostream& er
 void add_echo_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<EchoOptions>();
   auto* cmd = app.add_subcommand("echo", "print live samples of a shipauto topic, or a recording's, as text or JSON lines");
-  cmd->add_option("topic", o->topic, "topic name, e.g. StabilityStatus")->required();
-  cmd->add_option("--from", o->from_file, "read the samples from this recording instead of the domain");
+  // One positional: a live topic; two: a recording then its topic. --from FILE is the older form.
+  auto first = std::make_shared<std::string>();
+  auto second = std::make_shared<std::optional<std::string>>();
+  auto from = std::make_shared<std::string>();
+  cmd->add_option("file_or_topic", *first, "alone: a live topic, e.g. StabilityStatus; with a second: the recording")
+      ->required();
+  cmd->add_option("topic", *second, "the recording's topic (echo FILE TOPIC)");
+  cmd->add_option("--from", *from, "older form of echo FILE TOPIC: read TOPIC from this recording");
   cmd->add_option("--domain", o->domain_id, "DDS domain id (live)")->check(CLI::Range(0, 232));
   cmd->add_flag("--json", o->json, "one JSON object per line");
   cmd->add_option("--count", o->count, "stop after N samples")->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 62));
   cmd->add_option("--duration", o->duration_s, "live: stop after S seconds (0: until a signal)")
       ->check(finite_number())
       ->check(CLI::Range(0.0, 1e9));
-  cmd->callback([&action, o] { action = [o] { return echo_command(*o, std::cout, std::cerr); }; });
+  cmd->callback([&action, o, first, second, from] {
+    std::vector<std::string> positionals{*first};
+    if (second->has_value()) positionals.push_back(second->value());
+    const std::string problem = resolve_echo_arguments(positionals, *from, *o);
+    if (!problem.empty()) throw CLI::ValidationError("echo", problem);
+    action = [o] { return echo_command(*o, std::cout, std::cerr); };
+  });
 }
 
 }  // namespace shipauto::cli
