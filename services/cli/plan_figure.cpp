@@ -118,7 +118,7 @@ Result<PlanFigureFiles> write_plan_figure(const std::string& out_dir, const Scen
   title += ", K_b = " + num(std::round(rad_to_deg(plan.return_course_rad) * 10) / 10) + " deg, min L = " +
            (std::isfinite(plan.min_distance_m) ? num(std::round(plan.min_distance_m)) + " m" : std::string("-")) +
            " (L_d = " + num(plan.safe_distance_m) + " m)";
-  if (!plan.situation.empty() && plan.situation.rfind("unclassified", 0) != 0) {
+  if (plan.situation_details.classified) {
     title += ", Table 1: " + plan.situation + " " + plan.paired_maneuver;
   }
   gp << "# shipauto calc plan --figure: " << sc.file << "\n"

@@ -9,7 +9,7 @@
 //   - omega_e = +|omega_e| has two roots when |omega_e| < g / (4 |c|), one when equal,
 //     none above (the wave-following maximum of sqrt(g k) - |c| k);
 //   - omega_e = -|omega_e| (the ship overtakes the waves, V |cos q| > C) always has one root.
-// docs/MODELS.md counts only the first kind ("two roots or none"); the overtaking root is just as
+// A plain "two roots or none" reading counts only the first kind; the overtaking root is just as
 // physical, so it is listed too. Callers must not pick among several roots silently.
 
 #include <vector>
