@@ -11,9 +11,10 @@ struct Error {
   std::string message;
 };
 
-// Either a value or an Error. Small on purpose: ok(), value(), error().
+// Either a value or an Error. Small on purpose: ok(), value(), error(). [[nodiscard]]: the one
+// error style of shipauto's fallible functions, whose result a caller cannot drop unread.
 template <typename T>
-class Result {
+class [[nodiscard]] Result {
  public:
   Result(T value) : data_(std::move(value)) {}          // NOLINT(google-explicit-constructor)
   Result(Error error) : data_(std::move(error)) {}      // NOLINT(google-explicit-constructor)

@@ -33,7 +33,7 @@ struct MomentArgs {
 
 // Empty if usable; otherwise one message naming the option, e.g.
 // "--draft: must be less than --depth (10), got 12". Checked in the order of the options.
-std::optional<std::string> validate(const MomentArgs& args);
+[[nodiscard]] std::optional<std::string> validate(const MomentArgs& args);
 
 // Section cases (docs/MODELS.md section 1) met somewhere along x ∈ [0, L], in a fixed order:
 // "both_sides_wet" (eq. 5), "side_deck" (eq. 10), "side_bottom" (eq. 16), "deck_bottom"

@@ -500,7 +500,12 @@ std::vector<Case> cases() {
   c.push_back({"EchoFromUnknownTopic", {sa, "echo", "--from", "$T/recording.db", "Weather"},
                {"no topic Weather in $T/recording.db", "StabilityStatus"}});
   c.push_back({"EchoFromMissingValue", {sa, "echo", "StabilityStatus", "--from"}, {"--from"}});
-  c.push_back({"EchoExtraArgument", {sa, "echo", "StabilityStatus", "WaveEstimate"}, {"WaveEstimate"}});
+  // Two positionals are a recording and a topic; a third is one too many.
+  c.push_back({"EchoExtraArgument", {sa, "echo", "$T/recording.db", "StabilityStatus", "WaveEstimate"},
+               {"WaveEstimate"}});
+  c.push_back({"EchoRecordingMissing", {sa, "echo", "$T/missing.db", "StabilityStatus"}, {"$T/missing.db"}});
+  c.push_back({"EchoRecordingUnknownTopic", {sa, "echo", "$T/recording.db", "Weather"},
+               {"no topic Weather in $T/recording.db"}});
 
   // export
   c.push_back({"ExportNoArguments", {sa, "export"}, {"file is required"}});

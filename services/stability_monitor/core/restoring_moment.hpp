@@ -48,13 +48,13 @@ struct WaveProfile {
 };
 
 // Empty if the hull is usable; otherwise names the bad field and the allowed range.
-std::optional<std::string> validate(const Hull& hull);
+[[nodiscard]] std::optional<std::string> validate(const Hull& hull);
 // Empty if the wave profile is usable (finite A, finite Δ, finite λ > 0).
-std::optional<std::string> validate(const WaveProfile& wave);
+[[nodiscard]] std::optional<std::string> validate(const WaveProfile& wave);
 // Empty if ρ and g are finite and > 0.
-std::optional<std::string> validate(const Water& water);
+[[nodiscard]] std::optional<std::string> validate(const Water& water);
 // Empty if the heel is finite and |θ| < π/2.
-std::optional<std::string> validate_heel(double heel_rad);
+[[nodiscard]] std::optional<std::string> validate_heel(double heel_rad);
 
 // |θ| below this is treated as the upright limit θ → 0, where M_x = 0.
 inline constexpr double kUprightHeelRad = 1e-9;

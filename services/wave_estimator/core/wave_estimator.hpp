@@ -73,7 +73,7 @@ struct EstimatorSettings {
 
 // Empty if the settings and geometry are usable, otherwise why not (the estimator then
 // reports LOST with this reason).
-std::optional<std::string> check_configuration(const EstimatorSettings& settings,
+[[nodiscard]] std::optional<std::string> check_configuration(const EstimatorSettings& settings,
                                                const std::vector<SensorGeometry>& sensors);
 
 struct Estimate {
