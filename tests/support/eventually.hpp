@@ -55,4 +55,44 @@ class Counter {
   long value_ = 0;
 };
 
+// A gate that another thread (a handler, a callback) passes: pass() counts the arrival and
+// waits while the gate is closed. A test holds a thread at a known point with it, and waits
+// for a number of arrivals, instead of sleeping.
+class Gate {
+ public:
+  void close() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    open_ = false;
+  }
+  void open() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      open_ = true;
+    }
+    cv_.notify_all();
+  }
+  // Called by the thread under test: counts the arrival, then waits until the gate is open.
+  void pass() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    ++arrived_;
+    cv_.notify_all();
+    cv_.wait(lock, [this] { return open_; });
+  }
+  // Waits until pass() has been called `n` times in all; true if it was within `limit`.
+  bool wait_arrived(int n, std::chrono::milliseconds limit = kStuck) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return cv_.wait_for(lock, limit, [&] { return arrived_ >= n; });
+  }
+  int arrived() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return arrived_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  bool open_ = true;
+  int arrived_ = 0;
+};
+
 }  // namespace shipauto::test

@@ -17,56 +17,14 @@
 #include <vector>
 
 #include "common/runtime/systemd_notifier.hpp"
+#include "tests/support/eventually.hpp"
 
 namespace shipauto::runtime {
 namespace {
 
 using namespace std::chrono_literals;
-
-// Waits for `done`, yielding between looks; the 30 s limit only ends a test that is stuck.
-template <typename F>
-bool eventually(F&& done) {
-  const auto until = std::chrono::steady_clock::now() + 30s;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::yield();
-  }
-  return true;
-}
-
-// A gate a handler waits at until the test opens it.
-class Gate {
- public:
-  void close() {
-    std::lock_guard<std::mutex> l(m_);
-    open_ = false;
-  }
-  void open() {
-    {
-      std::lock_guard<std::mutex> l(m_);
-      open_ = true;
-    }
-    cv_.notify_all();
-  }
-  // Called by the handler: says it arrived, then waits for open().
-  void pass() {
-    std::unique_lock<std::mutex> l(m_);
-    ++arrived_;
-    cv_.notify_all();
-    cv_.wait(l, [this] { return open_; });
-  }
-  // Waits until a handler has arrived `n` times in all.
-  bool wait_arrived(int n) {
-    std::unique_lock<std::mutex> l(m_);
-    return cv_.wait_for(l, 30s, [&] { return arrived_ >= n; });
-  }
-
- private:
-  std::mutex m_;
-  std::condition_variable cv_;
-  bool open_ = true;
-  int arrived_ = 0;
-};
+using test::eventually;
+using test::Gate;
 
 // A loop on its own thread whose handlers record where and how they run.
 struct LoopUnderTest {

@@ -15,63 +15,32 @@
 #include <mutex>
 #include <thread>
 
+#include "tests/support/eventually.hpp"
+
 namespace shipauto::wave_estimator {
 namespace {
 
 using namespace std::chrono_literals;
 
 wave::WaveEstimator estimator_with_a_wave() {
-  const std::vector<wave::SensorGeometry> sensors{{"bow", 40, 0}, {"forward", 30, 0}, {"aft-port", -40, -6},
-                                                  {"aft-starboard", -40, 6}};
+  const std::vector<wave::SensorGeometry> sensors{
+      {"bow", 40, 0}, {"forward", 30, 0}, {"aft-port", -40, -6}, {"aft-starboard", -40, 6}};
   wave::WaveEstimator e(wave::EstimatorSettings{}, sensors);
   const double k = 2 * M_PI / 150.0, omega = std::sqrt(9.81 * k), q = 60.0 * M_PI / 180.0;
   for (int i = 0; i < 600; ++i) {
     const double t = 0.1 * i;
     for (std::size_t s = 0; s < sensors.size(); ++s) {
-      const double z = 3.0 * std::sin(omega * t + k * std::cos(q) * sensors[s].forward_m +
-                                      k * std::sin(q) * sensors[s].starboard_m);
+      const double z =
+          3.0 * std::sin(omega * t + k * std::cos(q) * sensors[s].forward_m + k * std::sin(q) * sensors[s].starboard_m);
       e.add_sample(s, t, z);
     }
   }
   return e;
 }
 
-// Counts the worker's on_done calls; a test waits for a count, and can hold the worker inside
-// on_done (closed gate) until it opens it.
-class Done {
- public:
-  void operator()() {
-    std::unique_lock<std::mutex> l(m_);
-    ++count_;
-    cv_.notify_all();
-    cv_.wait(l, [this] { return open_; });
-  }
-  bool wait_for(int n) {
-    std::unique_lock<std::mutex> l(m_);
-    return cv_.wait_for(l, 60s, [&] { return count_ >= n; });
-  }
-  void close() {
-    std::lock_guard<std::mutex> l(m_);
-    open_ = false;
-  }
-  void open() {
-    {
-      std::lock_guard<std::mutex> l(m_);
-      open_ = true;
-    }
-    cv_.notify_all();
-  }
-  int count() {
-    std::lock_guard<std::mutex> l(m_);
-    return count_;
-  }
-
- private:
-  std::mutex m_;
-  std::condition_variable cv_;
-  int count_ = 0;
-  bool open_ = true;
-};
+// The worker's on_done: a gate it passes (counting the calls), closed when a test holds the
+// worker inside its callback.
+using Done = test::Gate;
 
 TEST(FitWorker, GivesWhatTheEstimatorGivesOneFitAtATime) {
   const wave::WaveEstimator estimator = estimator_with_a_wave();
@@ -79,11 +48,11 @@ TEST(FitWorker, GivesWhatTheEstimatorGivesOneFitAtATime) {
   ASSERT_EQ(direct.status, wave::Status::kTracking) << direct.reason;
 
   Done done;
-  FitWorker worker([&] { done(); });
+  FitWorker worker([&] { done.pass(); });
   EXPECT_FALSE(worker.take_result().has_value());
   ASSERT_TRUE(worker.submit({estimator, 60.0, 0.0, false, 1234}));
   EXPECT_FALSE(worker.submit({estimator, 61.0, 0.0, false, 5678})) << "one fit at a time";
-  ASSERT_TRUE(done.wait_for(1));
+  ASSERT_TRUE(done.wait_arrived(1));
   EXPECT_FALSE(worker.submit({estimator, 61.0, 0.0, false, 5678})) << "busy until the result is taken";
   auto r = worker.take_result();
   ASSERT_TRUE(r.has_value());
@@ -96,7 +65,7 @@ TEST(FitWorker, GivesWhatTheEstimatorGivesOneFitAtATime) {
   EXPECT_EQ(r->estimate.reason, direct.reason);
   EXPECT_FALSE(worker.take_result().has_value());
   EXPECT_TRUE(worker.submit({estimator, 61.0, 7.5, true, 5678})) << "free again";
-  ASSERT_TRUE(done.wait_for(2));
+  ASSERT_TRUE(done.wait_arrived(2));
   r = worker.take_result();
   ASSERT_TRUE(r.has_value());
   EXPECT_EQ(r->now_ns, 5678);
@@ -107,9 +76,9 @@ TEST(FitWorker, DestructionWaitsForTheRunningFitAndItsCallback) {
   const wave::WaveEstimator estimator = estimator_with_a_wave();
   Done done;
   done.close();  // the worker will be held inside on_done, its fit finished
-  auto worker = std::make_unique<FitWorker>([&] { done(); });
+  auto worker = std::make_unique<FitWorker>([&] { done.pass(); });
   ASSERT_TRUE(worker->submit({estimator, 60.0, 0.0, false, 1}));
-  ASSERT_TRUE(done.wait_for(1));
+  ASSERT_TRUE(done.wait_arrived(1));
   std::atomic<bool> destroyed{false};
   std::thread destroyer([&] {
     worker.reset();
@@ -121,7 +90,7 @@ TEST(FitWorker, DestructionWaitsForTheRunningFitAndItsCallback) {
   done.open();
   destroyer.join();
   EXPECT_TRUE(destroyed.load());
-  EXPECT_EQ(done.count(), 1);
+  EXPECT_EQ(done.arrived(), 1);
 }
 
 TEST(FitWorker, DestructionRightAfterSubmitJoinsAndCallsBackAtMostOnce) {
@@ -129,13 +98,13 @@ TEST(FitWorker, DestructionRightAfterSubmitJoinsAndCallsBackAtMostOnce) {
   for (int i = 0; i < 5; ++i) {
     Done done;
     {
-      FitWorker worker([&] { done(); });
+      FitWorker worker([&] { done.pass(); });
       ASSERT_TRUE(worker.submit({estimator, 60.0, 0.0, false, 1}));
     }  // the fit queued or running: the destructor runs it to its end or drops it, and joins
-    const int calls = done.count();
+    const int calls = done.arrived();
     EXPECT_LE(calls, 1);
     // No callback after the destructor returned (the worker thread is joined): the count is final.
-    EXPECT_EQ(done.count(), calls);
+    EXPECT_EQ(done.arrived(), calls);
   }
 }
 
