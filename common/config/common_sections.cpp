@@ -64,13 +64,14 @@ CommonSettings parse_common(Section root, const std::string& default_service_nam
   // Fast DDS 2.9 requires its largest message (512 KiB over SHM, 65 500 bytes over UDP) to
   // fit the segment and the socket buffers, hence the lower bounds.
   out.dds.shm_segment_mb = transports.number("shm_segment_mb", out.dds.shm_segment_mb, Range::closed(0.5, 1024), "MiB");
-  out.dds.shm_port_queue_capacity = static_cast<int>(
-      transports.integer("shm_port_queue_capacity", out.dds.shm_port_queue_capacity, 16, 1048576));
+  out.dds.shm_port_queue_capacity =
+      static_cast<int>(transports.integer("shm_port_queue_capacity", out.dds.shm_port_queue_capacity, 16, 1048576));
   auto socket_buffer = [&](const char* key, int fallback) {
     const auto kb = static_cast<int>(transports.integer(key, fallback, 0, 1048576));
     if (kb != 0 && kb < 64) {
-      transports.error(key, "must be 0 (the system's default) or at least 64 KiB (a 65 500-byte UDP message must fit), got " +
-                                std::to_string(kb));
+      transports.error(
+          key, "must be 0 (the system's default) or at least 64 KiB (a 65 500-byte UDP message must fit), got " +
+                   std::to_string(kb));
       return fallback;
     }
     return kb;
@@ -98,8 +99,9 @@ TopicSettings parse_topic(Section topics, const std::string& role, const TopicSe
   Section t = topics.section(role);
   out.name = t.string("name", defaults.name);
   if (out.name.empty()) t.error("name", "must not be empty");
-  const std::string rel = t.choice("reliability", defaults.reliability == Reliability::kReliable ? "reliable" : "best_effort",
-                                   {"reliable", "best_effort"});
+  const std::string rel =
+      t.choice("reliability", defaults.reliability == Reliability::kReliable ? "reliable" : "best_effort",
+               {"reliable", "best_effort"});
   out.reliability = rel == "reliable" ? Reliability::kReliable : Reliability::kBestEffort;
   const std::string dur =
       t.choice("durability", defaults.durability == Durability::kTransientLocal ? "transient_local" : "volatile",

@@ -59,7 +59,8 @@ std::string summarize(const std::vector<Issue>& issues) {
 }
 }  // namespace
 
-ConfigError::ConfigError(std::vector<Issue> issues) : std::runtime_error(summarize(issues)), issues_(std::move(issues)) {}
+ConfigError::ConfigError(std::vector<Issue> issues)
+    : std::runtime_error(summarize(issues)), issues_(std::move(issues)) {}
 
 bool Range::contains(double v) const {
   if (min_exclusive ? !(v > min) : !(v >= min)) return false;
@@ -351,8 +352,8 @@ Document Document::parse(const std::string& text, const std::string& name) {
     state->unusable = true;
     state->root = YAML::Node(YAML::NodeType::Map);
   } else if (!state->root.IsMap()) {
-    state->add(state->root, "", "the top level must be a YAML mapping (key: value lines), got " +
-                                    scalar_text(state->root));
+    state->add(state->root, "",
+               "the top level must be a YAML mapping (key: value lines), got " + scalar_text(state->root));
     state->unusable = true;
     state->root = YAML::Node(YAML::NodeType::Map);
   }

@@ -16,9 +16,9 @@ namespace shipauto::config {
 // One problem in a configuration file, with where it is.
 struct Issue {
   std::string file;
-  int line = 0;    // 1-based; 0 when unknown
-  int column = 0;  // 1-based
-  std::string key; // dotted path, e.g. "ship.beam_m"
+  int line = 0;     // 1-based; 0 when unknown
+  int column = 0;   // 1-based
+  std::string key;  // dotted path, e.g. "ship.beam_m"
   std::string message;
 
   // "file:line:col: key: message"

@@ -96,7 +96,8 @@ inline Verdict text(const char* type, const char* field, const std::string& s, s
 // Past stamps are fine (replayed recordings).
 inline Verdict stamp(const char* type, const char* field, StampNs v, StampNs now_ns, bool zero_allowed = false) {
   if (v < 0 || (v == 0 && !zero_allowed)) {
-    return Rejection{field_name(type, field) + (zero_allowed ? " negative" : " not positive"), std::to_string(v) + " ns"};
+    return Rejection{field_name(type, field) + (zero_allowed ? " negative" : " not positive"),
+                     std::to_string(v) + " ns"};
   }
   const StampNs limit = now_ns > INT64_MAX - kMaxFutureNs ? INT64_MAX : now_ns + kMaxFutureNs;
   if (v > limit) {

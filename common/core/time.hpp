@@ -15,8 +15,7 @@ constexpr StampNs s_to_ns(double s) { return static_cast<StampNs>(s * 1e9); }
 
 // Wall-clock time (UTC) as a wire stamp.
 inline StampNs utc_now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
       .count();
 }
 

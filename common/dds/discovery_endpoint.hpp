@@ -5,13 +5,13 @@
 // `shipauto topic list/hz` (which count writers and readers per topic). Header-only, so the
 // recorder and the CLI use it without a library of its own.
 
-#include <fastdds/dds/core/policy/QosPolicies.hpp>
 #include <fastdds/rtps/builtin/data/ReaderProxyData.h>
 #include <fastdds/rtps/builtin/data/WriterProxyData.h>
 #include <fastdds/rtps/common/Guid.h>
-#include <fastdds/rtps/common/VendorId_t.hpp>
 
 #include <cstdio>
+#include <fastdds/dds/core/policy/QosPolicies.hpp>
+#include <fastdds/rtps/common/VendorId_t.hpp>
 #include <sstream>
 #include <string>
 

@@ -1,10 +1,9 @@
 #pragma once
 
-#include <fastdds/dds/publisher/DataWriterListener.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
-
 #include <atomic>
 #include <cstdint>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <functional>
 #include <string>
 

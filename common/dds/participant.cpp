@@ -1,22 +1,19 @@
 #include "common/dds/participant.hpp"
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <arpa/inet.h>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
-
 #include <fmt/format.h>
+#include <netdb.h>
 #include <spdlog/spdlog.h>
 
-#include <netdb.h>
-#include <arpa/inet.h>
-
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
 namespace shipauto::dds {
 
@@ -102,9 +99,10 @@ void log_if_capped(int requested_kb, const char* sysctl, const char* key) {
   std::ifstream in(std::string("/proc/sys/net/core/") + sysctl);
   long long max_bytes = 0;
   if (!(in >> max_bytes) || max_bytes >= static_cast<long long>(requested_kb) * 1024) return;
-  spdlog::info("dds.transports.{} is {} KiB but the kernel caps socket buffers at net.core.{} = {} KiB; "
-               "raise it (sysctl -w net.core.{}={}) for the configured size",
-               key, requested_kb, sysctl, max_bytes / 1024, sysctl, static_cast<long long>(requested_kb) * 1024);
+  spdlog::info(
+      "dds.transports.{} is {} KiB but the kernel caps socket buffers at net.core.{} = {} KiB; "
+      "raise it (sysctl -w net.core.{}={}) for the configured size",
+      key, requested_kb, sysctl, max_bytes / 1024, sysctl, static_cast<long long>(requested_kb) * 1024);
 }
 
 eprosima::fastrtps::Duration_t seconds(double s) { return eprosima::fastrtps::Duration_t(s); }
@@ -176,9 +174,12 @@ fdds::DomainParticipantQos participant_qos(const config::DdsSettings& settings, 
 std::string check_security_files(const config::SecuritySettings& s) {
   if (!s.enabled) return "";
   std::string problems;
-  const std::pair<const char*, const std::string*> files[] = {
-      {"identity_ca", &s.identity_ca}, {"cert", &s.cert},         {"key", &s.key},
-      {"permissions_ca", &s.permissions_ca}, {"governance", &s.governance}, {"permissions", &s.permissions}};
+  const std::pair<const char*, const std::string*> files[] = {{"identity_ca", &s.identity_ca},
+                                                              {"cert", &s.cert},
+                                                              {"key", &s.key},
+                                                              {"permissions_ca", &s.permissions_ca},
+                                                              {"governance", &s.governance},
+                                                              {"permissions", &s.permissions}};
   for (const auto& [key, path] : files) {
     std::ifstream in(*path);
     if (!in) problems += std::string(problems.empty() ? "" : "; ") + "dds.security." + key + ": cannot read " + *path;
@@ -198,14 +199,14 @@ Participant::Participant(const config::DdsSettings& settings, const std::string&
     log_if_capped(settings.udp_send_buffer_kb, "wmem_max", "udp_send_buffer_kb");
     log_if_capped(settings.udp_receive_buffer_kb, "rmem_max", "udp_receive_buffer_kb");
   }
-  participant_ = factory->create_participant(settings.domain_id, participant_qos(settings, name, extra != nullptr), watch_.get(),
-                                             fdds::StatusMask::none());
+  participant_ = factory->create_participant(settings.domain_id, participant_qos(settings, name, extra != nullptr),
+                                             watch_.get(), fdds::StatusMask::none());
   if (participant_ == nullptr && settings.security.enabled) {
     throw SecurityError(
         "DDS Security refused the configured files: the certificate must be signed by dds.security.identity_ca, "
         "the governance and permissions documents signed by dds.security.permissions_ca and unmodified, and the "
-        "permissions must grant the certificate's subject (" + settings.security.cert + ", " +
-        settings.security.permissions + ")");
+        "permissions must grant the certificate's subject (" +
+        settings.security.cert + ", " + settings.security.permissions + ")");
   }
   if (participant_ == nullptr) {
     throw std::runtime_error("dds: cannot create the participant on domain " + std::to_string(settings.domain_id));
@@ -219,8 +220,8 @@ Participant::Participant(const config::DdsSettings& settings, const std::string&
   std::string transports = std::string(settings.udp ? "UDPv4" : "") + (settings.udp && settings.shm ? "+" : "") +
                            (settings.shm ? "SHM" : "");
   if (settings.shm) {
-    transports += fmt::format(", SHM segment {:g} MiB, port queue {}", settings.shm_segment_mb,
-                              settings.shm_port_queue_capacity);
+    transports +=
+        fmt::format(", SHM segment {:g} MiB, port queue {}", settings.shm_segment_mb, settings.shm_port_queue_capacity);
   }
   spdlog::info("DDS participant '{}' on domain {} ({}{}{}{})", name, settings.domain_id, transports,
                settings.initial_peers.empty() ? "" : ", initial peers set",

@@ -51,8 +51,8 @@ fdds::DataReaderQos reader_qos(const config::TopicSettings& topic) {
 }
 
 std::string describe(const config::TopicSettings& t) {
-  std::string text = fmt::format("{}, {}, KEEP_LAST {}", config::to_string(t.reliability),
-                                 config::to_string(t.durability), t.depth);
+  std::string text =
+      fmt::format("{}, {}, KEEP_LAST {}", config::to_string(t.reliability), config::to_string(t.durability), t.depth);
   if (t.deadline_ms > 0) text += fmt::format(", deadline {} ms", t.deadline_ms);
   if (t.liveliness_lease_ms > 0) text += fmt::format(", liveliness lease {} ms", t.liveliness_lease_ms);
   return text;

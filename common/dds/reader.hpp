@@ -2,7 +2,6 @@
 
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-
 #include <functional>
 #include <memory>
 #include <stdexcept>

@@ -1,9 +1,8 @@
 #pragma once
 
-#include <fastdds/dds/publisher/DataWriter.hpp>
-
 #include <chrono>
 #include <cstdint>
+#include <fastdds/dds/publisher/DataWriter.hpp>
 #include <stdexcept>
 
 #include "common/dds/endpoint_status.hpp"

@@ -47,7 +47,7 @@ class RunLoop {
   // Held while a handler runs (loop thread or process_or_wake()): the node's state is only
   // ever touched by one thread at a time.
   std::mutex node_mutex_;
-  const Handlers* handlers_ = nullptr;  // set by run() while it runs, under node_mutex_
+  const Handlers* handlers_ = nullptr;        // set by run() while it runs, under node_mutex_
   std::atomic<bool> loop_wants_node_{false};  // the loop thread waits for node_mutex_
 
   mutable std::mutex mutex_;

@@ -1,8 +1,7 @@
 #include "common/runtime/systemd_notifier.hpp"
 
-#include <systemd/sd-daemon.h>
-
 #include <spdlog/spdlog.h>
+#include <systemd/sd-daemon.h>
 
 namespace shipauto::runtime {
 
@@ -14,15 +13,11 @@ SystemdNotifier::SystemdNotifier() {
   }
 }
 
-void SystemdNotifier::ready(const std::string& status) {
-  sd_notifyf(0, "READY=1\nSTATUS=%s", status.c_str());
-}
+void SystemdNotifier::ready(const std::string& status) { sd_notifyf(0, "READY=1\nSTATUS=%s", status.c_str()); }
 
 void SystemdNotifier::watchdog() { sd_notify(0, "WATCHDOG=1"); }
 
-void SystemdNotifier::stopping(const std::string& status) {
-  sd_notifyf(0, "STOPPING=1\nSTATUS=%s", status.c_str());
-}
+void SystemdNotifier::stopping(const std::string& status) { sd_notifyf(0, "STOPPING=1\nSTATUS=%s", status.c_str()); }
 
 void SystemdNotifier::status(const std::string& status) { sd_notifyf(0, "STATUS=%s", status.c_str()); }
 

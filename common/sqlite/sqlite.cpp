@@ -55,9 +55,7 @@ std::vector<std::uint8_t> Statement::column_blob(int column) const {
   return std::vector<std::uint8_t>(data, data + size);
 }
 
-void Statement::fail_bind(int rc, int index) const {
-  fail("cannot bind parameter " + std::to_string(index), rc);
-}
+void Statement::fail_bind(int rc, int index) const { fail("cannot bind parameter " + std::to_string(index), rc); }
 
 void Statement::fail_step(int rc) {
   const std::string message = message_of(db_, rc);
@@ -66,9 +64,7 @@ void Statement::fail_step(int rc) {
   throw_error(file_, "cannot execute", message, sql_, rc);
 }
 
-void Statement::fail(const std::string& what, int rc) const {
-  throw_error(file_, what, message_of(db_, rc), sql_, rc);
-}
+void Statement::fail(const std::string& what, int rc) const { throw_error(file_, what, message_of(db_, rc), sql_, rc); }
 
 Database::Database(const std::string& file, int flags) : file_(file) {
   const int rc = sqlite3_open_v2(file.c_str(), &db_, flags, nullptr);
@@ -85,8 +81,7 @@ Database::Database(const std::string& file, int flags) : file_(file) {
 
 Database::~Database() { sqlite3_close_v2(db_); }
 
-Database::Database(Database&& other) noexcept
-    : db_(std::exchange(other.db_, nullptr)), file_(std::move(other.file_)) {}
+Database::Database(Database&& other) noexcept : db_(std::exchange(other.db_, nullptr)), file_(std::move(other.file_)) {}
 
 Database& Database::operator=(Database&& other) noexcept {
   if (this != &other) {

@@ -46,9 +46,7 @@ class Statement {
   // Parameters are numbered from 1. The _static forms keep a pointer to the caller's bytes
   // (SQLITE_STATIC): they must stay put until the next step/reset.
   void bind_null(int index) { check_bind(sqlite3_bind_null(stmt_, index), index); }
-  void bind_int64(int index, std::int64_t value) {
-    check_bind(sqlite3_bind_int64(stmt_, index, value), index);
-  }
+  void bind_int64(int index, std::int64_t value) { check_bind(sqlite3_bind_int64(stmt_, index, value), index); }
   void bind_text(int index, const std::string& value) {
     check_bind(sqlite3_bind_text(stmt_, index, value.data(), size_of(value), SQLITE_TRANSIENT), index);
   }

@@ -1,12 +1,11 @@
 #include "services/cli/calc_moment.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "common/core/angles.hpp"
@@ -36,9 +35,7 @@ std::string bad(const char* option, const std::string& rule, double got) {
 
 bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
 
-stability::Hull hull_of(const MomentArgs& a) {
-  return {a.length_m, a.beam_m, a.depth_m, a.draft_m};
-}
+stability::Hull hull_of(const MomentArgs& a) { return {a.length_m, a.beam_m, a.depth_m, a.draft_m}; }
 stability::WaveProfile wave_of(const MomentArgs& a) {
   return {a.amplitude_m, a.wavelength_m, shipauto::deg_to_rad(a.phase_deg)};
 }
@@ -70,20 +67,15 @@ std::optional<std::string> validate(const MomentArgs& a) {
   if (!finite_positive(a.beam_m)) return bad("--beam", positive + " [m]", a.beam_m);
   if (!finite_positive(a.depth_m)) return bad("--depth", positive + " [m]", a.depth_m);
   if (!finite_positive(a.draft_m)) return bad("--draft", positive + " [m]", a.draft_m);
-  if (!(a.draft_m < a.depth_m))
-    return bad("--draft", "must be less than --depth (" + num(a.depth_m) + ")", a.draft_m);
+  if (!(a.draft_m < a.depth_m)) return bad("--draft", "must be less than --depth (" + num(a.depth_m) + ")", a.draft_m);
   if (!(std::isfinite(a.heel_deg) && std::fabs(a.heel_deg) < 90.0))
     return bad("--heel-deg", "must be a finite number with |heel| < 90 [deg]", a.heel_deg);
   if (!(std::isfinite(a.amplitude_m) && a.amplitude_m >= 0.0))
     return bad("--amplitude", "must be a finite number >= 0 [m]", a.amplitude_m);
-  if (!finite_positive(a.wavelength_m))
-    return bad("--wavelength", positive + " [m]", a.wavelength_m);
-  if (!std::isfinite(a.phase_deg))
-    return bad("--phase-deg", "must be a finite number [deg]", a.phase_deg);
-  if (!finite_positive(a.density_kgpm3))
-    return bad("--density", positive + " [kg/m^3]", a.density_kgpm3);
-  if (!finite_positive(a.gravity_mps2))
-    return bad("--gravity", positive + " [m/s^2]", a.gravity_mps2);
+  if (!finite_positive(a.wavelength_m)) return bad("--wavelength", positive + " [m]", a.wavelength_m);
+  if (!std::isfinite(a.phase_deg)) return bad("--phase-deg", "must be a finite number [deg]", a.phase_deg);
+  if (!finite_positive(a.density_kgpm3)) return bad("--density", positive + " [kg/m^3]", a.density_kgpm3);
+  if (!finite_positive(a.gravity_mps2)) return bad("--gravity", positive + " [m/s^2]", a.gravity_mps2);
   return std::nullopt;
 }
 
@@ -118,8 +110,8 @@ std::vector<std::string> section_cases(const MomentArgs& a) {
   for (const Region& r : regions) {
     // A case that occupies a stretch of the hull has an overlap of positive length; with
     // A = 0 (one waterline for all sections) the closed test on the single w decides.
-    const bool present = w_hi > w_lo ? std::max(r.lo, w_lo) < std::min(r.hi, w_hi)
-                                     : (r.lo <= w_lo && w_lo <= r.hi && r.lo < r.hi);
+    const bool present =
+        w_hi > w_lo ? std::max(r.lo, w_lo) < std::min(r.hi, w_hi) : (r.lo <= w_lo && w_lo <= r.hi && r.lo < r.hi);
     if (present) out.emplace_back(r.name);
   }
   return out;
@@ -131,8 +123,7 @@ int calc_moment(const MomentArgs& args, bool json, std::ostream& out, std::ostre
     return runtime::kExitBadConfig;
   }
   const double heel_rad = shipauto::deg_to_rad(args.heel_deg);
-  const double mx =
-      stability::restoring_moment(hull_of(args), heel_rad, wave_of(args), water_of(args));
+  const double mx = stability::restoring_moment(hull_of(args), heel_rad, wave_of(args), water_of(args));
   if (!std::isfinite(mx)) {
     err << "shipauto calc moment: the model returned " << mx << " for valid inputs\n";
     return runtime::kExitRuntimeFailure;
@@ -143,23 +134,17 @@ int calc_moment(const MomentArgs& args, bool json, std::ostream& out, std::ostre
     nlohmann::json j;
     j["restoring_moment_Nm"] = mx;
     j["restoring_moment_cos_heel_Nm"] = mx_cos;
-    j["inputs"] = {{"length_m", args.length_m},
-                   {"beam_m", args.beam_m},
-                   {"depth_m", args.depth_m},
-                   {"draft_m", args.draft_m},
-                   {"heel_deg", args.heel_deg},
-                   {"amplitude_m", args.amplitude_m},
-                   {"wavelength_m", args.wavelength_m},
-                   {"phase_deg", args.phase_deg},
-                   {"density_kgpm3", args.density_kgpm3},
-                   {"gravity_mps2", args.gravity_mps2}};
+    j["inputs"] = {
+        {"length_m", args.length_m},         {"beam_m", args.beam_m},       {"depth_m", args.depth_m},
+        {"draft_m", args.draft_m},           {"heel_deg", args.heel_deg},   {"amplitude_m", args.amplitude_m},
+        {"wavelength_m", args.wavelength_m}, {"phase_deg", args.phase_deg}, {"density_kgpm3", args.density_kgpm3},
+        {"gravity_mps2", args.gravity_mps2}};
     j["section_cases"] = cases;
     out << j.dump() << "\n";
     return runtime::kExitOk;
   }
-  out << "M_x = " << sci(mx) << " N·m for L = " << num(args.length_m)
-      << " m, B = " << num(args.beam_m) << " m, H = " << num(args.depth_m)
-      << " m, T = " << num(args.draft_m) << " m, heel = " << num(args.heel_deg)
+  out << "M_x = " << sci(mx) << " N·m for L = " << num(args.length_m) << " m, B = " << num(args.beam_m)
+      << " m, H = " << num(args.depth_m) << " m, T = " << num(args.draft_m) << " m, heel = " << num(args.heel_deg)
       << " deg, A = " << num(args.amplitude_m) << " m, lambda = " << num(args.wavelength_m)
       << " m, Delta = " << num(args.phase_deg) << " deg, rho = " << num(args.density_kgpm3)
       << " kg/m^3, g = " << num(args.gravity_mps2) << " m/s^2\n";
@@ -175,24 +160,20 @@ int calc_moment(const MomentArgs& args, bool json, std::ostream& out, std::ostre
 void add_calc_moment_command(CLI::App& calc, Action& action) {
   auto o = std::make_shared<MomentArgs>();
   auto json = std::make_shared<bool>(false);
-  auto* cmd = calc.add_subcommand(
-      "moment", "restoring moment M_x [N·m] of a box hull heeled on a regular wave (seed 000)");
+  auto* cmd =
+      calc.add_subcommand("moment", "restoring moment M_x [N·m] of a box hull heeled on a regular wave (seed 000)");
   cmd->add_option("--length", o->length_m, "hull length L [m]")->required();
   cmd->add_option("--beam", o->beam_m, "beam B [m]")->required();
   cmd->add_option("--depth", o->depth_m, "depth H, keel to deck [m]")->required();
   cmd->add_option("--draft", o->draft_m, "draft T [m], 0 < T < H")->required();
-  cmd->add_option("--heel-deg", o->heel_deg, "heel θ [deg], starboard positive, |θ| < 90")
-      ->required();
+  cmd->add_option("--heel-deg", o->heel_deg, "heel θ [deg], starboard positive, |θ| < 90")->required();
   cmd->add_option("--amplitude", o->amplitude_m, "wave amplitude A [m], >= 0")->required();
   cmd->add_option("--wavelength", o->wavelength_m, "wavelength λ along the hull [m]")->required();
-  cmd->add_option("--phase-deg", o->phase_deg, "wave phase Δ at the aft end x = 0 [deg]")
-      ->required();
+  cmd->add_option("--phase-deg", o->phase_deg, "wave phase Δ at the aft end x = 0 [deg]")->required();
   cmd->add_option("--density", o->density_kgpm3, "water density ρ [kg/m^3]")->capture_default_str();
   cmd->add_option("--gravity", o->gravity_mps2, "gravity g [m/s^2]")->capture_default_str();
   cmd->add_flag("--json", *json, "print one JSON object (full double precision)");
-  cmd->callback([&action, o, json] {
-    action = [o, json] { return calc_moment(*o, *json, std::cout, std::cerr); };
-  });
+  cmd->callback([&action, o, json] { action = [o, json] { return calc_moment(*o, *json, std::cout, std::cerr); }; });
 }
 
 }  // namespace shipauto::cli

@@ -7,7 +7,6 @@
 // totals (3.0e7, 7.8e7, 9.2e7 N·m for the Table 1 ship at θ = 10°, 30°, 60°).
 
 #include <CLI/CLI.hpp>
-
 #include <optional>
 #include <ostream>
 #include <string>

@@ -1,7 +1,5 @@
 #include "services/cli/calc_plan.hpp"
 
-#include "services/return_planner/config.hpp"
-
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +14,7 @@
 #include "common/core/angles.hpp"
 #include "common/runtime/exit_codes.hpp"
 #include "services/cli/plan_figure.hpp"
+#include "services/return_planner/config.hpp"
 #include "services/return_planner/core/relative_motion.hpp"
 #include "services/return_planner/core/turn_model.hpp"
 
@@ -35,11 +34,10 @@ std::string fmt(const char* f, double v) {
 }
 
 // "must be a finite number > 0 s, got -1"
-bool check_arg(std::ostream& err, const char* cmd, const char* name, double v, const Range& range,
-               const char* unit) {
+bool check_arg(std::ostream& err, const char* cmd, const char* name, double v, const Range& range, const char* unit) {
   if (std::isfinite(v) && range.contains(v)) return true;
-  err << "shipauto calc " << cmd << ": " << name << " must be " << range.describe(unit) << ", got "
-      << fmt("%.17g", v) << std::endl;
+  err << "shipauto calc " << cmd << ": " << name << " must be " << range.describe(unit) << ", got " << fmt("%.17g", v)
+      << std::endl;
   return false;
 }
 
@@ -50,8 +48,8 @@ std::string parse_ship(const std::string& name, const std::string& text, planner
   std::stringstream ss(text);
   while (std::getline(ss, cell, ',')) fields.push_back(cell);
   if (!text.empty() && text.back() == ',') fields.push_back("");
-  const std::string expect = name + ": expected X,Y,V,K (4 comma-separated numbers: m, m, m/s, deg), got '" +
-                             text + "'";
+  const std::string expect =
+      name + ": expected X,Y,V,K (4 comma-separated numbers: m, m, m/s, deg), got '" + text + "'";
   if (fields.size() != 4) return expect + " (" + std::to_string(fields.size()) + " values)";
   static const char* const what[4] = {"X", "Y", "V", "K"};
   double v[4];
@@ -86,10 +84,8 @@ std::string csv_name(const std::string& id) {
 }
 
 json turn_json(const planner::TurnCommand& c) {
-  return json{{"start_s", c.start_s},
-              {"course_change_deg", rad_to_deg(c.dk_rad)},
-              {"tau1_s", c.tau1_s},
-              {"tau2_s", c.tau2_s}};
+  return json{
+      {"start_s", c.start_s}, {"course_change_deg", rad_to_deg(c.dk_rad)}, {"tau1_s", c.tau1_s}, {"tau2_s", c.tau2_s}};
 }
 
 }  // namespace
@@ -334,7 +330,8 @@ void print_plan_text(const Scenario& sc, const planner::Plan& p, std::ostream& o
       << fmt("%g", p.safe_distance_m) << " m\n";
   if (p.ok) {
     out << "plan: type " << p.trajectory_type;
-    if (p.trajectory_type == 3) out << " (" << p.iterations << " type-3 iteration(s), hold " << fmt("%g", p.t_bn_s) << " s)";
+    if (p.trajectory_type == 3)
+      out << " (" << p.iterations << " type-3 iteration(s), hold " << fmt("%g", p.t_bn_s) << " s)";
     out << ", return course K_b = " << fmt("%.3f", rad_to_deg(p.return_course_rad)) << " deg, turn to "
         << (p.turn_side > 0 ? "starboard" : "port") << "\n"
         << "  t_bn = " << fmt("%.3f", p.t_bn_s) << " s, t_bk = " << fmt("%.3f", p.t_bk_s)
@@ -409,8 +406,7 @@ int calc_plan(const PlanArgs& a, bool as_json, std::ostream& out, std::ostream& 
     }
   }
   if (!a.figure_dir.empty()) {
-    const std::string stem =
-        a.figure_stem.empty() ? std::filesystem::path(a.scenario).stem().string() : a.figure_stem;
+    const std::string stem = a.figure_stem.empty() ? std::filesystem::path(a.scenario).stem().string() : a.figure_stem;
     const auto r = write_plan_figure(a.figure_dir, sc, stem);
     if (!r.ok()) {
       err << "shipauto calc plan: figure: " << r.error() << std::endl;
@@ -435,9 +431,8 @@ void add_calc_turn_command(CLI::App& calc, Action& action) {
       ->required();
   cmd->add_option("--speed-mps", o->speed_mps, "speed V [m/s], >= 0")->required();
   cmd->add_flag("--json", *json_flag, "print JSON");
-  cmd->callback([&action, o, json_flag] {
-    action = [o, json_flag] { return calc_turn(*o, *json_flag, std::cout, std::cerr); };
-  });
+  cmd->callback(
+      [&action, o, json_flag] { action = [o, json_flag] { return calc_turn(*o, *json_flag, std::cout, std::cerr); }; });
 }
 
 void add_calc_relative_command(CLI::App& calc, Action& action) {
@@ -461,9 +456,8 @@ void add_calc_plan_command(CLI::App& calc, Action& action) {
   cmd->add_option("--figure", o->figure_dir, "write a CSV, gnuplot script and PNG of the plan into DIR");
   cmd->add_option("--figure-stem", o->figure_stem, "file name stem of the figure (default: the scenario's)");
   cmd->add_flag("--json", *json_flag, "print JSON");
-  cmd->callback([&action, o, json_flag] {
-    action = [o, json_flag] { return calc_plan(*o, *json_flag, std::cout, std::cerr); };
-  });
+  cmd->callback(
+      [&action, o, json_flag] { action = [o, json_flag] { return calc_plan(*o, *json_flag, std::cout, std::cerr); }; });
 }
 
 }  // namespace shipauto::cli

@@ -10,9 +10,8 @@
 // (nothing to do).
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <iosfwd>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,10 +76,10 @@ std::string write_trace_csv(const std::string& path, const Scenario& scenario,
                             const std::vector<planner::TraceSample>& trace);
 
 struct PlanArgs {
-  std::string scenario;      // --scenario FILE.yaml
-  std::string trace_file;    // --trace FILE.csv (optional)
-  std::string figure_dir;    // --figure DIR (optional): write_plan_figure (plan_figure.hpp)
-  std::string figure_stem;   // --figure-stem NAME (default: the scenario file's stem)
+  std::string scenario;     // --scenario FILE.yaml
+  std::string trace_file;   // --trace FILE.csv (optional)
+  std::string figure_dir;   // --figure DIR (optional): write_plan_figure (plan_figure.hpp)
+  std::string figure_stem;  // --figure-stem NAME (default: the scenario file's stem)
 };
 int calc_plan(const PlanArgs& args, bool json, std::ostream& out, std::ostream& err);
 

@@ -1,7 +1,5 @@
 #include "services/cli/calc_wave.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <system_error>
 
 #include "common/core/angles.hpp"
@@ -174,8 +173,7 @@ int calc_wave(const WaveArgs& args, std::ostream& out, std::ostream& err) {
   const WaveCsv csv = read_wave_csv(in);
   if (csv.error) return bad(csv.error->line, csv.error->message);
   if (csv.rows.empty()) return bad(csv.header_line, "no samples after the header");
-  if (csv.rows.size() < 2)
-    return bad(csv.rows.front().line, "only one sample; the estimate needs a time series");
+  if (csv.rows.size() < 2) return bad(csv.rows.front().line, "only one sample; the estimate needs a time series");
   if (const Span span = span_of(csv); span.last_s - span.first_s > kMaxSpanS) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "the file spans %.6g s (t_s %.6g .. %.6g); at most %.0f s are allowed",

@@ -4,7 +4,6 @@
 // time as text or JSON.
 
 #include <CLI/CLI.hpp>
-
 #include <iosfwd>
 #include <limits>
 #include <string>
@@ -16,10 +15,10 @@
 namespace shipauto::cli {
 
 struct WaveArgs {
-  std::string input;  // CSV file
+  std::string input;                                            // CSV file
   double speed_mps = std::numeric_limits<double>::quiet_NaN();  // ship speed through the water, required
-  double wave_heading_deg = 0;       // assumed q (wave FROM, rel. to the bow) for one sensor / a line
-  double aft_end_forward_m = -50;    // x of the hull's aft end: the phase is referred to it
+  double wave_heading_deg = 0;     // assumed q (wave FROM, rel. to the bow) for one sensor / a line
+  double aft_end_forward_m = -50;  // x of the hull's aft end: the phase is referred to it
   bool json = false;
 };
 

@@ -1,10 +1,10 @@
 #include "services/cli/echo.hpp"
 
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -38,8 +38,7 @@ void print_sample(std::ostream& out, const std::string& topic, const Fields& fie
   out << (json ? fields_to_json(topic, fields).dump() : fields_to_text(topic, fields)) << '\n';
 }
 
-void print_raw(std::ostream& out, const std::string& topic, const RecordedTopic& t, const StoredSample& s,
-               bool json) {
+void print_raw(std::ostream& out, const std::string& topic, const RecordedTopic& t, const StoredSample& s, bool json) {
   if (json) {
     nlohmann::json j{{"_topic", topic},
                      {"_type", t.type_name},
@@ -50,9 +49,9 @@ void print_raw(std::ostream& out, const std::string& topic, const RecordedTopic&
                      {"_payload_hex", to_hex(s.payload)}};
     out << j.dump() << '\n';
   } else {
-    out << topic << " (" << t.type_name << ") writer " << s.writer_guid << " seq " << s.sequence_number
-        << " source_ns " << s.source_timestamp_ns << " reception_ns " << s.reception_timestamp_ns << " "
-        << s.payload.size() << " bytes: " << to_hex(s.payload) << '\n';
+    out << topic << " (" << t.type_name << ") writer " << s.writer_guid << " seq " << s.sequence_number << " source_ns "
+        << s.source_timestamp_ns << " reception_ns " << s.reception_timestamp_ns << " " << s.payload.size()
+        << " bytes: " << to_hex(s.payload) << '\n';
   }
 }
 
@@ -119,8 +118,8 @@ class LiveEcho {
     config::TopicSettings t;
     t.name = o.topic;
     t.depth = 100;
-    t.durability = transient_local_by_default(o.topic) ? config::Durability::kTransientLocal
-                                                        : config::Durability::kVolatile;
+    t.durability =
+        transient_local_by_default(o.topic) ? config::Durability::kTransientLocal : config::Durability::kVolatile;
     fdds::DataReaderQos qos = dds::reader_qos(t);
     // Every key in the constant instance of the raw type (as the recorder does).
     qos.resource_limits().max_instances = 0;
@@ -195,8 +194,7 @@ int echo_live(const EchoOptions& o, std::ostream& out, std::ostream& err) {
     if (!echo->take(out, err, o)) loop.request_stop("count reached");
   };
   handlers.on_tick = [&] {
-    if (o.duration_s > 0 &&
-        std::chrono::steady_clock::now() - start >= std::chrono::duration<double>(o.duration_s)) {
+    if (o.duration_s > 0 && std::chrono::steady_clock::now() - start >= std::chrono::duration<double>(o.duration_s)) {
       loop.request_stop("duration reached");
     }
   };
@@ -230,7 +228,8 @@ int echo_command(const EchoOptions& options, std::ostream& out, std::ostream& er
 
 void add_echo_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<EchoOptions>();
-  auto* cmd = app.add_subcommand("echo", "print live samples of a shipauto topic, or a recording's, as text or JSON lines");
+  auto* cmd =
+      app.add_subcommand("echo", "print live samples of a shipauto topic, or a recording's, as text or JSON lines");
   // One positional: a live topic; two: a recording then its topic. --from FILE is the older form.
   auto first = std::make_shared<std::string>();
   auto second = std::make_shared<std::optional<std::string>>();
@@ -241,7 +240,8 @@ void add_echo_command(CLI::App& app, Action& action) {
   cmd->add_option("--from", *from, "older form of echo FILE TOPIC: read TOPIC from this recording");
   cmd->add_option("--domain", o->domain_id, "DDS domain id (live)")->check(CLI::Range(0, 232));
   cmd->add_flag("--json", o->json, "one JSON object per line");
-  cmd->add_option("--count", o->count, "stop after N samples")->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 62));
+  cmd->add_option("--count", o->count, "stop after N samples")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 62));
   cmd->add_option("--duration", o->duration_s, "live: stop after S seconds (0: until a signal)")
       ->check(finite_number())
       ->check(CLI::Range(0.0, 1e9));

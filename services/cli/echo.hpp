@@ -1,7 +1,6 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <iosfwd>
 #include <string>
@@ -13,7 +12,7 @@ namespace shipauto::cli {
 
 struct EchoOptions {
   std::string topic;
-  std::string from_file;    // the recording (FILE TOPIC or --from FILE); empty: live on `domain_id`
+  std::string from_file;  // the recording (FILE TOPIC or --from FILE); empty: live on `domain_id`
   int domain_id = 0;
   bool json = false;
   std::int64_t count = 0;   // stop after N samples (0: all / until a signal)

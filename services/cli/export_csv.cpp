@@ -56,8 +56,8 @@ int export_csv_command(const std::string& file, const std::string& dir, std::ost
         err << "shipauto export: cannot write " << path << std::endl;
         return runtime::kExitRuntimeFailure;
       }
-      out << "wrote " << path << " (" << rows << " row(s)" << (failed ? ", " + std::to_string(failed) + " not decodable" : "")
-          << ")" << std::endl;
+      out << "wrote " << path << " (" << rows << " row(s)"
+          << (failed ? ", " + std::to_string(failed) + " not decodable" : "") << ")" << std::endl;
       if (failed > 0) result = runtime::kExitRuntimeFailure;
     }
     return result;
@@ -73,9 +73,8 @@ void add_export_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("export", "write a recording's shipauto topics as CSV files, one per topic");
   cmd->add_option("file", *file, "recording (SQLite)")->required();
   cmd->add_option("--csv", *dir, "output directory (created if missing)")->required();
-  cmd->callback([&action, file, dir] {
-    action = [file, dir] { return export_csv_command(*file, *dir, std::cout, std::cerr); };
-  });
+  cmd->callback(
+      [&action, file, dir] { action = [file, dir] { return export_csv_command(*file, *dir, std::cout, std::cerr); }; });
 }
 
 }  // namespace shipauto::cli

@@ -1,7 +1,5 @@
 #include "services/cli/figures.hpp"
 
-#include "services/cli/plan_figure.hpp"
-
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -16,6 +14,7 @@
 #include "common/core/angles.hpp"
 #include "common/runtime/exit_codes.hpp"
 #include "services/cli/gnuplot.hpp"
+#include "services/cli/plan_figure.hpp"
 #include "services/stability_monitor/core/restoring_moment.hpp"
 
 namespace shipauto::cli {
@@ -42,7 +41,6 @@ planner:
 turn_model: {t1_s: 20, t2_s: 2, k_omega_per_s: 0.05, rudder_deg: 20}
 )yaml";
 }  // namespace
-
 
 namespace {
 
@@ -92,8 +90,7 @@ std::string preamble(const std::string& png, int width, int height) {
     << ".gp` in this directory.\n"
     << "set encoding utf8\n"
     << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
-    << "  set terminal pngcairo size " << width << "," << height
-    << " enhanced font 'Sans,11' linewidth 1.5\n"
+    << "  set terminal pngcairo size " << width << "," << height << " enhanced font 'Sans,11' linewidth 1.5\n"
     << "} else {\n"
     << "  set terminal png size " << width << "," << height << "\n"
     << "}\n"
@@ -130,8 +127,7 @@ Result<bool> emit(const FigureFiles& f, const Table& table, const std::string& s
 }
 
 double mx(double heel_deg, double amp, double lambda, double phase_deg) {
-  return stability::restoring_moment(kShip, deg_to_rad(heel_deg),
-                                     WaveProfile{amp, lambda, deg_to_rad(phase_deg)});
+  return stability::restoring_moment(kShip, deg_to_rad(heel_deg), WaveProfile{amp, lambda, deg_to_rad(phase_deg)});
 }
 
 // ---- Fig. 5: M_x accumulated along the length, y1(x), y2(x) ---------------------------
@@ -156,8 +152,8 @@ Result<bool> figure5(const std::string& out_dir, std::vector<std::string>& files
     for (const double h : kHeelsDeg) {
       const double heel = deg_to_rad(h);
       // ∫₀ˣ m dx by the model's closed form on [0, x] (no quadrature).
-      const double m = stability::restoring_moment_segment(
-          kShip, heel, WaveProfile{kAmplitudeM, kWavelengthM, 0.0}, 0.0, x);
+      const double m =
+          stability::restoring_moment_segment(kShip, heel, WaveProfile{kAmplitudeM, kWavelengthM, 0.0}, 0.0, x);
       const double tan_h = std::tan(heel);
       row.push_back(m);
       row.push_back(m * std::cos(heel));
@@ -169,8 +165,7 @@ Result<bool> figure5(const std::string& out_dir, std::vector<std::string>& files
   }
   const std::string csv = f.csv.filename().string();
   std::ostringstream s;
-  s << preamble(f.png.filename().string(), 1100, 1000)
-    << "$paper << EOD\n100,3.0\n100,7.8\n100,9.2\nEOD\n"
+  s << preamble(f.png.filename().string(), 1100, 1000) << "$paper << EOD\n100,3.0\n100,7.8\n100,9.2\nEOD\n"
     << "set multiplot layout 2,1 title \"Fig. 5 (seed 000): Table 1 ship L = 100 m, B = 13 m, "
        "H = 10 m, T = 4 m; wave A = 4 m, λ = 100 m, Δ = 0\" font ',13'\n"
     << "set title 'Restoring moment accumulated along the hull, ∫_0^x m dx "
@@ -180,10 +175,10 @@ Result<bool> figure5(const std::string& out_dir, std::vector<std::string>& files
     << "plot ";
   for (int i = 0; i < 3; ++i) {
     const int c = 2 + 4 * i;
-    s << "'" << csv << "' skip 1 using 1:($" << c << "/1e7) with lines lw 2 lc rgb '"
-      << kHeelColours[i] << "' title 'θ = " << num(kHeelsDeg[i]) << "°', "
-      << "'" << csv << "' skip 1 using 1:($" << c + 1 << "/1e7) with lines lw 2 dt 2 lc rgb '"
-      << kHeelColours[i] << "' title 'θ = " << num(kHeelsDeg[i]) << "°, ·cos θ', ";
+    s << "'" << csv << "' skip 1 using 1:($" << c << "/1e7) with lines lw 2 lc rgb '" << kHeelColours[i]
+      << "' title 'θ = " << num(kHeelsDeg[i]) << "°', "
+      << "'" << csv << "' skip 1 using 1:($" << c + 1 << "/1e7) with lines lw 2 dt 2 lc rgb '" << kHeelColours[i]
+      << "' title 'θ = " << num(kHeelsDeg[i]) << "°, ·cos θ', ";
   }
   s << "$paper using 1:2 with points pt 7 ps 1.3 lc rgb 'black' title 'paper''s totals: 3.0, 7.8, "
        "9.2·10^7'\n"
@@ -195,8 +190,8 @@ Result<bool> figure5(const std::string& out_dir, std::vector<std::string>& files
     const int c = 4 + 4 * i;
     s << "'" << csv << "' skip 1 using 1:" << c << " with lines lw 2 lc rgb '" << kHeelColours[i]
       << "' title 'y_1, θ = " << num(kHeelsDeg[i]) << "°', "
-      << "'" << csv << "' skip 1 using 1:" << c + 1 << " with lines lw 2 dt 2 lc rgb '"
-      << kHeelColours[i] << "' title 'y_2, θ = " << num(kHeelsDeg[i]) << "°', ";
+      << "'" << csv << "' skip 1 using 1:" << c + 1 << " with lines lw 2 dt 2 lc rgb '" << kHeelColours[i]
+      << "' title 'y_2, θ = " << num(kHeelsDeg[i]) << "°', ";
   }
   s << "6.5 with lines lw 1 lc rgb 'black' title '±B/2', -6.5 with lines lw 1 lc rgb 'black' "
        "notitle\n"
@@ -210,8 +205,7 @@ Result<bool> figure6(const std::string& out_dir, std::vector<std::string>& files
   const FigureFiles f = files_for(out_dir, "fig6_moment_vs_heel");
   constexpr std::array<double, 3> kAmps{0.0, 2.0, 4.0};
   Table t;
-  t.columns = {"heel_deg",     "Mx_A0_Nm",     "Mx_A2_Nm",    "Mx_A4_Nm",
-               "Mx_cos_A0_Nm", "Mx_cos_A2_Nm", "Mx_cos_A4_Nm"};
+  t.columns = {"heel_deg", "Mx_A0_Nm", "Mx_A2_Nm", "Mx_A4_Nm", "Mx_cos_A0_Nm", "Mx_cos_A2_Nm", "Mx_cos_A4_Nm"};
   for (int i = 0; i <= 178; ++i) {  // 0 .. 89 deg
     const double h = 0.5 * i;
     std::vector<double> row{h};
@@ -229,11 +223,10 @@ Result<bool> figure6(const std::string& out_dir, std::vector<std::string>& files
     << "set xlabel 'heel θ [deg]'\nset ylabel 'M_x [10^7 N·m]'\nset xrange [0:90]\n"
     << "plot ";
   for (int a = 0; a < 3; ++a) {
-    s << "'" << csv << "' skip 1 using 1:($" << 2 + a << "/1e7) with lines lw 2 lc rgb '"
-      << kAmpColours[a] << "' title 'A = " << num(kAmps[a]) << " m', "
-      << "'" << csv << "' skip 1 using 1:($" << 5 + a << "/1e7) with lines lw 2 dt 2 lc rgb '"
-      << kAmpColours[a] << "' title 'A = " << num(kAmps[a]) << " m, ·cos θ'"
-      << (a < 2 ? ", " : "\n");
+    s << "'" << csv << "' skip 1 using 1:($" << 2 + a << "/1e7) with lines lw 2 lc rgb '" << kAmpColours[a]
+      << "' title 'A = " << num(kAmps[a]) << " m', "
+      << "'" << csv << "' skip 1 using 1:($" << 5 + a << "/1e7) with lines lw 2 dt 2 lc rgb '" << kAmpColours[a]
+      << "' title 'A = " << num(kAmps[a]) << " m, ·cos θ'" << (a < 2 ? ", " : "\n");
   }
   return emit(f, t, s.str(), files);
 }
@@ -269,18 +262,16 @@ Result<bool> figure7(const std::string& out_dir, std::vector<std::string>& files
        "(solid: M_x as defined, dashed: M_x·cos θ)\" font ',13'\n"
     << "set xlabel 'wave phase Δ at the aft end [deg]'\nset ylabel 'M_x [10^7 N·m]'\n"
     << "set xrange [0:360]\nset xtics 45\n";
-  const std::array<const char*, 3> notes{
-      "λ = L = 100 m: whole period along the hull, M_x does not depend on Δ", "λ = 1.5 L = 150 m",
-      "λ = 3 L = 300 m"};
+  const std::array<const char*, 3> notes{"λ = L = 100 m: whole period along the hull, M_x does not depend on Δ",
+                                         "λ = 1.5 L = 150 m", "λ = 3 L = 300 m"};
   for (int li = 0; li < 3; ++li) {
     s << "set title '" << notes[li] << "'\nplot ";
     for (int hi = 0; hi < 3; ++hi) {
       const int c = 2 + 2 * (3 * li + hi);
-      s << "'" << csv << "' skip 1 using 1:($" << c << "/1e7) with lines lw 2 lc rgb '"
-        << kHeelColours[hi] << "' title 'θ = " << num(kHeelsDeg[hi]) << "°', "
-        << "'" << csv << "' skip 1 using 1:($" << c + 1 << "/1e7) with lines lw 2 dt 2 lc rgb '"
-        << kHeelColours[hi] << "' title 'θ = " << num(kHeelsDeg[hi]) << "°, ·cos θ'"
-        << (hi < 2 ? ", " : "\n");
+      s << "'" << csv << "' skip 1 using 1:($" << c << "/1e7) with lines lw 2 lc rgb '" << kHeelColours[hi]
+        << "' title 'θ = " << num(kHeelsDeg[hi]) << "°', "
+        << "'" << csv << "' skip 1 using 1:($" << c + 1 << "/1e7) with lines lw 2 dt 2 lc rgb '" << kHeelColours[hi]
+        << "' title 'θ = " << num(kHeelsDeg[hi]) << "°, ·cos θ'" << (hi < 2 ? ", " : "\n");
     }
   }
   s << "unset multiplot\n";
@@ -315,8 +306,8 @@ Result<bool> figure8(const std::string& out_dir, std::vector<std::string>& files
     << "title 'Δ = 0°', '" << csv << "' skip 1 using 1:($3/1e7) with lines lw 2 "
     << "lc rgb '#0072b2' title 'Δ = 90°', '" << csv << "' skip 1 using 1:($4/1e7) with lines "
     << "lw 1.5 lc rgb 'black' title 'calm water (A = 0)', '" << csv
-    << "' skip 1 using 1:($5/1e7) with lines lw 2 dt 2 lc rgb '#d55e00' title 'Δ = 0°, ·cos θ', '"
-    << csv << "' skip 1 using 1:($6/1e7) with lines lw 2 dt 2 lc rgb '#0072b2' "
+    << "' skip 1 using 1:($5/1e7) with lines lw 2 dt 2 lc rgb '#d55e00' title 'Δ = 0°, ·cos θ', '" << csv
+    << "' skip 1 using 1:($6/1e7) with lines lw 2 dt 2 lc rgb '#0072b2' "
     << "title 'Δ = 90°, ·cos θ', '" << csv << "' skip 1 using 1:($7/1e7) with lines lw 1.5 "
     << "dt 2 lc rgb 'black' title 'calm, ·cos θ'\n";
   return emit(f, t, s.str(), files);
@@ -391,11 +382,9 @@ int figures_command(const FiguresOptions& options, std::ostream& out, std::ostre
 
 void add_figures_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<FiguresOptions>();
-  auto* cmd = app.add_subcommand(
-      "figures", "write CSV data and PNG plots reproducing the seed papers' experiments");
+  auto* cmd = app.add_subcommand("figures", "write CSV data and PNG plots reproducing the seed papers' experiments");
   cmd->add_option("--out", o->out_dir, "output directory (created if missing)")->required();
-  cmd->callback(
-      [&action, o] { action = [o] { return figures_command(*o, std::cout, std::cerr); }; });
+  cmd->callback([&action, o] { action = [o] { return figures_command(*o, std::cout, std::cerr); }; });
 }
 
 }  // namespace shipauto::cli

@@ -5,7 +5,6 @@
 // figures_command().
 
 #include <CLI/CLI.hpp>
-
 #include <ostream>
 #include <string>
 #include <vector>

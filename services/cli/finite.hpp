@@ -3,7 +3,6 @@
 // then ran forever. Options that take a floating-point number add this check before Range.
 
 #include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <string>
 

@@ -8,7 +8,6 @@
 // the launcher's environment.
 
 #include <CLI/CLI.hpp>
-
 #include <string>
 #include <vector>
 

@@ -152,8 +152,10 @@ LaunchFile load_launch_file(const std::string& file, const std::vector<std::stri
     if (!cfg.empty()) {
       p.config = config::resolve_relative_to(abs_file, cfg);
       std::error_code ec;
-      if (!fs::exists(p.config, ec)) s.error("config", "config file not found: " + p.config);
-      else if (fs::is_directory(p.config, ec)) s.error("config", "is a directory, not a config file: " + p.config);
+      if (!fs::exists(p.config, ec))
+        s.error("config", "config file not found: " + p.config);
+      else if (fs::is_directory(p.config, ec))
+        s.error("config", "is a directory, not a config file: " + p.config);
     }
     p.args = s.strings("args", {});
     p.start_delay_s = s.number("start_delay_s", 0.0, config::Range::non_negative(), "s");

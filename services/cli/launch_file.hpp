@@ -34,18 +34,17 @@ struct LaunchProcess {
 };
 
 struct LaunchFile {
-  std::string file;         // as given
-  std::string directory;    // absolute directory of the file: working directory of the children
-  std::string name;         // launch.name (default: the file's stem)
+  std::string file;       // as given
+  std::string directory;  // absolute directory of the file: working directory of the children
+  std::string name;       // launch.name (default: the file's stem)
   double stop_timeout_s = 5;
-  std::string output_dir;   // absolute, or empty
+  std::string output_dir;  // absolute, or empty
   std::vector<LaunchProcess> processes;
 };
 
 // Reads and checks a launch file (keys, names, executables, config files). Throws
 // config::ConfigError listing every problem as "file:line:col: key: message".
-[[nodiscard]] LaunchFile load_launch_file(const std::string& file,
-                                          const std::vector<std::string>& search_dirs = {});
+[[nodiscard]] LaunchFile load_launch_file(const std::string& file, const std::vector<std::string>& search_dirs = {});
 
 // The problems of a launch file, one "file:line:col: key: message" per entry; empty if OK.
 [[nodiscard]] std::vector<std::string> check_launch_file(const std::string& file,

@@ -42,8 +42,7 @@ const planner::TraceSample& at_time(const std::vector<planner::TraceSample>& tr,
 }
 
 // Segment of the straight track covering the along-track extent of the points, +10 %.
-void track_segment(const planner::Track& track, const std::vector<std::pair<double, double>>& pts,
-                   std::ostream& out) {
+void track_segment(const planner::Track& track, const std::vector<std::pair<double, double>>& pts, std::ostream& out) {
   const double ux = std::sin(track.course_rad);
   const double uy = std::cos(track.course_rad);
   double lo = 0.0;
@@ -64,8 +63,7 @@ const char* const kTargetColours[] = {"#d62728", "#2ca02c", "#9467bd", "#ff7f0e"
 
 }  // namespace
 
-Result<PlanFigureFiles> write_plan_figure(const std::string& out_dir, const Scenario& sc,
-                                          const std::string& stem) {
+Result<PlanFigureFiles> write_plan_figure(const std::string& out_dir, const Scenario& sc, const std::string& stem) {
   const planner::Plan plan = plan_scenario(sc);
   if (!plan.ok) return Error{"no plan to draw for " + sc.file + ": " + plan.reason};
   const auto trace = planner::trace_plan(sc.own, sc.track, sc.target_states(), sc.settings, plan);
@@ -183,19 +181,19 @@ Result<PlanFigureFiles> write_plan_figure(const std::string& out_dir, const Scen
   }
   gp << ", \\\n     $track using 1:2 with lines dt 2 lw 1.5 lc rgb 'gray20' title "
      << gp_quote("programmed track, K0 = " + num(std::round(wrap_360(rad_to_deg(sc.track.course_rad)) * 10) / 10) +
-               " deg");
+                 " deg");
   for (std::size_t i = 0; i < sc.targets.size(); ++i) {
     if (!sc.targets[i].track) continue;
-    gp << ", \\\n     $ttrack" << i << " using 1:2 with lines dt 3 lw 1 lc rgb '"
-       << kTargetColours[i % 6] << "' title " << gp_quote("programmed track of " + sc.targets[i].id);
+    gp << ", \\\n     $ttrack" << i << " using 1:2 with lines dt 3 lw 1 lc rgb '" << kTargetColours[i % 6] << "' title "
+       << gp_quote("programmed track of " + sc.targets[i].id);
   }
   gp << ", \\\n     $start using 1:2 with points pt 7 ps 1.2 lc rgb 'black' title 'positions at t = 0'";
   gp << ", \\\n     $events using 1:2 with points pt 6 ps 1.5 lc rgb '#1f77b4' notitle"
      << ", \\\n     $events using 1:2:3 with labels left offset 1,0.6 notitle";
   if (has_min) {
     gp << ", \\\n     $minl using 1:2 with linespoints dt 4 pt 2 lc rgb 'black' title "
-       << gp_quote("closest approach " + num(std::round(plan.min_distance_m)) + " m at t = " +
-                 num(std::round(plan.min_distance_time_s)) + " s");
+       << gp_quote("closest approach " + num(std::round(plan.min_distance_m)) +
+                   " m at t = " + num(std::round(plan.min_distance_time_s)) + " s");
   }
   gp << "\n";
   // Every datablock and the CSV are read with the ',' separator set above.

@@ -24,8 +24,7 @@ Result<PlanFigureFiles> write_plan_figure(const std::string& out_dir, const Scen
                                           const std::string& stem = "plan");
 
 // The same from a scenario file; throws config::ConfigError if the file has problems.
-Result<PlanFigureFiles> write_plan_figure_from_file(const std::string& out_dir,
-                                                    const std::string& scenario_file,
+Result<PlanFigureFiles> write_plan_figure_from_file(const std::string& out_dir, const std::string& scenario_file,
                                                     const std::string& stem = "plan");
 
 }  // namespace shipauto::cli

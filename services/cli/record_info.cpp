@@ -1,12 +1,11 @@
 #include "services/cli/record_info.hpp"
 
-#include <sqlite3.h>
-
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
+#include <sqlite3.h>
 
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "common/runtime/exit_codes.hpp"
 
@@ -70,8 +69,8 @@ int record_info_command(const std::string& file, bool json) {
     out["file"] = file;
     out["topics"] = nlohmann::json::array();
     for (const auto& t : info.value().topics) {
-      nlohmann::json j{{"name", t.name},         {"type", t.type},          {"count", t.count},
-                       {"first_ns", t.first_ns}, {"last_ns", t.last_ns},    {"rate_hz", t.rate_hz()},
+      nlohmann::json j{{"name", t.name},         {"type", t.type},       {"count", t.count},
+                       {"first_ns", t.first_ns}, {"last_ns", t.last_ns}, {"rate_hz", t.rate_hz()},
                        {"writers", t.writers}};
       j["gaps"] = t.gaps >= 0 ? nlohmann::json(t.gaps) : nlohmann::json(nullptr);
       out["topics"].push_back(j);

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "common/core/result.hpp"
 #include "services/cli/command.hpp"
@@ -18,7 +17,7 @@ struct TopicInfo {
   std::int64_t first_ns = 0;  // reception time of the first and last sample
   std::int64_t last_ns = 0;
   std::int64_t writers = 0;
-  std::int64_t gaps = -1;     // samples missing by sequence number (-1: not recorded yet, the recorder still runs)
+  std::int64_t gaps = -1;  // samples missing by sequence number (-1: not recorded yet, the recorder still runs)
   double rate_hz() const;
 };
 

@@ -74,8 +74,9 @@ RecordingReader::RecordingReader(const std::string& file) : file_(file) {
   sqlite::Statement topics;
   try {
     topics = db_.prepare("SELECT id, name, type_name, keyed, qos FROM topics ORDER BY name, type_name");
-    static_cast<void>(db_.prepare("SELECT id, topic_id, writer_guid, sequence_number, source_timestamp_ns, "
-                                  "reception_timestamp_ns, instance_handle, payload FROM samples LIMIT 0"));
+    static_cast<void>(
+        db_.prepare("SELECT id, topic_id, writer_guid, sequence_number, source_timestamp_ns, "
+                    "reception_timestamp_ns, instance_handle, payload FROM samples LIMIT 0"));
   } catch (const sqlite::Error& e) {
     throw RecordingError(file + ": not a shipauto recording (" + e.sqlite_message() + ")");
   }

@@ -1,8 +1,5 @@
 #include "services/cli/replay.hpp"
 
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -10,6 +7,9 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -41,7 +41,6 @@ eprosima::fastrtps::rtps::InstanceHandle_t handle_from_bytes(const std::vector<s
   for (std::size_t i = 0; i < 16; ++i) h.value[i] = bytes[i];
   return h;
 }
-
 
 namespace fdds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
@@ -180,7 +179,8 @@ int replay_command(const ReplayOptions& o, std::ostream& out, std::ostream& err)
       if (!known.count(w)) unknown.push_back(w);
     }
     if (wanted.empty() || !unknown.empty()) {
-      err << "shipauto replay: " << (wanted.empty() ? std::string("--topics is empty") : "unknown topic(s) in --topics: " + join(unknown))
+      err << "shipauto replay: "
+          << (wanted.empty() ? std::string("--topics is empty") : "unknown topic(s) in --topics: " + join(unknown))
           << " (" << o.file << " has: " << join(std::vector<std::string>(known.begin(), known.end())) << ")"
           << std::endl;
       return runtime::kExitBadConfig;
@@ -263,7 +263,8 @@ int replay_command(const ReplayOptions& o, std::ostream& out, std::ostream& err)
       << std::endl;
 
   // Wait (bounded) until every writer has matched at least one reader.
-  const auto wait_end = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.wait_s));
+  const auto wait_end =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.wait_s));
   auto unmatched = [&] {
     std::vector<std::string> names;
     for (const auto& [id, w] : writers) {
@@ -280,7 +281,8 @@ int replay_command(const ReplayOptions& o, std::ostream& out, std::ostream& err)
 
   std::uint64_t sent = 0, failed = 0, pass = 0;
   const auto started = Clock::now();
-  auto next_progress = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.progress_s));
+  auto next_progress =
+      started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.progress_s));
   auto progress = [&] {
     out << fmt::format("replay: {}/{} sample(s) sent ({:.0f} %){}", sent - pass * static_cast<std::uint64_t>(total),
                        total, 100.0 * static_cast<double>(sent - pass * static_cast<std::uint64_t>(total)) / total,
@@ -353,10 +355,13 @@ int replay_command(const ReplayOptions& o, std::ostream& out, std::ostream& err)
   }
   if (!late_ms.empty()) {
     std::sort(late_ms.begin(), late_ms.end());
-    const auto at = [&](double q) { return late_ms[std::min(late_ms.size() - 1, static_cast<std::size_t>(q * late_ms.size()))]; };
-    out << fmt::format("replay: timing: written {:.2f} / {:.2f} / {:.2f} ms after the due time (p50 / p99 / max of {}), "
-                       "{} early",
-                       at(0.5), at(0.99), late_ms.back(), late_ms.size(), early)
+    const auto at = [&](double q) {
+      return late_ms[std::min(late_ms.size() - 1, static_cast<std::size_t>(q * late_ms.size()))];
+    };
+    out << fmt::format(
+               "replay: timing: written {:.2f} / {:.2f} / {:.2f} ms after the due time (p50 / p99 / max of {}), "
+               "{} early",
+               at(0.5), at(0.99), late_ms.back(), late_ms.size(), early)
         << std::endl;
   }
   for (const auto& [id, w] : writers) {

@@ -22,16 +22,24 @@ namespace shipauto::cli {
 namespace {
 
 Fields fields_of(const shipauto::OwnShipState& s) {
-  return {{"vessel_id", s.vessel_id()},   {"stamp_ns", std::int64_t{s.stamp_ns()}},
-          {"x_m", s.x_m()},               {"y_m", s.y_m()},
-          {"course_deg", s.course_deg()}, {"heading_deg", s.heading_deg()},
-          {"speed_mps", s.speed_mps()},   {"rate_of_turn_dps", s.rate_of_turn_dps()},
-          {"heel_deg", s.heel_deg()},     {"draft_m", s.draft_m()}};
+  return {{"vessel_id", s.vessel_id()},
+          {"stamp_ns", std::int64_t{s.stamp_ns()}},
+          {"x_m", s.x_m()},
+          {"y_m", s.y_m()},
+          {"course_deg", s.course_deg()},
+          {"heading_deg", s.heading_deg()},
+          {"speed_mps", s.speed_mps()},
+          {"rate_of_turn_dps", s.rate_of_turn_dps()},
+          {"heel_deg", s.heel_deg()},
+          {"draft_m", s.draft_m()}};
 }
 
 Fields fields_of(const shipauto::ProgrammedTrack& s) {
-  return {{"vessel_id", s.vessel_id()}, {"stamp_ns", std::int64_t{s.stamp_ns()}}, {"x_m", s.x_m()},
-          {"y_m", s.y_m()},             {"course_deg", s.course_deg()}};
+  return {{"vessel_id", s.vessel_id()},
+          {"stamp_ns", std::int64_t{s.stamp_ns()}},
+          {"x_m", s.x_m()},
+          {"y_m", s.y_m()},
+          {"course_deg", s.course_deg()}};
 }
 
 Fields fields_of(const shipauto::ReturnPlan& s) {
@@ -72,16 +80,18 @@ Fields fields_of(const shipauto::StabilityStatus& s) {
 }
 
 Fields fields_of(const shipauto::TargetTrack& s) {
-  return {{"target_id", s.target_id()}, {"stamp_ns", std::int64_t{s.stamp_ns()}},
-          {"x_m", s.x_m()},             {"y_m", s.y_m()},
-          {"course_deg", s.course_deg()}, {"speed_mps", s.speed_mps()},
+  return {{"target_id", s.target_id()},
+          {"stamp_ns", std::int64_t{s.stamp_ns()}},
+          {"x_m", s.x_m()},
+          {"y_m", s.y_m()},
+          {"course_deg", s.course_deg()},
+          {"speed_mps", s.speed_mps()},
           {"rate_of_turn_dps", s.rate_of_turn_dps()}};
 }
 
 Fields fields_of(const shipauto::WaveElevation& s) {
-  return {{"sensor_id", s.sensor_id()},     {"vessel_id", s.vessel_id()},
-          {"stamp_ns", std::int64_t{s.stamp_ns()}}, {"elevation_m", s.elevation_m()},
-          {"sensor_x_m", s.sensor_x_m()},   {"sensor_y_m", s.sensor_y_m()}};
+  return {{"sensor_id", s.sensor_id()},     {"vessel_id", s.vessel_id()},   {"stamp_ns", std::int64_t{s.stamp_ns()}},
+          {"elevation_m", s.elevation_m()}, {"sensor_x_m", s.sensor_x_m()}, {"sensor_y_m", s.sensor_y_m()}};
 }
 
 Fields fields_of(const shipauto::WaveEstimate& s) {

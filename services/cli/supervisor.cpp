@@ -1,17 +1,16 @@
 #include "services/cli/supervisor.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <poll.h>
 #include <pthread.h>
 #include <signal.h>
+#include <spdlog/spdlog.h>
 #include <sys/prctl.h>
 #include <sys/signalfd.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cctype>
@@ -84,8 +83,10 @@ std::string shell_quote(const std::string& arg) {
   if (plain) return arg;
   std::string out = "'";
   for (char c : arg) {
-    if (c == '\'') out += "'\\''";
-    else out += c;
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
   }
   return out + "'";
 }
@@ -101,8 +102,8 @@ struct Child {
   const LaunchProcess* spec;
   State state = State::kNotStarted;
   pid_t pid = -1;
-  int status = 0;        // from waitpid, when kEnded
-  std::string problem;   // when kExecFailed
+  int status = 0;       // from waitpid, when kEnded
+  std::string problem;  // when kExecFailed
   bool term_sent = false;
   bool kill_sent = false;
   ChildOutput out;
@@ -196,9 +197,9 @@ class Supervisor {
     }
     if (!setup_signals()) return runtime::kExitRuntimeFailure;
 
-    spdlog::info("launch: {}: starting {} process(es) from {}{}", launch_.name, children_.size(), launch_.file,
-                 duration_s_ > 0 ? fmt::format(", stopping after {} s", duration_s_)
-                                         : std::string(", until SIGINT/SIGTERM"));
+    spdlog::info(
+        "launch: {}: starting {} process(es) from {}{}", launch_.name, children_.size(), launch_.file,
+        duration_s_ > 0 ? fmt::format(", stopping after {} s", duration_s_) : std::string(", until SIGINT/SIGTERM"));
     const auto t0 = Clock::now();
     std::optional<Clock::time_point> end_at;
     if (duration_s_ > 0) end_at = t0 + to_duration(duration_s_);
@@ -348,8 +349,7 @@ class Supervisor {
       }
       out_r.reset();
       err_r.reset();
-      const std::string what = report[0] == 0 ? "cannot change to directory " + launch_.directory
-                                              : p.executable;
+      const std::string what = report[0] == 0 ? "cannot change to directory " + launch_.directory : p.executable;
       c.pid = pid;
       fail_to_start(c, what + ": " + errno_text(report[1]));
       return;
@@ -423,8 +423,8 @@ class Supervisor {
   void begin_stop(const std::string& reason, std::size_t next) {
     stopping_ = true;
     kill_at_ = Clock::now() + to_duration(launch_.stop_timeout_s);
-    spdlog::info("launch: stopping ({}): SIGTERM to every process in reverse start order, SIGKILL after {} s",
-                 reason, launch_.stop_timeout_s);
+    spdlog::info("launch: stopping ({}): SIGTERM to every process in reverse start order, SIGKILL after {} s", reason,
+                 launch_.stop_timeout_s);
     for (std::size_t i = next; i < children_.size(); ++i) {
       spdlog::info("launch: {} not started", children_[i].spec->name);
     }
@@ -446,9 +446,8 @@ class Supervisor {
   }
 
   std::size_t running_count() const {
-    return static_cast<std::size_t>(std::count_if(children_.begin(), children_.end(), [](const Child& c) {
-      return c.state == Child::State::kRunning;
-    }));
+    return static_cast<std::size_t>(std::count_if(children_.begin(), children_.end(),
+                                                  [](const Child& c) { return c.state == Child::State::kRunning; }));
   }
 
   std::size_t open_streams() const {

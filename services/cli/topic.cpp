@@ -1,10 +1,10 @@
 #include "services/cli/topic.hpp"
 
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <iostream>
 #include <memory>
 
@@ -32,7 +32,9 @@ config::DdsSettings settings(int domain_id) {
   return s;
 }
 
-Clock::duration seconds(double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); }
+Clock::duration seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
 
 // A participant that only listens to discovery, and, once a writer of the topic is known, a
 // reader of that writer's type name as raw bytes (the recorder's RawType: no type knowledge).
@@ -85,9 +87,9 @@ class RateProbe {
       // Fast DDS stamps a sample when it is received, before the loop thread wakes up.
       std::int64_t stamp = info.reception_timestamp.to_ns();
       if (stamp <= 0) {
-        stamp = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                    std::chrono::system_clock::now().time_since_epoch())
-                    .count();
+        stamp =
+            std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+                .count();
       }
       window_.add(stamp);
       ++n;
@@ -163,7 +165,8 @@ int topic_hz_command(const TopicHzOptions& o, std::ostream& out, std::ostream& e
         // The first sample alone has no period yet: nothing to print.
         if (stats) out << format_rate(o.topic, *stats, probe->window().samples(), o.json) << std::endl;
       } else if (!probe->subscribe(err)) {
-        if (!said_waiting) err << "topic hz: no writer of " << o.topic << " on domain " << o.domain_id << " yet" << std::endl;
+        if (!said_waiting)
+          err << "topic hz: no writer of " << o.topic << " on domain " << o.domain_id << " yet" << std::endl;
         said_waiting = true;
       } else if (!o.json && probe->window().samples() > 0) {
         out << "no new messages" << std::endl;
@@ -215,7 +218,8 @@ void add_topic_command(CLI::App& app, Action& action) {
   hz->add_option("--duration", h->duration_s, "stop after S seconds (0: until a signal)")
       ->check(finite_number())
       ->check(CLI::Range(0.0, 1e9));
-  hz->add_flag("--json", h->json, "one JSON object per second: topic, rate_hz, min_s, max_s, std_dev_s, window, samples");
+  hz->add_flag("--json", h->json,
+               "one JSON object per second: topic, rate_hz, min_s, max_s, std_dev_s, window, samples");
   hz->callback([&action, h] { action = [h] { return topic_hz_command(*h, std::cout, std::cerr); }; });
 }
 

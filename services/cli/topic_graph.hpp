@@ -1,9 +1,8 @@
 #pragma once
 
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
-
 #include <chrono>
 #include <condition_variable>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -38,8 +37,7 @@ class TopicGraph : public fdds::DomainParticipantListener {
   void on_participant_discovery(fdds::DomainParticipant*,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
   void on_publisher_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
-  void on_subscriber_discovery(fdds::DomainParticipant*,
-                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override;
+  void on_subscriber_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override;
 
   // Endpoints of this participant (our own, a GUID prefix as dds::guid_prefix_text prints
   // it) are never counted; set once the participant exists (callbacks may come earlier:

@@ -1,10 +1,10 @@
 #include "services/cli/topic_hz.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 namespace shipauto::cli {
 
@@ -41,9 +41,9 @@ std::optional<RateWindow::Stats> RateWindow::stats() const {
 
 std::string format_rate(const std::string& topic, const RateWindow::Stats& s, std::uint64_t samples, bool json) {
   if (json) {
-    return nlohmann::ordered_json{{"topic", topic},         {"rate_hz", s.rate_hz},     {"min_s", s.min_s},
-                          {"max_s", s.max_s},       {"std_dev_s", s.std_dev_s}, {"window", s.window},
-                          {"samples", samples}}
+    return nlohmann::ordered_json{{"topic", topic},    {"rate_hz", s.rate_hz},     {"min_s", s.min_s},
+                                  {"max_s", s.max_s},  {"std_dev_s", s.std_dev_s}, {"window", s.window},
+                                  {"samples", samples}}
         .dump();
   }
   return fmt::format("average rate: {:.3f}\n\tmin: {:.3f}s max: {:.3f}s std dev: {:.5f}s window: {}", s.rate_hz,

@@ -2,8 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <iostream>
 #include <algorithm>
+#include <iostream>
 #include <map>
 
 #include "common/config/document.hpp"
@@ -29,7 +29,8 @@ struct Kind {
 
 const Kind kKinds[] = {
     {"simulation", "shipauto-simulator", [](const std::string& f) { simulator::load_simulator_config(f); }},
-    {"estimator", "shipauto-wave-estimator", [](const std::string& f) { wave_estimator::load_wave_estimator_config(f); }},
+    {"estimator", "shipauto-wave-estimator",
+     [](const std::string& f) { wave_estimator::load_wave_estimator_config(f); }},
     {"monitor", "shipauto-stability-monitor",
      [](const std::string& f) { stability_monitor::load_stability_monitor_config(f); }},
     {"planner", "shipauto-return-planner", [](const std::string& f) { return_planner::load_return_planner_config(f); }},

@@ -88,11 +88,10 @@ class Watcher {
       out += " | wave: waiting";
     }
     if (plan_) {
-      out += plan_->admissible()
-                 ? fmt::format(" | plan type {} K_b {:.0f} deg, on track in {:.0f} s, min L {:.0f} m",
-                               plan_->trajectory_type(), plan_->return_course_deg(), plan_->t_kk_s(),
-                               plan_->min_distance_m())
-                 : fmt::format(" | plan: none admissible ({})", plan_->reason().substr(0, 60));
+      out += plan_->admissible() ? fmt::format(" | plan type {} K_b {:.0f} deg, on track in {:.0f} s, min L {:.0f} m",
+                                               plan_->trajectory_type(), plan_->return_course_deg(), plan_->t_kk_s(),
+                                               plan_->min_distance_m())
+                                 : fmt::format(" | plan: none admissible ({})", plan_->reason().substr(0, 60));
     } else {
       out += " | plan: waiting";
     }
@@ -106,12 +105,13 @@ class Watcher {
       per_level += fmt::format("{}{} {}", per_level.empty() ? "" : ", ", stability::to_string(level),
                                levels_[static_cast<std::size_t>(level)]);
     }
-    out += fmt::format("StabilityStatus samples: {} ({}; not fresh {})\n", status_count_, per_level,
-                       stale_count_);
+    out += fmt::format("StabilityStatus samples: {} ({}; not fresh {})\n", status_count_, per_level, stale_count_);
     if (min_moment_) {
-      out += fmt::format("restoring moment M_x seen with fresh inputs: {:.4e} .. {:.4e} N·m\n", *min_moment_, *max_moment_);
+      out += fmt::format("restoring moment M_x seen with fresh inputs: {:.4e} .. {:.4e} N·m\n", *min_moment_,
+                         *max_moment_);
     }
-    if (status_) out += fmt::format("last stability status: {} - {}\n", level_name(status_->level()), status_->reason());
+    if (status_)
+      out += fmt::format("last stability status: {} - {}\n", level_name(status_->level()), status_->reason());
     out += fmt::format("WaveEstimate samples: {}\n", wave_count_);
     if (wave_) {
       out += fmt::format("last wave estimate: {} A={:.3f} m lambda={:.2f} m Te={:.3f} s q={:.1f} deg quality {:.2f}\n",
@@ -120,12 +120,12 @@ class Watcher {
     }
     out += fmt::format("ReturnPlan samples: {}\n", plan_count_);
     if (plan_) {
-      out += fmt::format("last plan: type {} {} K_b={:.1f} deg t_bn={:.0f} t_bk={:.0f} t_kn={:.0f} t_kk={:.0f} s, "
-                         "min distance {:.0f} m (L_d {:.0f} m), cross-track {:.0f} m; situation: {}\n",
-                         plan_->trajectory_type(), plan_->admissible() ? "admissible" : "NOT admissible",
-                         plan_->return_course_deg(), plan_->t_bn_s(), plan_->t_bk_s(), plan_->t_kn_s(),
-                         plan_->t_kk_s(), plan_->min_distance_m(), plan_->safe_distance_m(), plan_->cross_track_m(),
-                         plan_->situation().empty() ? "-" : plan_->situation());
+      out += fmt::format(
+          "last plan: type {} {} K_b={:.1f} deg t_bn={:.0f} t_bk={:.0f} t_kn={:.0f} t_kk={:.0f} s, "
+          "min distance {:.0f} m (L_d {:.0f} m), cross-track {:.0f} m; situation: {}\n",
+          plan_->trajectory_type(), plan_->admissible() ? "admissible" : "NOT admissible", plan_->return_course_deg(),
+          plan_->t_bn_s(), plan_->t_bk_s(), plan_->t_kn_s(), plan_->t_kk_s(), plan_->min_distance_m(),
+          plan_->safe_distance_m(), plan_->cross_track_m(), plan_->situation().empty() ? "-" : plan_->situation());
     }
     return out;
   }

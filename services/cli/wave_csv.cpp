@@ -15,8 +15,7 @@ namespace shipauto::cli {
 namespace {
 
 enum Column : std::size_t { kTime, kSensorId, kX, kY, kElevation, kColumnCount };
-constexpr std::array<const char*, kColumnCount> kColumnNames = {"t_s", "sensor_id", "x_m", "y_m",
-                                                               "elevation_m"};
+constexpr std::array<const char*, kColumnCount> kColumnNames = {"t_s", "sensor_id", "x_m", "y_m", "elevation_m"};
 
 // Longest field text (after escaping) echoed in a message: a fuzzed or binary file must not flood stderr.
 constexpr std::size_t kMaxEcho = 40;
@@ -80,8 +79,7 @@ std::string split_fields(std::string_view line, std::vector<std::string>& fields
       }
       if (!closed) return "unterminated quoted field " + std::to_string(fields.size() + 1);
       while (i < n && is_blank(line[i])) ++i;
-      if (i < n && line[i] != ',')
-        return "text after the closing quote of field " + std::to_string(fields.size() + 1);
+      if (i < n && line[i] != ',') return "text after the closing quote of field " + std::to_string(fields.size() + 1);
     } else {
       const std::size_t start = i;
       while (i < n && line[i] != ',') ++i;
@@ -103,8 +101,7 @@ std::string parse_number(const std::string& text, const char* column, double& va
   const auto [ptr, ec] = std::from_chars(first, last, v, std::chars_format::general);
   if (ec == std::errc::result_out_of_range)
     return std::string("column ") + column + ": number out of range " + echo(text);
-  if (ec != std::errc() || ptr != last)
-    return std::string("column ") + column + ": not a number " + echo(text);
+  if (ec != std::errc() || ptr != last) return std::string("column ") + column + ": not a number " + echo(text);
   if (!std::isfinite(v)) return std::string("column ") + column + ": value not finite " + echo(text);
   value = v;
   return {};
@@ -179,20 +176,18 @@ WaveCsv parse_wave_csv(std::string_view text) {
       continue;
     }
     if (fields.size() != kColumnCount)
-      return fail(line_no, "expected " + std::to_string(kColumnCount) + " fields (" + kWaveCsvHeader +
-                               "), found " + std::to_string(fields.size()));
+      return fail(line_no, "expected " + std::to_string(kColumnCount) + " fields (" + kWaveCsvHeader + "), found " +
+                               std::to_string(fields.size()));
     double t = 0, x = 0, y = 0, z = 0;
-    for (const auto& [column, target] :
-         {std::pair<Column, double*>{kTime, &t}, {kX, &x}, {kY, &y}, {kElevation, &z}}) {
+    for (const auto& [column, target] : {std::pair<Column, double*>{kTime, &t}, {kX, &x}, {kY, &y}, {kElevation, &z}}) {
       if (std::string err = parse_number(fields[index[column]], kColumnNames[column], *target); !err.empty())
         return fail(line_no, err);
     }
     const std::string& id = fields[index[kSensorId]];
     if (id.empty()) return fail(line_no, "column sensor_id is empty");
     if (!csv.rows.empty() && t < last_t)
-      return fail(line_no, "t_s " + number_text(t) + " is earlier than t_s " + number_text(last_t) +
-                               " on line " + std::to_string(last_t_line) +
-                               " (t_s must be non-decreasing over the file)");
+      return fail(line_no, "t_s " + number_text(t) + " is earlier than t_s " + number_text(last_t) + " on line " +
+                               std::to_string(last_t_line) + " (t_s must be non-decreasing over the file)");
     auto [it, inserted] = sensor_of.try_emplace(id, csv.sensors.size());
     if (inserted) {
       csv.sensors.push_back(WaveCsvSensor{id, x, y, line_no, 0});
@@ -201,8 +196,7 @@ WaveCsv parse_wave_csv(std::string_view text) {
       if (s.x_m != x || s.y_m != y)
         return fail(line_no, "sensor " + echo(id) + " at x_m=" + number_text(x) + ", y_m=" + number_text(y) +
                                  " here but at x_m=" + number_text(s.x_m) + ", y_m=" + number_text(s.y_m) +
-                                 " on line " + std::to_string(s.first_line) +
-                                 " (a sensor's position must not change)");
+                                 " on line " + std::to_string(s.first_line) + " (a sensor's position must not change)");
     }
     ++csv.sensors[it->second].samples;
     csv.rows.push_back(WaveCsvRow{t, it->second, z, line_no});
@@ -211,9 +205,8 @@ WaveCsv parse_wave_csv(std::string_view text) {
   }
   csv.lines = line_no;
   if (!have_header)
-    return fail(line_no == 0 ? 1 : line_no,
-                std::string(line_no == 0 ? "empty file" : "no header (only blank lines)") + "; expected the header " +
-                    kWaveCsvHeader);
+    return fail(line_no == 0 ? 1 : line_no, std::string(line_no == 0 ? "empty file" : "no header (only blank lines)") +
+                                                "; expected the header " + kWaveCsvHeader);
   return csv;
 }
 

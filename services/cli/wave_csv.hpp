@@ -30,7 +30,7 @@ struct WaveCsvRow {
   double t_s = 0;
   std::size_t sensor = 0;  // index into WaveCsv::sensors
   double elevation_m = 0;
-  std::size_t line = 0;    // 1-based line of the file
+  std::size_t line = 0;  // 1-based line of the file
 };
 
 struct WaveCsvSensor {

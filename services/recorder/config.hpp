@@ -14,24 +14,24 @@ namespace shipauto::recorder {
 struct TopicRule {
   std::string topic = "*";
   std::string type = "*";
-  bool exact = false;            // compare literally (entries of `topics:`)
+  bool exact = false;  // compare literally (entries of `topics:`)
   // Caps for entries of `topics:`; "auto" (empty) follows the writer.
-  std::string reliability;       // "", "reliable", "best_effort"
-  std::string durability;        // "", "volatile", "transient_local"
-  int depth = 0;                 // 0: recorder.depth
+  std::string reliability;  // "", "reliable", "best_effort"
+  std::string durability;   // "", "volatile", "transient_local"
+  int depth = 0;            // 0: recorder.depth
   bool matches(const std::string& topic_name, const std::string& type_name) const;
 };
 
 struct RecorderConfig {
   config::CommonSettings common;
-  std::string file;                 // resolved relative to the config file
+  std::string file;  // resolved relative to the config file
   int flush_interval_ms = 200;
   std::size_t batch_size = 5000;
   double max_buffer_mb = 64;
-  double rotate_mb = 0;             // 0: no rotation by size
-  double rotate_s = 0;              // 0: no rotation by duration
-  int depth = 1000;                 // reader KEEP_LAST depth per instance
-  std::vector<TopicRule> allow;     // `recorder.allow` followed by the `topics:` entries
+  double rotate_mb = 0;          // 0: no rotation by size
+  double rotate_s = 0;           // 0: no rotation by duration
+  int depth = 1000;              // reader KEEP_LAST depth per instance
+  std::vector<TopicRule> allow;  // `recorder.allow` followed by the `topics:` entries
   std::vector<TopicRule> block;
 
   // The allow rule a discovered (topic, type) falls under; nullptr when not recorded

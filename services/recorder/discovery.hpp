@@ -1,8 +1,7 @@
 #pragma once
 
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
-
 #include <cstdint>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <functional>
 #include <map>
 #include <mutex>

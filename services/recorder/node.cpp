@@ -1,15 +1,14 @@
 #include "services/recorder/node.hpp"
 
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fmt/format.h>
-#include <spdlog/spdlog.h>
-
 #include <malloc.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <functional>
 #include <sstream>
 #include <thread>
@@ -74,11 +73,12 @@ RecorderNode::RecorderNode(const RecorderConfig& config, runtime::RunLoop& loop)
   for (const auto& a : config.allow) rules += fmt::format("{}{}/{}", rules.empty() ? "" : ", ", a.topic, a.type);
   std::string blocked;
   for (const auto& b : config.block) blocked += fmt::format("{}{}/{}", blocked.empty() ? "" : ", ", b.topic, b.type);
-  spdlog::info("recording topic(s) into {} as writers are discovered: topic/type {}{} (flush every {} ms or {} "
-               "samples, buffer limit {} MiB{}{})", config.file, rules, blocked.empty() ? "" : ", except " + blocked,
-               config.flush_interval_ms, config.batch_size,
-               config.max_buffer_mb, config.rotate_mb > 0 ? fmt::format(", rotate at {} MiB", config.rotate_mb) : "",
-               config.rotate_s > 0 ? fmt::format(", rotate every {} s", config.rotate_s) : "");
+  spdlog::info(
+      "recording topic(s) into {} as writers are discovered: topic/type {}{} (flush every {} ms or {} "
+      "samples, buffer limit {} MiB{}{})",
+      config.file, rules, blocked.empty() ? "" : ", except " + blocked, config.flush_interval_ms, config.batch_size,
+      config.max_buffer_mb, config.rotate_mb > 0 ? fmt::format(", rotate at {} MiB", config.rotate_mb) : "",
+      config.rotate_s > 0 ? fmt::format(", rotate every {} s", config.rotate_s) : "");
 }
 
 RecorderNode::~RecorderNode() {
@@ -107,8 +107,14 @@ void RecorderNode::subscribe(const DiscoveredWriter& w) {
     {
       std::lock_guard<std::mutex> lock(t.mutex);
       auto& ws = t.writers[w.guid];
-      ws.stats = {t.topic_id, w.guid, w.vendor, offered(w.reliable, w.transient_local), ws.stats.samples,
-                  ws.stats.first_sequence, ws.stats.last_sequence, ws.stats.gaps};
+      ws.stats = {t.topic_id,
+                  w.guid,
+                  w.vendor,
+                  offered(w.reliable, w.transient_local),
+                  ws.stats.samples,
+                  ws.stats.first_sequence,
+                  ws.stats.last_sequence,
+                  ws.stats.gaps};
     }
     if (w.keyed != t.keyed) {
       spdlog::error("{}: writer {} is {} but the topic was first seen {}; it cannot match", t.name, w.guid,
@@ -123,14 +129,17 @@ void RecorderNode::subscribe(const DiscoveredWriter& w) {
   }
   const TopicRule* rule = config_.rule_for(w.topic_name, w.type_name);
   if (rule == nullptr) {
-    if (skipped_.insert(key).second) spdlog::debug("not recording {} ({}): no allow rule or blocked", w.topic_name, w.type_name);
+    if (skipped_.insert(key).second)
+      spdlog::debug("not recording {} ({}): no allow rule or blocked", w.topic_name, w.type_name);
     return;
   }
   for (const auto& kv : readers_) {
     if (kv.second->name == w.topic_name) {
       if (skipped_.insert(key).second) {
-        spdlog::error("{}: a writer of type {} is not recorded: the topic is already recorded as {} (one type per "
-                      "topic name and participant)", w.topic_name, w.type_name, kv.second->type_name);
+        spdlog::error(
+            "{}: a writer of type {} is not recorded: the topic is already recorded as {} (one type per "
+            "topic name and participant)",
+            w.topic_name, w.type_name, kv.second->type_name);
       }
       return;
     }
@@ -178,16 +187,16 @@ void RecorderNode::subscribe(const DiscoveredWriter& w) {
   const auto& idl = idl::idl_texts();
   auto idl_it = idl.find(t->type_name);
   const std::string described = dds::describe(settings);
-  t->topic_id = storage_.add_topic(t->name, t->type_name, t->keyed, described,
-                                   idl_it != idl.end() ? idl_it->second : "");
+  t->topic_id =
+      storage_.add_topic(t->name, t->type_name, t->keyed, described, idl_it != idl.end() ? idl_it->second : "");
   auto& ws = t->writers[w.guid];
   ws.stats.topic_id = t->topic_id;
   ws.stats.writer_guid = w.guid;
   ws.stats.vendor = w.vendor;
   ws.stats.qos = offered(w.reliable, w.transient_local);
   TopicReader* tr = t.get();  // owned by readers_ until the reader is deleted
-  t->listener = std::make_unique<TakingListener>(t->name, [this] { loop_.wake(); },
-                                                 [this, tr](fdds::DataReader* r) { take(*tr, r); });
+  t->listener = std::make_unique<TakingListener>(
+      t->name, [this] { loop_.wake(); }, [this, tr](fdds::DataReader* r) { take(*tr, r); });
   t->reader = participant_->subscriber()->create_datareader(topic, qos, t->listener.get(), fdds::StatusMask::all());
   if (t->reader == nullptr) throw std::runtime_error("cannot create a reader on " + t->name);
   spdlog::info("recording {} ({}, {}, {}{}; first writer {} from {} offers {})", t->name, t->type_name,
@@ -353,9 +362,9 @@ std::string RecorderNode::status() const {
     received += kv.second->received;
     gaps += kv.second->gaps;
   }
-  return fmt::format("{} topic(s), {} sample(s) received, {} stored, {} dropped, {} missing by sequence; {:.1f} KiB buffered",
-                     readers_.size(), received, storage_.stored(), storage_.dropped(), gaps,
-                     storage_.buffered_bytes() / 1024.0);
+  return fmt::format(
+      "{} topic(s), {} sample(s) received, {} stored, {} dropped, {} missing by sequence; {:.1f} KiB buffered",
+      readers_.size(), received, storage_.stored(), storage_.dropped(), gaps, storage_.buffered_bytes() / 1024.0);
 }
 
 }  // namespace shipauto::recorder

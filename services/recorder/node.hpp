@@ -1,9 +1,9 @@
 #pragma once
 
-#include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/rtps/common/Guid.h>
 
 #include <atomic>
+#include <fastdds/dds/subscriber/DataReader.hpp>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -56,11 +56,11 @@ class RecorderNode : public runtime::ServiceNode {
     std::unique_ptr<dds::ReaderListener> listener;
     eprosima::fastdds::dds::DataReader* reader = nullptr;
     std::atomic<std::uint64_t> received{0};
-    std::atomic<std::uint64_t> gaps{0};       // samples missing between sequence numbers
+    std::atomic<std::uint64_t> gaps{0};  // samples missing between sequence numbers
     // The listener (receive threads) and the loop: a leaf lock, never held while calling
     // into the DataReader (Fast DDS calls the listener with the reader's own lock held).
     std::mutex mutex;
-    std::atomic<bool> closing{false};         // at stop: take() queues nothing more
+    std::atomic<bool> closing{false};  // at stop: take() queues nothing more
     // One thread at a time takes from the reader (see take()); `missed`: another one wanted to.
     std::atomic<bool> taking{false};
     std::atomic<bool> missed{false};
@@ -75,17 +75,17 @@ class RecorderNode : public runtime::ServiceNode {
   // holds no lock of t). Never blocks on another taker: if one is busy it takes again for
   // this caller before it lets go.
   void take(TopicReader& t, eprosima::fastdds::dds::DataReader* reader);
-  void take_batch(TopicReader& t, eprosima::fastdds::dds::DataReader* reader);  // t.taking held
+  void take_batch(TopicReader& t, eprosima::fastdds::dds::DataReader* reader);              // t.taking held
   WriterState& writer_state(TopicReader& t, const eprosima::fastrtps::rtps::GUID_t& guid);  // t.mutex held
 
   RecorderConfig config_;
   runtime::RunLoop& loop_;
   Storage storage_;
-  DiscoveryListener discovery_;      // outlives participant_
+  DiscoveryListener discovery_;  // outlives participant_
   std::unique_ptr<dds::Participant> participant_;
   std::map<std::string, std::unique_ptr<TopicReader>> readers_;  // by "topic\ntype"
   std::map<std::string, bool> type_keyed_;                       // registered type names
-  std::set<std::string> skipped_;                                 // logged once
+  std::set<std::string> skipped_;                                // logged once
   bool stopped_ = false;
 };
 

@@ -1,9 +1,9 @@
 #pragma once
 
-#include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/rtps/common/InstanceHandle.h>
 
 #include <cstdint>
+#include <fastdds/dds/topic/TopicDataType.hpp>
 #include <string>
 #include <vector>
 

@@ -120,9 +120,7 @@ void Storage::close_file() {
   if (!error.empty()) throw std::runtime_error(error);
 }
 
-StorageClock::time_point Storage::now() const {
-  return settings_.now ? settings_.now() : StorageClock::now();
-}
+StorageClock::time_point Storage::now() const { return settings_.now ? settings_.now() : StorageClock::now(); }
 
 std::int64_t Storage::insert_topic(const TopicRow& row) {
   sqlite::Statement stmt = db_.prepare(
@@ -229,7 +227,8 @@ void Storage::flush() {
   const std::uint64_t target = pushed_;
   flush_requested_ = true;
   cv_.notify_one();
-  flushed_cv_.wait(lock, [&] { return committed_ >= target || !failure_.empty() || thread_.get_id() == std::thread::id(); });
+  flushed_cv_.wait(lock,
+                   [&] { return committed_ >= target || !failure_.empty() || thread_.get_id() == std::thread::id(); });
 }
 
 std::size_t Storage::buffered_bytes() const {
@@ -287,8 +286,7 @@ void Storage::maybe_rotate() {
   }
   if (!rotate && settings_.rotate_bytes > 0) {
     // The logical size of the database, WAL content included.
-    sqlite::Statement stmt =
-        db_.prepare("SELECT page_count * page_size FROM pragma_page_count(), pragma_page_size()");
+    sqlite::Statement stmt = db_.prepare("SELECT page_count * page_size FROM pragma_page_count(), pragma_page_size()");
     const std::int64_t bytes = stmt.step() ? stmt.column_int64(0) : 0;
     rotate = static_cast<std::uint64_t>(bytes) >= settings_.rotate_bytes;
   }

@@ -19,7 +19,7 @@ namespace shipauto::recorder {
 // One received sample, exactly as it came off the wire (CDR with its encapsulation header).
 struct RecordedSample {
   std::int64_t topic_id = 0;
-  std::string writer_guid;          // "01.0f.xx....|0.0.1.3"
+  std::string writer_guid;  // "01.0f.xx....|0.0.1.3"
   std::int64_t sequence_number = 0;
   std::int64_t source_timestamp_ns = 0;
   std::int64_t reception_timestamp_ns = 0;
@@ -52,7 +52,7 @@ struct WriterStats {
   std::int64_t topic_id = 0;
   std::string writer_guid;
   std::string vendor;
-  std::string qos;                  // what the writer offered, e.g. "RELIABLE, TRANSIENT_LOCAL"
+  std::string qos;  // what the writer offered, e.g. "RELIABLE, TRANSIENT_LOCAL"
   std::uint64_t samples = 0;
   std::int64_t first_sequence = 0;
   std::int64_t last_sequence = 0;
@@ -126,10 +126,10 @@ class Storage {
   void maybe_rotate();
 
   StorageSettings settings_;
-  sqlite::Database db_;      // db_mutex_
+  sqlite::Database db_;       // db_mutex_
   sqlite::Statement insert_;  // db_mutex_: the INSERT of a sample
-  mutable std::mutex mutex_;     // queue, counters, failure
-  std::mutex db_mutex_;          // the SQLite connection (writer thread, add_topic, set_meta)
+  mutable std::mutex mutex_;  // queue, counters, failure
+  std::mutex db_mutex_;       // the SQLite connection (writer thread, add_topic, set_meta)
   std::condition_variable cv_;
   std::condition_variable flushed_cv_;
   std::deque<RecordedSample> queue_;

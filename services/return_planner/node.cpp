@@ -16,21 +16,24 @@ ReturnPlannerNode::ReturnPlannerNode(const ReturnPlannerConfig& config, runtime:
       target_reader_(participant_, config.target_topic, runtime::reader_callback(loop, config.replan_on_input)),
       track_reader_(participant_, config.track_topic, runtime::reader_callback(loop, config.replan_on_input)),
       plan_writer_(participant_, config.plan_topic) {
-  spdlog::info("planning returns for '{}' (safe distance {:.0f} m, intercept {:.0f} deg, horizon {:.0f} s); "
-               "reading {} ({}), {} ({}), {} ({}); publishing {} ({})",
-               config.vessel_id, config.planner.safe_distance_m, rad_to_deg(config.planner.intercept_angle_rad),
-               config.planner.horizon_s, config.own_ship_topic.name, dds::describe(config.own_ship_topic),
-               config.target_topic.name, dds::describe(config.target_topic), config.track_topic.name,
-               dds::describe(config.track_topic), config.plan_topic.name, dds::describe(config.plan_topic));
+  spdlog::info(
+      "planning returns for '{}' (safe distance {:.0f} m, intercept {:.0f} deg, horizon {:.0f} s); "
+      "reading {} ({}), {} ({}), {} ({}); publishing {} ({})",
+      config.vessel_id, config.planner.safe_distance_m, rad_to_deg(config.planner.intercept_angle_rad),
+      config.planner.horizon_s, config.own_ship_topic.name, dds::describe(config.own_ship_topic),
+      config.target_topic.name, dds::describe(config.target_topic), config.track_topic.name,
+      dds::describe(config.track_topic), config.plan_topic.name, dds::describe(config.plan_topic));
   input_gate_ = runtime::InputGate(config.min_input_interval_ms);
   if (config.replan_on_input) {
-    spdlog::info("mode: input-driven (planner.replan_on_input): a replan and ReturnPlan for every accepted {} once a "
-                 "ProgrammedTrack is known ({}), in addition to replanning on changes and every {} s and "
-                 "republishing at {} Hz",
-                 config.own_ship_topic.name, input_gate_.describe(), config.replan_period_s, config.publish_rate_hz);
+    spdlog::info(
+        "mode: input-driven (planner.replan_on_input): a replan and ReturnPlan for every accepted {} once a "
+        "ProgrammedTrack is known ({}), in addition to replanning on changes and every {} s and "
+        "republishing at {} Hz",
+        config.own_ship_topic.name, input_gate_.describe(), config.replan_period_s, config.publish_rate_hz);
   } else {
-    spdlog::info("mode: periodic: replan on changes and every {} s, republish at {} Hz (planner.replan_on_input: false)",
-                 config.replan_period_s, config.publish_rate_hz);
+    spdlog::info(
+        "mode: periodic: replan on changes and every {} s, republish at {} Hz (planner.replan_on_input: false)",
+        config.replan_period_s, config.publish_rate_hz);
   }
 }
 
@@ -79,8 +82,9 @@ void ReturnPlannerNode::on_input(StampNs received_ns) {
 void ReturnPlannerNode::on_target(const shipauto::TargetTrack& s) {
   if (auto why = validate(s, utc_now_ns())) return drop(*why);
   if (targets_.count(s.target_id()) == 0 && targets_.size() >= kMaxTargets) {
-    return drop({"TargetTrack.target_id beyond the target limit",
-                 fmt::format("'{}': {} targets tracked already (at most {})", s.target_id(), targets_.size(), kMaxTargets)});
+    return drop(
+        {"TargetTrack.target_id beyond the target limit",
+         fmt::format("'{}': {} targets tracked already (at most {})", s.target_id(), targets_.size(), kMaxTargets)});
   }
   if (targets_.count(s.target_id()) == 0) {
     spdlog::info("new target '{}' at ({:.0f}, {:.0f}) m", s.target_id(), s.x_m(), s.y_m());
@@ -194,14 +198,15 @@ void ReturnPlannerNode::replan(StampNs now) {
   }
   out.reason(reason);
 
-  const bool changed = !plan_ || plan_->trajectory_type() != out.trajectory_type() ||
-                       plan_->admissible() != out.admissible();
+  const bool changed =
+      !plan_ || plan_->trajectory_type() != out.trajectory_type() || plan_->admissible() != out.admissible();
   if (changed) {
     if (out.admissible()) {
-      spdlog::info("plan: type {} onto K_b={:.1f} deg, turn at t={:.0f} s, on K_b at {:.0f} s, final turn {:.0f} s, "
-                   "on track at {:.0f} s; min distance {:.0f} m (L_d {:.0f} m), {} target(s)",
-                   out.trajectory_type(), out.return_course_deg(), out.t_bn_s(), out.t_bk_s(), out.t_kn_s(),
-                   out.t_kk_s(), out.min_distance_m(), out.safe_distance_m(), targets.size());
+      spdlog::info(
+          "plan: type {} onto K_b={:.1f} deg, turn at t={:.0f} s, on K_b at {:.0f} s, final turn {:.0f} s, "
+          "on track at {:.0f} s; min distance {:.0f} m (L_d {:.0f} m), {} target(s)",
+          out.trajectory_type(), out.return_course_deg(), out.t_bn_s(), out.t_bk_s(), out.t_kn_s(), out.t_kk_s(),
+          out.min_distance_m(), out.safe_distance_m(), targets.size());
     } else {
       spdlog::warn("no admissible return: {}", reason);
     }
@@ -230,30 +235,32 @@ void ReturnPlannerNode::on_tick() {
 void ReturnPlannerNode::on_stop() {
   if (dropped_.total() > 0) spdlog::info("samples dropped by reason: {}", dropped_.breakdown());
   if (config_.replan_on_input) {
-    spdlog::info("input-driven plans: {} written, {} skipped (planner.min_input_interval_ms {} ms); OwnShipState "
-                 "received -> plan written: {}",
-                 input_gate_.passed(), input_gate_.skipped(), config_.min_input_interval_ms, processing_.describe());
+    spdlog::info(
+        "input-driven plans: {} written, {} skipped (planner.min_input_interval_ms {} ms); OwnShipState "
+        "received -> plan written: {}",
+        input_gate_.passed(), input_gate_.skipped(), config_.min_input_interval_ms, processing_.describe());
   }
 }
 
 std::string ReturnPlannerNode::status() const {
-  const std::uint64_t dds_rejected = own_reader_.counters().samples_rejected + target_reader_.counters().samples_rejected +
+  const std::uint64_t dds_rejected = own_reader_.counters().samples_rejected +
+                                     target_reader_.counters().samples_rejected +
                                      track_reader_.counters().samples_rejected;
   if (!plan_) {
     return fmt::format("waiting for {}{}; {} target(s); {}", own_ ? "" : "OwnShipState ",
-                       track_ ? "" : "ProgrammedTrack", targets_.size(), dropped_.summary() + runtime::rejected_by_readers(dds_rejected));
+                       track_ ? "" : "ProgrammedTrack", targets_.size(),
+                       dropped_.summary() + runtime::rejected_by_readers(dds_rejected));
   }
-  return fmt::format("plan type {} {} K_b {:.1f} deg, on track at +{:.0f} s, min distance {:.0f} m; cross-track "
-                     "{:.0f} m; {} target(s); {} plans made{}, {} written, {}",
-                     plan_->trajectory_type(), plan_->admissible() ? "admissible" : "NOT admissible",
-                     plan_->return_course_deg(), plan_->t_kk_s(), plan_->min_distance_m(), plan_->cross_track_m(),
-                     planned_targets_, plans_made_,
-                     config_.replan_on_input
-                         ? fmt::format(" ({} on input, {} skipped by min_input_interval_ms; OwnShipState received "
-                                       "-> plan written: {})",
-                                       input_gate_.passed(), input_gate_.skipped(), processing_.describe())
-                         : std::string(),
-                     plan_writer_.written(), dropped_.summary() + runtime::rejected_by_readers(dds_rejected));
+  return fmt::format(
+      "plan type {} {} K_b {:.1f} deg, on track at +{:.0f} s, min distance {:.0f} m; cross-track "
+      "{:.0f} m; {} target(s); {} plans made{}, {} written, {}",
+      plan_->trajectory_type(), plan_->admissible() ? "admissible" : "NOT admissible", plan_->return_course_deg(),
+      plan_->t_kk_s(), plan_->min_distance_m(), plan_->cross_track_m(), planned_targets_, plans_made_,
+      config_.replan_on_input ? fmt::format(" ({} on input, {} skipped by min_input_interval_ms; OwnShipState received "
+                                            "-> plan written: {})",
+                                            input_gate_.passed(), input_gate_.skipped(), processing_.describe())
+                              : std::string(),
+      plan_writer_.written(), dropped_.summary() + runtime::rejected_by_readers(dds_rejected));
 }
 
 }  // namespace shipauto::return_planner

@@ -3,15 +3,11 @@
 #include <map>
 #include <optional>
 
-#include "shipauto_idl/OwnShipStatePubSubTypes.h"
-#include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
-#include "shipauto_idl/ReturnPlanPubSubTypes.h"
-#include "shipauto_idl/TargetTrackPubSubTypes.h"
+#include "common/core/sample_check.hpp"
 #include "common/core/time.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
-#include "common/core/sample_check.hpp"
 #include "common/runtime/drop_counter.hpp"
 #include "common/runtime/input_gate.hpp"
 #include "common/runtime/logging.hpp"
@@ -19,6 +15,10 @@
 #include "common/runtime/run_loop.hpp"
 #include "common/runtime/service_node.hpp"
 #include "services/return_planner/config.hpp"
+#include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
+#include "shipauto_idl/ReturnPlanPubSubTypes.h"
+#include "shipauto_idl/TargetTrackPubSubTypes.h"
 
 namespace shipauto::return_planner {
 
@@ -73,7 +73,7 @@ class ReturnPlannerNode : public runtime::ServiceNode {
   std::size_t planned_targets_ = 0;
   bool inputs_changed_ = false;
   std::uint64_t plans_made_ = 0;
-  runtime::InputGate input_gate_{0};  // input-driven plans: planner.min_input_interval_ms
+  runtime::InputGate input_gate_{0};    // input-driven plans: planner.min_input_interval_ms
   runtime::ProcessingTime processing_;  // input-driven: OwnShipState received -> plan written
 };
 

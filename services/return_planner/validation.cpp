@@ -13,8 +13,8 @@ check::Verdict position_and_course(const char* type, double x_m, double y_m, dou
 
 check::Verdict motion(const char* type, double speed_mps, double rate_of_turn_dps) {
   if (auto r = check::in_range(type, "speed_mps", speed_mps, 0.0, kMaxSpeedMps, "m/s")) return r;
-  if (auto r = check::in_range(type, "rate_of_turn_dps", rate_of_turn_dps, -kMaxRateOfTurnDps, kMaxRateOfTurnDps,
-                               "deg/s")) {
+  if (auto r =
+          check::in_range(type, "rate_of_turn_dps", rate_of_turn_dps, -kMaxRateOfTurnDps, kMaxRateOfTurnDps, "deg/s")) {
     return r;
   }
   return std::nullopt;

@@ -2,11 +2,11 @@
 
 #include <cstddef>
 
+#include "common/core/sample_check.hpp"
+#include "common/core/time.hpp"
 #include "shipauto_idl/OwnShipState.h"
 #include "shipauto_idl/ProgrammedTrack.h"
 #include "shipauto_idl/TargetTrack.h"
-#include "common/core/sample_check.hpp"
-#include "common/core/time.hpp"
 
 namespace shipauto::return_planner {
 

@@ -26,7 +26,7 @@ struct SimulatorConfig {
   config::CommonSettings common;
   config::TopicSettings own_ship_topic, wave_topic, target_topic, track_topic;
 
-  double time_step_s = 0.1;        // integration step = WaveElevation sampling interval
+  double time_step_s = 0.1;  // integration step = WaveElevation sampling interval
   double own_ship_rate_hz = 10;
   double target_rate_hz = 1;
   double track_rate_hz = 0.5;

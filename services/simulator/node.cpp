@@ -20,18 +20,19 @@ SimulatorNode::SimulatorNode(const SimulatorConfig& config, runtime::RunLoop&)
       start_(std::chrono::steady_clock::now()) {
   wave_ = sim::RegularWave{config.wave_amplitude_m, config.wavelength_m, deg_to_rad(config.wave_from_deg),
                            deg_to_rad(config.wave_phase_deg)};
-  roll_ = sim::RollMotion{deg_to_rad(config.heel_mean_deg), deg_to_rad(config.heel_amplitude_deg),
-                          config.roll_period_s};
+  roll_ =
+      sim::RollMotion{deg_to_rad(config.heel_mean_deg), deg_to_rad(config.heel_amplitude_deg), config.roll_period_s};
   own_ = sim::ShipMotion{config.x_m, config.y_m, deg_to_rad(config.course_deg), config.speed_mps,
                          deg_to_rad(config.rate_of_turn_dps)};
   for (const auto& t : config.targets) {
     targets_.push_back(
         sim::ShipMotion{t.x_m, t.y_m, deg_to_rad(t.course_deg), t.speed_mps, deg_to_rad(t.rate_of_turn_dps)});
   }
-  spdlog::info("simulating own ship '{}' at {:.1f} m/s on {:.1f} deg, {} target(s), {} wave sensor(s); "
-               "wave A={:.2f} m, lambda={:.1f} m from {:.1f} deg, noise {:.3f} m",
-               config.vessel_id, config.speed_mps, config.course_deg, targets_.size(), config.sensors.size(),
-               config.wave_amplitude_m, config.wavelength_m, config.wave_from_deg, config.noise_std_m);
+  spdlog::info(
+      "simulating own ship '{}' at {:.1f} m/s on {:.1f} deg, {} target(s), {} wave sensor(s); "
+      "wave A={:.2f} m, lambda={:.1f} m from {:.1f} deg, noise {:.3f} m",
+      config.vessel_id, config.speed_mps, config.course_deg, targets_.size(), config.sensors.size(),
+      config.wave_amplitude_m, config.wavelength_m, config.wave_from_deg, config.noise_std_m);
   spdlog::info("publishing {} ({}), {} ({}), {} ({}), {} ({})", config.own_ship_topic.name,
                dds::describe(config.own_ship_topic), config.wave_topic.name, dds::describe(config.wave_topic),
                config.target_topic.name, dds::describe(config.target_topic), config.track_topic.name,
@@ -45,8 +46,7 @@ std::chrono::nanoseconds SimulatorNode::tick_period() const {
 void SimulatorNode::on_tick() {
   // Real time: run every step that is due by the clock (at most a second's worth after a
   // stall, so a paused process does not burst).
-  const double elapsed_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const std::int64_t due = static_cast<std::int64_t>(elapsed_s / config_.time_step_s) + 1;
   const std::int64_t max_burst = static_cast<std::int64_t>(1.0 / config_.time_step_s) + 1;
   if (due - steps_ > max_burst) steps_ = due - max_burst;
@@ -141,11 +141,12 @@ void SimulatorNode::publish_track(StampNs stamp) {
 
 std::string SimulatorNode::status() const {
   const double t_s = static_cast<double>(steps_) * config_.time_step_s;
-  return fmt::format("t={:.1f} s own=({:.0f}, {:.0f}) m course {:.1f} deg; written: {} own, {} wave, {} target, "
-                     "{} track; readers: {} own, {} wave",
-                     t_s, own_.east_m, own_.north_m, rad_to_deg(own_.course_rad), own_writer_.written(),
-                     wave_writer_.written(), target_writer_.written(), track_writer_.written(),
-                     own_writer_.counters().matched_readers.load(), wave_writer_.counters().matched_readers.load());
+  return fmt::format(
+      "t={:.1f} s own=({:.0f}, {:.0f}) m course {:.1f} deg; written: {} own, {} wave, {} target, "
+      "{} track; readers: {} own, {} wave",
+      t_s, own_.east_m, own_.north_m, rad_to_deg(own_.course_rad), own_writer_.written(), wave_writer_.written(),
+      target_writer_.written(), track_writer_.written(), own_writer_.counters().matched_readers.load(),
+      wave_writer_.counters().matched_readers.load());
 }
 
 }  // namespace shipauto::simulator

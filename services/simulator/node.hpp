@@ -5,10 +5,6 @@
 #include <random>
 #include <vector>
 
-#include "shipauto_idl/OwnShipStatePubSubTypes.h"
-#include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
-#include "shipauto_idl/TargetTrackPubSubTypes.h"
-#include "shipauto_idl/WaveElevationPubSubTypes.h"
 #include "common/core/time.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/writer.hpp"
@@ -17,6 +13,10 @@
 #include "services/simulator/config.hpp"
 #include "services/simulator/core/ship_motion.hpp"
 #include "services/simulator/core/wave_field.hpp"
+#include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
+#include "shipauto_idl/TargetTrackPubSubTypes.h"
+#include "shipauto_idl/WaveElevationPubSubTypes.h"
 
 namespace shipauto::simulator {
 

@@ -15,9 +15,7 @@ namespace shipauto::stability_monitor {
 
 namespace {
 
-bool usable(const shipauto::WaveEstimate& w) {
-  return w.status() == shipauto::WAVE_TRACKING;
-}
+bool usable(const shipauto::WaveEstimate& w) { return w.status() == shipauto::WAVE_TRACKING; }
 
 stability::InputState input_state(const std::string& topic, const InputFreshness& in, bool fresh) {
   return {topic, fresh, in.received, in.rejected_since_accepted, in.last_rejection};
@@ -32,15 +30,15 @@ StabilityMonitorNode::StabilityMonitorNode(const StabilityMonitorConfig& config,
       own_reader_(participant_, config.own_ship_topic, runtime::reader_callback(loop, config.publish_on_input)),
       status_writer_(participant_, config.status_topic) {
   spdlog::info("monitoring '{}': hull L={} B={} H={} m; reading {} ({}), {} ({}); publishing {} ({}) at {} Hz",
-               config.vessel_id, config.hull.length_m, config.hull.beam_m, config.hull.depth_m,
-               config.wave_topic.name, dds::describe(config.wave_topic), config.own_ship_topic.name,
-               dds::describe(config.own_ship_topic), config.status_topic.name, dds::describe(config.status_topic),
-               config.publish_rate_hz);
+               config.vessel_id, config.hull.length_m, config.hull.beam_m, config.hull.depth_m, config.wave_topic.name,
+               dds::describe(config.wave_topic), config.own_ship_topic.name, dds::describe(config.own_ship_topic),
+               config.status_topic.name, dds::describe(config.status_topic), config.publish_rate_hz);
   input_gate_ = runtime::InputGate(config.min_input_interval_ms);
   if (config.publish_on_input) {
-    spdlog::info("mode: input-driven (monitor.publish_on_input): an assessment and StabilityStatus for every accepted "
-                 "{} ({}), in addition to the periodic one at {} Hz",
-                 config.wave_topic.name, input_gate_.describe(), config.publish_rate_hz);
+    spdlog::info(
+        "mode: input-driven (monitor.publish_on_input): an assessment and StabilityStatus for every accepted "
+        "{} ({}), in addition to the periodic one at {} Hz",
+        config.wave_topic.name, input_gate_.describe(), config.publish_rate_hz);
   } else {
     spdlog::info("mode: periodic: assess and publish at {} Hz (monitor.publish_on_input: false)",
                  config.publish_rate_hz);
@@ -129,13 +127,13 @@ void StabilityMonitorNode::assess_and_publish() {
     const double q = deg_to_rad(wave_->relative_heading_deg());
     const double omega_e = wave_->encounter_frequency_radps() != 0.0
                                ? wave_->encounter_frequency_radps()
-                               : stability::encounter_frequency(wave_->wavelength_m(), own_ ? own_->speed_mps() : 0.0, q,
-                                                                config_.water.gravity_mps2);
+                               : stability::encounter_frequency(wave_->wavelength_m(), own_ ? own_->speed_mps() : 0.0,
+                                                                q, config_.water.gravity_mps2);
     wave = stability::WaveState{wave_->amplitude_m(), wave_->wavelength_m(), q, wave_->phase_rad(), omega_e};
     since_stamp_s = ns_to_s(now - wave_->stamp_ns());
   }
-  stability::Assessment a = stability::assess(hull, heel_rad, wave, since_stamp_s, config_.assessment,
-                                              config_.water, &assess_cache_);
+  stability::Assessment a =
+      stability::assess(hull, heel_rad, wave, since_stamp_s, config_.assessment, config_.water, &assess_cache_);
 
   stability::LevelInputs in;
   in.assessed_level = a.level;
@@ -180,27 +178,29 @@ void StabilityMonitorNode::assess_and_publish() {
 void StabilityMonitorNode::on_stop() {
   if (dropped_.total() > 0) spdlog::info("samples dropped by reason: {}", dropped_.breakdown());
   if (config_.publish_on_input) {
-    spdlog::info("input-driven statuses: {} written, {} skipped (monitor.min_input_interval_ms {} ms); WaveEstimate "
-                 "received -> status written: {}; sweeps over phase: {} computed, {} reused",
-                 input_gate_.passed(), input_gate_.skipped(), config_.min_input_interval_ms, processing_.describe(),
-                 assess_cache_.misses(), assess_cache_.hits());
+    spdlog::info(
+        "input-driven statuses: {} written, {} skipped (monitor.min_input_interval_ms {} ms); WaveEstimate "
+        "received -> status written: {}; sweeps over phase: {} computed, {} reused",
+        input_gate_.passed(), input_gate_.skipped(), config_.min_input_interval_ms, processing_.describe(),
+        assess_cache_.misses(), assess_cache_.hits());
   }
 }
 
 std::string StabilityMonitorNode::status() const {
   if (status_writer_.written() == 0) return "starting: no status published yet";
-  return fmt::format("{} heel {:.1f} deg: M_x {:.4g} N·m, min {:.4g}, calm {:.4g} ({:.1f} % reduction), inputs {}; "
-                     "{} statuses written{}, {}",
-                     level_name(last_.level()), last_.heel_deg(), last_.restoring_moment_Nm(),
-                     last_.restoring_moment_min_Nm(), last_.restoring_moment_calm_Nm(), last_.reduction_pct(),
-                     last_.inputs_fresh() ? "fresh" : "STALE", status_writer_.written(),
-                     config_.publish_on_input
-                         ? fmt::format(" ({} on input, {} skipped by min_input_interval_ms; WaveEstimate received "
-                                       "-> status written: {})",
-                                       input_gate_.passed(), input_gate_.skipped(), processing_.describe())
-                         : std::string(),
-                     dropped_.summary() + runtime::rejected_by_readers(wave_reader_.counters().samples_rejected +
-                                                                      own_reader_.counters().samples_rejected));
+  return fmt::format(
+      "{} heel {:.1f} deg: M_x {:.4g} N·m, min {:.4g}, calm {:.4g} ({:.1f} % reduction), inputs {}; "
+      "{} statuses written{}, {}",
+      level_name(last_.level()), last_.heel_deg(), last_.restoring_moment_Nm(), last_.restoring_moment_min_Nm(),
+      last_.restoring_moment_calm_Nm(), last_.reduction_pct(), last_.inputs_fresh() ? "fresh" : "STALE",
+      status_writer_.written(),
+      config_.publish_on_input
+          ? fmt::format(" ({} on input, {} skipped by min_input_interval_ms; WaveEstimate received "
+                        "-> status written: {})",
+                        input_gate_.passed(), input_gate_.skipped(), processing_.describe())
+          : std::string(),
+      dropped_.summary() + runtime::rejected_by_readers(wave_reader_.counters().samples_rejected +
+                                                        own_reader_.counters().samples_rejected));
 }
 
 }  // namespace shipauto::stability_monitor

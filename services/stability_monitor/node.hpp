@@ -4,14 +4,11 @@
 #include <optional>
 #include <string>
 
-#include "shipauto_idl/OwnShipStatePubSubTypes.h"
-#include "shipauto_idl/StabilityStatusPubSubTypes.h"
-#include "shipauto_idl/WaveEstimatePubSubTypes.h"
+#include "common/core/sample_check.hpp"
 #include "common/core/time.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
-#include "common/core/sample_check.hpp"
 #include "common/runtime/drop_counter.hpp"
 #include "common/runtime/input_gate.hpp"
 #include "common/runtime/logging.hpp"
@@ -19,6 +16,9 @@
 #include "common/runtime/run_loop.hpp"
 #include "common/runtime/service_node.hpp"
 #include "services/stability_monitor/config.hpp"
+#include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/StabilityStatusPubSubTypes.h"
+#include "shipauto_idl/WaveEstimatePubSubTypes.h"
 
 namespace shipauto::stability_monitor {
 
@@ -85,9 +85,9 @@ class StabilityMonitorNode : public runtime::ServiceNode {
   runtime::DropCounter dropped_;
   shipauto::StabilityStatus last_;
   bool last_fresh_ = true;
-  runtime::InputGate input_gate_{0};  // input-driven statuses: monitor.min_input_interval_ms
+  runtime::InputGate input_gate_{0};         // input-driven statuses: monitor.min_input_interval_ms
   stability::AssessmentCache assess_cache_;  // sweeps over phase of an unchanged sea state, reused
-  runtime::ProcessingTime processing_;  // input-driven: WaveEstimate received -> status written
+  runtime::ProcessingTime processing_;       // input-driven: WaveEstimate received -> status written
 };
 
 }  // namespace shipauto::stability_monitor

@@ -38,7 +38,8 @@ check::Verdict validate(const shipauto::WaveEstimate& s, StampNs now_ns) {
       return r;
     }
     if (auto r = check::in_range(kType, "amplitude_m", s.amplitude_m(), 0.0, kMaxAmplitudeM, "m")) return r;
-    if (auto r = check::in_range(kType, "encounter_period_s", s.encounter_period_s(), 0.0, HUGE_VAL, "s", Bound::kOpen)) {
+    if (auto r =
+            check::in_range(kType, "encounter_period_s", s.encounter_period_s(), 0.0, HUGE_VAL, "s", Bound::kOpen)) {
       return r;
     }
     if (auto r = check::in_range(kType, "encounter_frequency_radps", s.encounter_frequency_radps(),
@@ -54,7 +55,8 @@ check::Verdict validate(const shipauto::OwnShipState& s, StampNs now_ns, double 
   using check::Bound;
   if (auto r = check::id(kType, "vessel_id", s.vessel_id(), true)) return r;
   if (auto r = check::stamp(kType, "stamp_ns", s.stamp_ns(), now_ns)) return r;
-  if (auto r = check::in_range(kType, "heel_deg", s.heel_deg(), -90.0, 90.0, "deg", Bound::kOpen, Bound::kOpen)) return r;
+  if (auto r = check::in_range(kType, "heel_deg", s.heel_deg(), -90.0, 90.0, "deg", Bound::kOpen, Bound::kOpen))
+    return r;
   if (auto r = check::in_range(kType, "draft_m", s.draft_m(), 0.0, hull_depth_m, "m", Bound::kOpen, Bound::kOpen)) {
     return r;
   }

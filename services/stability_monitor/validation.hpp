@@ -1,9 +1,9 @@
 #pragma once
 
-#include "shipauto_idl/OwnShipState.h"
-#include "shipauto_idl/WaveEstimate.h"
 #include "common/core/sample_check.hpp"
 #include "common/core/time.hpp"
+#include "shipauto_idl/OwnShipState.h"
+#include "shipauto_idl/WaveEstimate.h"
 
 namespace shipauto::stability_monitor {
 

@@ -21,8 +21,8 @@ class FitWorker {
     wave::WaveEstimator estimator;  // a copy: the samples as they were at the tick
     double t_model_s;               // fit time, model seconds
     double speed_mps;
-    bool speed_known;               // false: no OwnShipState yet, speed_mps is 0
-    StampNs now_ns;                 // the tick's UTC time, which the estimate refers to
+    bool speed_known;  // false: no OwnShipState yet, speed_mps is 0
+    StampNs now_ns;    // the tick's UTC time, which the estimate refers to
   };
   struct Result {
     wave::Estimate estimate;

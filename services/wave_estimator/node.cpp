@@ -25,17 +25,18 @@ WaveEstimatorNode::WaveEstimatorNode(const WaveEstimatorConfig& config, runtime:
       fit_worker_([&loop] { loop.wake(); }) {
   for (std::size_t i = 0; i < config.sensors.size(); ++i) sensor_index_[config.sensors[i].id] = i;
   last_stamp_ns_.assign(config.sensors.size(), 0);
-  spdlog::info("estimating the wave of '{}' from {} sensor(s), window {:.0f} s; reading {} ({}), {} ({}); "
-               "publishing {} ({}) at {:.1f} Hz",
-               config.vessel_id, config.sensors.size(), config.estimator.window_s, config.elevation_topic.name,
-               dds::describe(config.elevation_topic), config.own_ship_topic.name,
-               dds::describe(config.own_ship_topic), config.estimate_topic.name,
-               dds::describe(config.estimate_topic), config.publish_rate_hz);
+  spdlog::info(
+      "estimating the wave of '{}' from {} sensor(s), window {:.0f} s; reading {} ({}), {} ({}); "
+      "publishing {} ({}) at {:.1f} Hz",
+      config.vessel_id, config.sensors.size(), config.estimator.window_s, config.elevation_topic.name,
+      dds::describe(config.elevation_topic), config.own_ship_topic.name, dds::describe(config.own_ship_topic),
+      config.estimate_topic.name, dds::describe(config.estimate_topic), config.publish_rate_hz);
   if (config.publish_on_sample) {
-    spdlog::info("mode: input-driven (estimator.publish_on_sample): a WaveEstimate for every accepted WaveElevation "
-                 "sample, from the latest fit with the phase carried to the sample's stamp (no refit; nothing extra "
-                 "until a fit is TRACKING), in addition to the fit and publish at {:.1f} Hz",
-                 config.publish_rate_hz);
+    spdlog::info(
+        "mode: input-driven (estimator.publish_on_sample): a WaveEstimate for every accepted WaveElevation "
+        "sample, from the latest fit with the phase carried to the sample's stamp (no refit; nothing extra "
+        "until a fit is TRACKING), in addition to the fit and publish at {:.1f} Hz",
+        config.publish_rate_hz);
   } else {
     spdlog::info("mode: periodic: fit and publish at {:.1f} Hz (estimator.publish_on_sample: false)",
                  config.publish_rate_hz);
@@ -87,17 +88,18 @@ void WaveEstimatorNode::on_elevation(const shipauto::WaveElevation& s, StampNs r
                      fmt::format("'{}' {} ns, previous {} ns", s.sensor_id(), s.stamp_ns(), last)});
   }
   if (last != 0 && s.stamp_ns() - last < kMinSampleIntervalNs) {
-    return rejected({"WaveElevation.stamp_ns too close to the sensor's previous sample",
-                     fmt::format("'{}' {} ns after the previous one (at least {} ms apart, at most {} samples/s)",
-                                 s.sensor_id(), s.stamp_ns() - last, kMinSampleIntervalNs / 1'000'000,
-                                 kNsPerSecond / kMinSampleIntervalNs)});
+    return rejected(
+        {"WaveElevation.stamp_ns too close to the sensor's previous sample",
+         fmt::format("'{}' {} ns after the previous one (at least {} ms apart, at most {} samples/s)", s.sensor_id(),
+                     s.stamp_ns() - last, kMinSampleIntervalNs / 1'000'000, kNsPerSecond / kMinSampleIntervalNs)});
   }
   if (!have_epoch_) {
     epoch_ns_ = s.stamp_ns();
     have_epoch_ = true;
   }
   if (!estimator_.add_sample(it->second, to_model_time(s.stamp_ns()), s.elevation_m())) {
-    return rejected({"WaveElevation rejected by the estimator", fmt::format("'{}' at {} ns", s.sensor_id(), s.stamp_ns())});
+    return rejected(
+        {"WaveElevation rejected by the estimator", fmt::format("'{}' at {} ns", s.sensor_id(), s.stamp_ns())});
   }
   last_stamp_ns_[it->second] = s.stamp_ns();
   newest_sample_ns_ = std::max(newest_sample_ns_, s.stamp_ns());
@@ -134,7 +136,8 @@ void WaveEstimatorNode::on_tick() {
   }
   // The fit (a few ms) runs on the worker, on the samples as they are now; its result is
   // published by the on_wake it triggers. A fit still running at the next tick: skipped.
-  if (!fit_worker_.submit({estimator_, to_model_time(now), speed_mps_.value_or(0.0), speed_mps_.has_value(), now})) ++fits_skipped_;
+  if (!fit_worker_.submit({estimator_, to_model_time(now), speed_mps_.value_or(0.0), speed_mps_.has_value(), now}))
+    ++fits_skipped_;
 }
 
 void WaveEstimatorNode::publish_fit(wave::Estimate e, StampNs now) {
@@ -176,9 +179,10 @@ void WaveEstimatorNode::write_estimate(const wave::Estimate& e, StampNs stamp_ns
 void WaveEstimatorNode::on_stop() {
   if (dropped_.total() > 0) spdlog::info("samples dropped by reason: {}", dropped_.breakdown());
   if (fits_skipped_ > 0) {
-    spdlog::warn("{} periodic fit(s) skipped: the previous one was still running (lower estimator.publish_rate_hz "
-                 "or estimator.window_s)",
-                 fits_skipped_);
+    spdlog::warn(
+        "{} periodic fit(s) skipped: the previous one was still running (lower estimator.publish_rate_hz "
+        "or estimator.window_s)",
+        fits_skipped_);
   }
   if (config_.publish_on_sample) {
     spdlog::info("input-driven estimates: {} written; WaveElevation received -> estimate written: {}",
@@ -187,17 +191,19 @@ void WaveEstimatorNode::on_stop() {
 }
 
 std::string WaveEstimatorNode::status() const {
-  return fmt::format("{}: A={:.2f} m lambda={:.1f} m Te={:.2f} s q={:.1f} deg quality {:.2f}; samples {} "
-                     "accepted, {}; {} estimates written{}",
-                     wave::to_string(last_.status), or_zero(last_.amplitude_m), or_zero(last_.wavelength_m),
-                     or_zero(last_.encounter_period_s), rad_to_deg(or_zero(last_.relative_heading_rad)),
-                     or_zero(last_.quality), accepted_,
-                     dropped_.summary() + runtime::rejected_by_readers(elevation_reader_.counters().samples_rejected +
-                                                                      own_reader_.counters().samples_rejected),
-                     estimate_writer_.written(),
-                     config_.publish_on_sample ? fmt::format(" ({} of them on samples; WaveElevation received -> estimate written: {})",
-                                                     on_sample_written_, processing_.describe())
-                                       : "");
+  return fmt::format(
+      "{}: A={:.2f} m lambda={:.1f} m Te={:.2f} s q={:.1f} deg quality {:.2f}; samples {} "
+      "accepted, {}; {} estimates written{}",
+      wave::to_string(last_.status), or_zero(last_.amplitude_m), or_zero(last_.wavelength_m),
+      or_zero(last_.encounter_period_s), rad_to_deg(or_zero(last_.relative_heading_rad)), or_zero(last_.quality),
+      accepted_,
+      dropped_.summary() + runtime::rejected_by_readers(elevation_reader_.counters().samples_rejected +
+                                                        own_reader_.counters().samples_rejected),
+      estimate_writer_.written(),
+      config_.publish_on_sample
+          ? fmt::format(" ({} of them on samples; WaveElevation received -> estimate written: {})", on_sample_written_,
+                        processing_.describe())
+          : "");
 }
 
 }  // namespace shipauto::wave_estimator

@@ -5,14 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "shipauto_idl/OwnShipStatePubSubTypes.h"
-#include "shipauto_idl/WaveElevationPubSubTypes.h"
-#include "shipauto_idl/WaveEstimatePubSubTypes.h"
+#include "common/core/sample_check.hpp"
 #include "common/core/time.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
-#include "common/core/sample_check.hpp"
 #include "common/runtime/drop_counter.hpp"
 #include "common/runtime/logging.hpp"
 #include "common/runtime/processing_time.hpp"
@@ -21,6 +18,9 @@
 #include "services/wave_estimator/config.hpp"
 #include "services/wave_estimator/core/wave_estimator.hpp"
 #include "services/wave_estimator/fit_worker.hpp"
+#include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/WaveElevationPubSubTypes.h"
+#include "shipauto_idl/WaveEstimatePubSubTypes.h"
 
 namespace shipauto::wave_estimator {
 
@@ -62,16 +62,16 @@ class WaveEstimatorNode : public runtime::ServiceNode {
   std::optional<double> speed_mps_;
   std::uint64_t accepted_ = 0;
   runtime::DropCounter dropped_;
-  std::vector<StampNs> last_stamp_ns_;     // per sensor: stamp of its last accepted sample (0: none)
+  std::vector<StampNs> last_stamp_ns_;  // per sensor: stamp of its last accepted sample (0: none)
   std::uint64_t elevation_rejected_since_accepted_ = 0;
   std::string last_elevation_rejection_;  // reason of the last rejected WaveElevation
   wave::Status last_status_ = wave::Status::kLost;
   wave::Estimate last_;
-  StampNs last_fit_ns_ = 0;               // the time last_ (the latest fit) refers to
-  std::uint64_t on_sample_written_ = 0;   // input-driven estimates written
-  runtime::ProcessingTime processing_;    // input-driven: WaveElevation received -> estimate written
-  std::uint64_t fits_skipped_ = 0;        // ticks that found the previous fit still running
-  FitWorker fit_worker_;                  // last: its thread stops first
+  StampNs last_fit_ns_ = 0;              // the time last_ (the latest fit) refers to
+  std::uint64_t on_sample_written_ = 0;  // input-driven estimates written
+  runtime::ProcessingTime processing_;   // input-driven: WaveElevation received -> estimate written
+  std::uint64_t fits_skipped_ = 0;       // ticks that found the previous fit still running
+  FitWorker fit_worker_;                 // last: its thread stops first
 };
 
 }  // namespace shipauto::wave_estimator

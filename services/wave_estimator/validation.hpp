@@ -1,9 +1,9 @@
 #pragma once
 
-#include "shipauto_idl/OwnShipState.h"
-#include "shipauto_idl/WaveElevation.h"
 #include "common/core/sample_check.hpp"
 #include "common/core/time.hpp"
+#include "shipauto_idl/OwnShipState.h"
+#include "shipauto_idl/WaveElevation.h"
 
 namespace shipauto::wave_estimator {
 
@@ -20,7 +20,7 @@ check::Verdict validate(const shipauto::WaveElevation& s, StampNs now_ns);
 // OwnShipState as the estimator uses it: vessel_id, stamp, speed_mps in [0, kMaxSpeedMps].
 check::Verdict validate(const shipauto::OwnShipState& s, StampNs now_ns);
 
-inline constexpr double kMaxElevationM = 100.0;     // far above any sea state (H ≈ 30 m)
+inline constexpr double kMaxElevationM = 100.0;      // far above any sea state (H ≈ 30 m)
 inline constexpr double kMaxSensorOffsetM = 1000.0;  // hull frame; the longest ships are < 500 m
 inline constexpr double kMaxSpeedMps = 50.0;         // ~97 kn
 // One sensor's samples must be at least this far apart in stamp (at most 200 samples/s):

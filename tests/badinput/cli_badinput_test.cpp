@@ -12,14 +12,13 @@
 
 #include <fcntl.h>
 #include <grp.h>
+#include <gtest/gtest.h>
 #include <poll.h>
 #include <signal.h>
 #include <sqlite3.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <cerrno>
 #include <chrono>
@@ -232,10 +231,10 @@ const Files& files() {
 // ------------------------------------------------------------------------------- table
 
 struct Case {
-  std::string name;                   // test name: [A-Za-z0-9_]
-  std::vector<std::string> argv;      // argv[0]: a program of bin/; $T/ the fixture dir, $S/ the source dir
-  std::vector<std::string> expect;    // fragments stderr must contain (after the same expansion)
-  bool as_nobody = false;             // run as user nobody when the test runs as root
+  std::string name;                 // test name: [A-Za-z0-9_]
+  std::vector<std::string> argv;    // argv[0]: a program of bin/; $T/ the fixture dir, $S/ the source dir
+  std::vector<std::string> expect;  // fragments stderr must contain (after the same expansion)
+  bool as_nobody = false;           // run as user nobody when the test runs as root
 };
 
 std::string expand(std::string s) {
@@ -268,22 +267,29 @@ std::vector<Case> cases() {
   c.push_back({"LaunchGarbageText", {sa, "launch", "$T/garbage_text.yaml"}, {"$T/garbage_text.yaml:"}});
   c.push_back({"LaunchEmpty", {sa, "launch", "$T/empty.yaml"}, {"$T/empty.yaml", "empty"}});
   c.push_back({"LaunchUnreadable", {sa, "launch", "$T/noread.yaml"}, {"$T/noread.yaml", "ermission denied"}, true});
-  c.push_back({"LaunchInLockedDir", {sa, "launch", "$T/locked/inside.yaml"},
-               {"$T/locked/inside.yaml", "ermission denied"}, true});
+  c.push_back({"LaunchInLockedDir",
+               {sa, "launch", "$T/locked/inside.yaml"},
+               {"$T/locked/inside.yaml", "ermission denied"},
+               true});
   c.push_back({"LaunchProcMem", {sa, "launch", "/proc/self/mem"}, {"/proc/self/mem", "cannot read"}});
-  c.push_back({"LaunchServiceFile", {sa, "launch", "$S/config/simulator.yaml"},
+  c.push_back({"LaunchServiceFile",
+               {sa, "launch", "$S/config/simulator.yaml"},
                {"config/simulator.yaml", "launch: required section missing"}});
-  c.push_back({"LaunchBadFile", {sa, "launch", "$T/launch_bad.yaml"},
+  c.push_back({"LaunchBadFile",
+               {sa, "launch", "$T/launch_bad.yaml"},
                {"$T/launch_bad.yaml:3:19: launch.stop_timeout_s: must be >= 0 s",
                 "$T/launch_bad.yaml:5:29: launch.processes[0].executable: program 'no-such-program-xyz' not found",
                 "launch.processes[1].name: duplicate process name 'a'", "config file not found",
                 "launch.processes[1].colour: unknown key"}});
-  c.push_back({"LaunchNoProcesses", {sa, "launch", "--validate", "$T/launch_no_processes.yaml"},
+  c.push_back({"LaunchNoProcesses",
+               {sa, "launch", "--validate", "$T/launch_no_processes.yaml"},
                {"$T/launch_no_processes.yaml", "launch.processes: required"}});
   c.push_back({"LaunchNegativeDuration", {sa, "launch", "$S/config/demo.yaml", "--duration", "-1"}, {"--duration"}});
-  c.push_back({"LaunchDurationNotANumber", {sa, "launch", "$S/config/demo.yaml", "--duration", "soon"},
+  c.push_back({"LaunchDurationNotANumber",
+               {sa, "launch", "$S/config/demo.yaml", "--duration", "soon"},
                {"--duration", "soon"}});
-  c.push_back({"LaunchDurationNaN", {sa, "launch", "$S/config/demo.yaml", "--duration", "nan"},
+  c.push_back({"LaunchDurationNaN",
+               {sa, "launch", "$S/config/demo.yaml", "--duration", "nan"},
                {"--duration: must be a finite number, got nan"}});
   c.push_back({"LaunchDurationTooLong", {sa, "launch", "$S/config/demo.yaml", "--duration", "1e10"}, {"--duration"}});
   c.push_back({"LaunchDurationMissingValue", {sa, "launch", "$S/config/demo.yaml", "--duration"}, {"--duration"}});
@@ -294,12 +300,14 @@ std::vector<Case> cases() {
   c.push_back({"RecordInfoNoFile", {sa, "record-info"}, {"file is required"}});
   c.push_back({"RecordInfoMissingFile", {sa, "record-info", "$T/missing.db"}, {"$T/missing.db", "no such"}});
   c.push_back({"RecordInfoDirectory", {sa, "record-info", "$T/dir.db"}, {"$T/dir.db"}});
-  c.push_back({"RecordInfoGarbage", {sa, "record-info", "$T/garbage.bin"}, {"$T/garbage.bin", "not a shipauto recording"}});
+  c.push_back(
+      {"RecordInfoGarbage", {sa, "record-info", "$T/garbage.bin"}, {"$T/garbage.bin", "not a shipauto recording"}});
   c.push_back({"RecordInfoTextFile", {sa, "record-info", "$T/text.db"}, {"$T/text.db", "not a shipauto recording"}});
   c.push_back({"RecordInfoEmptyFile", {sa, "record-info", "$T/empty.db"}, {"$T/empty.db", "not a shipauto recording"}});
-  c.push_back({"RecordInfoOtherDatabase", {sa, "record-info", "$T/other.db"},
-               {"$T/other.db", "not a shipauto recording"}});
-  c.push_back({"RecordInfoYamlFile", {sa, "record-info", "$S/config/demo.yaml"}, {"demo.yaml", "not a shipauto recording"}});
+  c.push_back(
+      {"RecordInfoOtherDatabase", {sa, "record-info", "$T/other.db"}, {"$T/other.db", "not a shipauto recording"}});
+  c.push_back(
+      {"RecordInfoYamlFile", {sa, "record-info", "$S/config/demo.yaml"}, {"demo.yaml", "not a shipauto recording"}});
   c.push_back({"RecordInfoUnreadable", {sa, "record-info", "$T/noread.yaml"}, {"$T/noread.yaml"}, true});
   c.push_back({"RecordInfoExtraArgument", {sa, "record-info", "$T/recording.db", "second.db"}, {"second.db"}});
   c.push_back({"RecordInfoUnknownOption", {sa, "record-info", "$T/recording.db", "--yaml"}, {"--yaml"}});
@@ -311,17 +319,23 @@ std::vector<Case> cases() {
   c.push_back({"ValidateGarbage", {sa, "validate-config", "$T/garbage.bin"}, {"$T/garbage.bin", "not a text file"}});
   c.push_back({"ValidateGarbageText", {sa, "validate-config", "$T/garbage_text.yaml"}, {"$T/garbage_text.yaml:"}});
   c.push_back({"ValidateEmpty", {sa, "validate-config", "$T/empty.yaml"}, {"$T/empty.yaml", "empty"}});
-  c.push_back({"ValidateNotAMapping", {sa, "validate-config", "$T/not_a_mapping.yaml"},
+  c.push_back({"ValidateNotAMapping",
+               {sa, "validate-config", "$T/not_a_mapping.yaml"},
                {"$T/not_a_mapping.yaml:1:1", "top level must be a YAML mapping"}});
-  c.push_back({"ValidateUnknownService", {sa, "validate-config", "$T/unknown_service.yaml"},
+  c.push_back({"ValidateUnknownService",
+               {sa, "validate-config", "$T/unknown_service.yaml"},
                {"$T/unknown_service.yaml", "cannot tell which service"}});
-  c.push_back({"ValidateUnreadable", {sa, "validate-config", "$T/noread.yaml"}, {"$T/noread.yaml", "ermission denied"}, true});
+  c.push_back(
+      {"ValidateUnreadable", {sa, "validate-config", "$T/noread.yaml"}, {"$T/noread.yaml", "ermission denied"}, true});
   c.push_back({"ValidateProcMem", {sa, "validate-config", "/proc/self/mem"}, {"/proc/self/mem", "cannot read"}});
-  c.push_back({"ValidateSyntaxError", {sa, "validate-config", "$S/tests/data/config/bad_syntax.yaml"},
+  c.push_back({"ValidateSyntaxError",
+               {sa, "validate-config", "$S/tests/data/config/bad_syntax.yaml"},
                {"bad_syntax.yaml:", "YAML syntax error"}});
-  c.push_back({"ValidateBadLaunchFile", {sa, "validate-config", "$T/launch_bad.yaml"},
+  c.push_back({"ValidateBadLaunchFile",
+               {sa, "validate-config", "$T/launch_bad.yaml"},
                {"$T/launch_bad.yaml:3:19: launch.stop_timeout_s"}});
-  c.push_back({"ValidateExtraArgument", {sa, "validate-config", "$S/config/simulator.yaml", "$S/config/demo.yaml"},
+  c.push_back({"ValidateExtraArgument",
+               {sa, "validate-config", "$S/config/simulator.yaml", "$S/config/demo.yaml"},
                {"demo.yaml"}});
 
   // watch (valid arguments would run until stopped: only bad ones here)
@@ -336,9 +350,9 @@ std::vector<Case> cases() {
   c.push_back({"WatchExtraArgument", {sa, "watch", "now"}, {"now"}});
 
   // calc moment
-  const std::vector<std::string> moment = {sa,         "calc", "moment",      "--length", "100", "--beam", "13",
-                                           "--depth",  "10",   "--draft",     "4",        "--heel-deg", "15",
-                                           "--amplitude", "3", "--wavelength", "150",     "--phase-deg", "0"};
+  const std::vector<std::string> moment = {
+      sa,  "calc",       "moment", "--length",    "100", "--beam",       "13",  "--depth",     "10", "--draft",
+      "4", "--heel-deg", "15",     "--amplitude", "3",   "--wavelength", "150", "--phase-deg", "0"};
   auto moment_with = [&](const std::string& option, const std::string& value) {
     std::vector<std::string> a = moment;
     for (std::size_t i = 0; i + 1 < a.size(); ++i) {
@@ -359,56 +373,84 @@ std::vector<Case> cases() {
   c.push_back({"MomentHeelOutOfRange", moment_with("--heel-deg", "95"), {"--heel-deg"}});
   c.push_back({"MomentAmplitudeNegative", moment_with("--amplitude", "-3"), {"--amplitude"}});
   c.push_back({"MomentWavelengthZero", moment_with("--wavelength", "0"), {"--wavelength"}});
-  c.push_back({"MomentDensityNegative", [&] { auto a = moment; a.insert(a.end(), {"--density", "-1"}); return a; }(),
+  c.push_back({"MomentDensityNegative",
+               [&] {
+                 auto a = moment;
+                 a.insert(a.end(), {"--density", "-1"});
+                 return a;
+               }(),
                {"--density"}});
-  c.push_back({"MomentGravityHuge", [&] { auto a = moment; a.insert(a.end(), {"--gravity", "1e400"}); return a; }(),
+  c.push_back({"MomentGravityHuge",
+               [&] {
+                 auto a = moment;
+                 a.insert(a.end(), {"--gravity", "1e400"});
+                 return a;
+               }(),
                {"--gravity"}});
-  c.push_back({"MomentExtraArgument", [&] { auto a = moment; a.push_back("extra"); return a; }(), {"extra"}});
+  c.push_back({"MomentExtraArgument",
+               [&] {
+                 auto a = moment;
+                 a.push_back("extra");
+                 return a;
+               }(),
+               {"extra"}});
 
   // calc wave
   c.push_back({"WaveNoArguments", {sa, "calc", "wave"}, {"--input"}});
   c.push_back({"WaveNoSpeed", {sa, "calc", "wave", "--input", "$T/one_row.csv"}, {"--speed-mps"}});
-  c.push_back({"WaveSpeedNegative", {sa, "calc", "wave", "--input", "$T/bad_row.csv", "--speed-mps", "-1"},
-               {"--speed-mps"}});
-  c.push_back({"WaveSpeedTooHigh", {sa, "calc", "wave", "--input", "$T/bad_row.csv", "--speed-mps", "99"},
-               {"--speed-mps"}});
-  c.push_back({"WaveSpeedNaN", {sa, "calc", "wave", "--input", "$T/bad_row.csv", "--speed-mps", "nan"},
-               {"--speed-mps"}});
-  c.push_back({"WaveSpeedNotANumber", {sa, "calc", "wave", "--input", "$T/bad_row.csv", "--speed-mps", "fast"},
+  c.push_back(
+      {"WaveSpeedNegative", {sa, "calc", "wave", "--input", "$T/bad_row.csv", "--speed-mps", "-1"}, {"--speed-mps"}});
+  c.push_back(
+      {"WaveSpeedTooHigh", {sa, "calc", "wave", "--input", "$T/bad_row.csv", "--speed-mps", "99"}, {"--speed-mps"}});
+  c.push_back(
+      {"WaveSpeedNaN", {sa, "calc", "wave", "--input", "$T/bad_row.csv", "--speed-mps", "nan"}, {"--speed-mps"}});
+  c.push_back({"WaveSpeedNotANumber",
+               {sa, "calc", "wave", "--input", "$T/bad_row.csv", "--speed-mps", "fast"},
                {"--speed-mps", "fast"}});
   c.push_back({"WaveHeadingInfinite",
                {sa, "calc", "wave", "--input", "$T/bad_row.csv", "--speed-mps", "5", "--wave-heading-deg", "inf"},
                {"--wave-heading-deg"}});
   c.push_back({"WaveEmptyInputPath", {sa, "calc", "wave", "--input", "", "--speed-mps", "5"}, {"--input"}});
-  c.push_back({"WaveMissingFile", {sa, "calc", "wave", "--input", "$T/missing.csv", "--speed-mps", "5"},
+  c.push_back({"WaveMissingFile",
+               {sa, "calc", "wave", "--input", "$T/missing.csv", "--speed-mps", "5"},
                {"$T/missing.csv:0: cannot open: no such file"}});
-  c.push_back({"WaveDirectory", {sa, "calc", "wave", "--input", "$T/dir.csv", "--speed-mps", "5"},
+  c.push_back({"WaveDirectory",
+               {sa, "calc", "wave", "--input", "$T/dir.csv", "--speed-mps", "5"},
                {"$T/dir.csv:0: cannot open: is a directory"}});
-  c.push_back({"WaveUnreadable", {sa, "calc", "wave", "--input", "$T/noread.csv", "--speed-mps", "5"},
-               {"$T/noread.csv:0: cannot open", "ermission denied"}, true});
-  c.push_back({"WaveProcMem", {sa, "calc", "wave", "--input", "/proc/self/mem", "--speed-mps", "5"},
+  c.push_back({"WaveUnreadable",
+               {sa, "calc", "wave", "--input", "$T/noread.csv", "--speed-mps", "5"},
+               {"$T/noread.csv:0: cannot open", "ermission denied"},
+               true});
+  c.push_back({"WaveProcMem",
+               {sa, "calc", "wave", "--input", "/proc/self/mem", "--speed-mps", "5"},
                {"/proc/self/mem:0:", "read error"}});
-  c.push_back({"WaveGarbage", {sa, "calc", "wave", "--input", "$T/garbage.bin", "--speed-mps", "5"},
-               {"$T/garbage.bin:1:"}});
-  c.push_back({"WaveGarbageText", {sa, "calc", "wave", "--input", "$T/garbage_text.csv", "--speed-mps", "5"},
+  c.push_back(
+      {"WaveGarbage", {sa, "calc", "wave", "--input", "$T/garbage.bin", "--speed-mps", "5"}, {"$T/garbage.bin:1:"}});
+  c.push_back({"WaveGarbageText",
+               {sa, "calc", "wave", "--input", "$T/garbage_text.csv", "--speed-mps", "5"},
                {"$T/garbage_text.csv:1:"}});
-  c.push_back({"WaveYamlAsCsv", {sa, "calc", "wave", "--input", "$S/config/simulator.yaml", "--speed-mps", "5"},
+  c.push_back({"WaveYamlAsCsv",
+               {sa, "calc", "wave", "--input", "$S/config/simulator.yaml", "--speed-mps", "5"},
                {"simulator.yaml:1: bad header"}});
-  c.push_back({"WaveEmptyFile", {sa, "calc", "wave", "--input", "$T/empty.csv", "--speed-mps", "5"},
+  c.push_back({"WaveEmptyFile",
+               {sa, "calc", "wave", "--input", "$T/empty.csv", "--speed-mps", "5"},
                {"$T/empty.csv:1: empty file"}});
-  c.push_back({"WaveBadHeader", {sa, "calc", "wave", "--input", "$T/header.csv", "--speed-mps", "5"},
+  c.push_back({"WaveBadHeader",
+               {sa, "calc", "wave", "--input", "$T/header.csv", "--speed-mps", "5"},
                {"$T/header.csv:1: bad header", "sensor_id"}});
-  c.push_back({"WaveBadRow", {sa, "calc", "wave", "--input", "$T/bad_row.csv", "--speed-mps", "5"},
+  c.push_back({"WaveBadRow",
+               {sa, "calc", "wave", "--input", "$T/bad_row.csv", "--speed-mps", "5"},
                {"$T/bad_row.csv:3: column elevation_m: not a number 'abc'"}});
-  c.push_back({"WaveOneRow", {sa, "calc", "wave", "--input", "$T/one_row.csv", "--speed-mps", "5"},
+  c.push_back({"WaveOneRow",
+               {sa, "calc", "wave", "--input", "$T/one_row.csv", "--speed-mps", "5"},
                {"$T/one_row.csv:2: only one sample"}});
-  c.push_back({"WaveExtraArgument", {sa, "calc", "wave", "--input", "$T/bad_row.csv", "--speed-mps", "5", "extra"},
-               {"extra"}});
+  c.push_back(
+      {"WaveExtraArgument", {sa, "calc", "wave", "--input", "$T/bad_row.csv", "--speed-mps", "5", "extra"}, {"extra"}});
 
   // calc turn
-  const std::vector<std::string> turn = {sa,          "calc", "turn",     "--t1",         "20", "--t2", "2",
-                                         "--k-omega", "0.05", "--rudder-deg", "20", "--course-change-deg", "30",
-                                         "--speed-mps", "7.5"};
+  const std::vector<std::string> turn = {sa,   "calc",        "turn", "--t1",         "20", "--t2",
+                                         "2",  "--k-omega",   "0.05", "--rudder-deg", "20", "--course-change-deg",
+                                         "30", "--speed-mps", "7.5"};
   auto turn_with = [&](const std::string& option, const std::string& value) {
     std::vector<std::string> a = turn;
     for (std::size_t i = 0; i + 1 < a.size(); ++i) {
@@ -423,39 +465,58 @@ std::vector<Case> cases() {
   c.push_back({"TurnRudderTooLarge", turn_with("--rudder-deg", "95"), {"--rudder-deg"}});
   c.push_back({"TurnCourseChangeTooLarge", turn_with("--course-change-deg", "1000"), {"--course-change-deg"}});
   c.push_back({"TurnSpeedNegative", turn_with("--speed-mps", "-1"), {"--speed-mps"}});
-  c.push_back({"TurnExtraArgument", [&] { auto a = turn; a.push_back("extra"); return a; }(), {"extra"}});
+  c.push_back({"TurnExtraArgument",
+               [&] {
+                 auto a = turn;
+                 a.push_back("extra");
+                 return a;
+               }(),
+               {"extra"}});
 
   // calc relative
   c.push_back({"RelativeNoArguments", {sa, "calc", "relative"}, {"--own"}});
   c.push_back({"RelativeNoTarget", {sa, "calc", "relative", "--own", "0,0,5,0"}, {"--target"}});
-  c.push_back({"RelativeThreeValues", {sa, "calc", "relative", "--own", "0,0,5", "--target", "100,100,5,180"},
+  c.push_back({"RelativeThreeValues",
+               {sa, "calc", "relative", "--own", "0,0,5", "--target", "100,100,5,180"},
                {"--own", "3 values"}});
-  c.push_back({"RelativeFiveValues", {sa, "calc", "relative", "--own", "0,0,5,0", "--target", "1,2,3,4,5"},
+  c.push_back({"RelativeFiveValues",
+               {sa, "calc", "relative", "--own", "0,0,5,0", "--target", "1,2,3,4,5"},
                {"--target", "5 values"}});
-  c.push_back({"RelativeNotNumbers", {sa, "calc", "relative", "--own", "a,b,c,d", "--target", "100,100,5,180"},
+  c.push_back({"RelativeNotNumbers",
+               {sa, "calc", "relative", "--own", "a,b,c,d", "--target", "100,100,5,180"},
                {"--own", "'a' is not a finite number"}});
-  c.push_back({"RelativeInfinite", {sa, "calc", "relative", "--own", "0,0,5,0", "--target", "1e999,0,5,0"},
+  c.push_back({"RelativeInfinite",
+               {sa, "calc", "relative", "--own", "0,0,5,0", "--target", "1e999,0,5,0"},
                {"--target", "not a finite number"}});
-  c.push_back({"RelativeNegativeSpeed", {sa, "calc", "relative", "--own", "0,0,-5,0", "--target", "100,100,5,180"},
+  c.push_back({"RelativeNegativeSpeed",
+               {sa, "calc", "relative", "--own", "0,0,-5,0", "--target", "100,100,5,180"},
                {"--own", "speed V must be >= 0"}});
   c.push_back({"RelativeEmpty", {sa, "calc", "relative", "--own", "", "--target", "100,100,5,180"}, {"--own"}});
 
   // calc plan
   c.push_back({"PlanNoScenario", {sa, "calc", "plan"}, {"--scenario"}});
-  c.push_back({"PlanMissingFile", {sa, "calc", "plan", "--scenario", "$T/missing.yaml"},
-               {"$T/missing.yaml: file not found"}});
+  c.push_back(
+      {"PlanMissingFile", {sa, "calc", "plan", "--scenario", "$T/missing.yaml"}, {"$T/missing.yaml: file not found"}});
   c.push_back({"PlanDirectory", {sa, "calc", "plan", "--scenario", "$T/dir.yaml"}, {"$T/dir.yaml", "directory"}});
-  c.push_back({"PlanGarbage", {sa, "calc", "plan", "--scenario", "$T/garbage.bin"}, {"$T/garbage.bin", "not a text file"}});
-  c.push_back({"PlanGarbageText", {sa, "calc", "plan", "--scenario", "$T/garbage_text.yaml"}, {"$T/garbage_text.yaml:"}});
+  c.push_back(
+      {"PlanGarbage", {sa, "calc", "plan", "--scenario", "$T/garbage.bin"}, {"$T/garbage.bin", "not a text file"}});
+  c.push_back(
+      {"PlanGarbageText", {sa, "calc", "plan", "--scenario", "$T/garbage_text.yaml"}, {"$T/garbage_text.yaml:"}});
   c.push_back({"PlanEmpty", {sa, "calc", "plan", "--scenario", "$T/empty.yaml"}, {"$T/empty.yaml", "empty"}});
-  c.push_back({"PlanUnreadable", {sa, "calc", "plan", "--scenario", "$T/noread.yaml"}, {"$T/noread.yaml", "ermission denied"}, true});
+  c.push_back({"PlanUnreadable",
+               {sa, "calc", "plan", "--scenario", "$T/noread.yaml"},
+               {"$T/noread.yaml", "ermission denied"},
+               true});
   c.push_back({"PlanProcMem", {sa, "calc", "plan", "--scenario", "/proc/self/mem"}, {"/proc/self/mem", "cannot read"}});
-  c.push_back({"PlanSeveralErrors", {sa, "calc", "plan", "--scenario", "$S/tests/data/scenarios/bad_several_errors.yaml"},
+  c.push_back({"PlanSeveralErrors",
+               {sa, "calc", "plan", "--scenario", "$S/tests/data/scenarios/bad_several_errors.yaml"},
                {"bad_several_errors.yaml:"}});
-  c.push_back({"PlanServiceFile", {sa, "calc", "plan", "--scenario", "$S/config/simulator.yaml"},
+  c.push_back({"PlanServiceFile",
+               {sa, "calc", "plan", "--scenario", "$S/config/simulator.yaml"},
                {"simulator.yaml:", "unknown key"}});
   c.push_back({"PlanExtraArgument",
-               {sa, "calc", "plan", "--scenario", "$S/tests/data/scenarios/on_track.yaml", "extra"}, {"extra"}});
+               {sa, "calc", "plan", "--scenario", "$S/tests/data/scenarios/on_track.yaml", "extra"},
+               {"extra"}});
 
   // figures
   c.push_back({"FiguresNoOut", {sa, "figures"}, {"--out"}});
@@ -472,13 +533,14 @@ std::vector<Case> cases() {
   c.push_back({"ReplayRateNotANumber", {sa, "replay", "$T/recording.db", "--rate", "fast"}, {"--rate", "fast"}});
   c.push_back({"ReplayRateNegative", {sa, "replay", "$T/recording.db", "--rate", "-2"}, {"--rate", "-2"}});
   c.push_back({"ReplayRateNaN", {sa, "replay", "$T/recording.db", "--rate", "nan"}, {"--rate", "nan"}});
-  c.push_back({"ReplayUnknownTopic", {sa, "replay", "$T/recording.db", "--topics", "Weather"},
+  c.push_back({"ReplayUnknownTopic",
+               {sa, "replay", "$T/recording.db", "--topics", "Weather"},
                {"unknown topic(s) in --topics: Weather", "StabilityStatus"}});
   c.push_back({"ReplayEmptyTopics", {sa, "replay", "$T/recording.db", "--topics", ","}, {"--topics"}});
   c.push_back({"ReplayDomainTooLarge", {sa, "replay", "$T/recording.db", "--domain", "300"}, {"--domain", "300"}});
   c.push_back({"ReplayWaitNaN", {sa, "replay", "$T/recording.db", "--wait", "nan"}, {"--wait: must be a finite"}});
-  c.push_back({"ReplayProgressNaN", {sa, "replay", "$T/recording.db", "--progress", "nan"},
-               {"--progress: must be a finite"}});
+  c.push_back(
+      {"ReplayProgressNaN", {sa, "replay", "$T/recording.db", "--progress", "nan"}, {"--progress: must be a finite"}});
   c.push_back({"ReplayWaitNegative", {sa, "replay", "$T/recording.db", "--wait", "-1"}, {"--wait"}});
   c.push_back({"ReplayProgressZero", {sa, "replay", "$T/recording.db", "--progress", "0"}, {"--progress"}});
   c.push_back({"ReplayExtraArgument", {sa, "replay", "$T/recording.db", "second.db"}, {"second.db"}});
@@ -490,30 +552,37 @@ std::vector<Case> cases() {
   c.push_back({"EchoCountZero", {sa, "echo", "StabilityStatus", "--count", "0"}, {"--count"}});
   c.push_back({"EchoCountNotANumber", {sa, "echo", "StabilityStatus", "--count", "many"}, {"--count", "many"}});
   c.push_back({"EchoDurationNegative", {sa, "echo", "StabilityStatus", "--duration", "-1"}, {"--duration"}});
-  c.push_back({"EchoDurationNaN", {sa, "echo", "StabilityStatus", "--duration", "nan"},
+  c.push_back({"EchoDurationNaN",
+               {sa, "echo", "StabilityStatus", "--duration", "nan"},
                {"--duration: must be a finite number"}});
-  c.push_back({"EchoFromMissingFile", {sa, "echo", "--from", "$T/missing.db", "StabilityStatus"},
+  c.push_back({"EchoFromMissingFile",
+               {sa, "echo", "--from", "$T/missing.db", "StabilityStatus"},
                {"$T/missing.db", "no such"}});
-  c.push_back({"EchoFromGarbage", {sa, "echo", "--from", "$T/garbage.bin", "StabilityStatus"},
+  c.push_back({"EchoFromGarbage",
+               {sa, "echo", "--from", "$T/garbage.bin", "StabilityStatus"},
                {"$T/garbage.bin", "not a shipauto recording"}});
   c.push_back({"EchoFromDirectory", {sa, "echo", "--from", "$T/dir.db", "StabilityStatus"}, {"$T/dir.db"}});
-  c.push_back({"EchoFromUnknownTopic", {sa, "echo", "--from", "$T/recording.db", "Weather"},
+  c.push_back({"EchoFromUnknownTopic",
+               {sa, "echo", "--from", "$T/recording.db", "Weather"},
                {"no topic Weather in $T/recording.db", "StabilityStatus"}});
   c.push_back({"EchoFromMissingValue", {sa, "echo", "StabilityStatus", "--from"}, {"--from"}});
   // Two positionals are a recording and a topic; a third is one too many.
-  c.push_back({"EchoExtraArgument", {sa, "echo", "$T/recording.db", "StabilityStatus", "WaveEstimate"},
-               {"WaveEstimate"}});
+  c.push_back(
+      {"EchoExtraArgument", {sa, "echo", "$T/recording.db", "StabilityStatus", "WaveEstimate"}, {"WaveEstimate"}});
   c.push_back({"EchoRecordingMissing", {sa, "echo", "$T/missing.db", "StabilityStatus"}, {"$T/missing.db"}});
-  c.push_back({"EchoRecordingUnknownTopic", {sa, "echo", "$T/recording.db", "Weather"},
+  c.push_back({"EchoRecordingUnknownTopic",
+               {sa, "echo", "$T/recording.db", "Weather"},
                {"no topic Weather in $T/recording.db"}});
 
   // export
   c.push_back({"ExportNoArguments", {sa, "export"}, {"file is required"}});
   c.push_back({"ExportNoCsv", {sa, "export", "$T/recording.db"}, {"--csv"}});
   c.push_back({"ExportMissingFile", {sa, "export", "$T/missing.db", "--csv", "$T/out"}, {"$T/missing.db", "no such"}});
-  c.push_back({"ExportGarbage", {sa, "export", "$T/garbage.bin", "--csv", "$T/out"},
+  c.push_back({"ExportGarbage",
+               {sa, "export", "$T/garbage.bin", "--csv", "$T/out"},
                {"$T/garbage.bin", "not a shipauto recording"}});
-  c.push_back({"ExportTextFile", {sa, "export", "$T/text.db", "--csv", "$T/out"}, {"$T/text.db", "not a shipauto recording"}});
+  c.push_back(
+      {"ExportTextFile", {sa, "export", "$T/text.db", "--csv", "$T/out"}, {"$T/text.db", "not a shipauto recording"}});
   c.push_back({"ExportExtraArgument", {sa, "export", "$T/recording.db", "--csv", "$T/out", "extra"}, {"extra"}});
 
   // Every service binary: the same arguments and file problems.
@@ -528,28 +597,36 @@ std::vector<Case> cases() {
     c.push_back({n + "ConfigEmptyPath", {bin, "--config", ""}, {"no file given (the path is empty)"}});
     c.push_back({n + "ValidateWithoutConfig", {bin, "--validate-config"}, {"--config is required"}});
     c.push_back({n + "MissingFile", {bin, "--config", "$T/missing.yaml"}, {"$T/missing.yaml: file not found"}});
-    c.push_back({n + "ValidateMissingFile", {bin, "--validate-config", "--config", "$T/missing.yaml"},
+    c.push_back({n + "ValidateMissingFile",
+                 {bin, "--validate-config", "--config", "$T/missing.yaml"},
                  {"$T/missing.yaml: file not found"}});
     c.push_back({n + "Directory", {bin, "--config", "$T/dir.yaml"}, {"$T/dir.yaml", "directory"}});
     c.push_back({n + "Unreadable", {bin, "--config", "$T/noread.yaml"}, {"$T/noread.yaml", "ermission denied"}, true});
-    c.push_back({n + "InLockedDir", {bin, "--validate-config", "--config", "$T/locked/inside.yaml"},
-                 {"$T/locked/inside.yaml", "ermission denied"}, true});
+    c.push_back({n + "InLockedDir",
+                 {bin, "--validate-config", "--config", "$T/locked/inside.yaml"},
+                 {"$T/locked/inside.yaml", "ermission denied"},
+                 true});
     c.push_back({n + "ProcMem", {bin, "--config", "/proc/self/mem"}, {"/proc/self/mem", "cannot read"}});
     c.push_back({n + "Garbage", {bin, "--config", "$T/garbage.bin"}, {"$T/garbage.bin", "not a text file"}});
-    c.push_back({n + "GarbageText", {bin, "--validate-config", "--config", "$T/garbage_text.yaml"},
-                 {"$T/garbage_text.yaml:"}});
+    c.push_back(
+        {n + "GarbageText", {bin, "--validate-config", "--config", "$T/garbage_text.yaml"}, {"$T/garbage_text.yaml:"}});
     c.push_back({n + "Empty", {bin, "--config", "$T/empty.yaml"}, {"$T/empty.yaml", "empty"}});
-    c.push_back({n + "NotAMapping", {bin, "--config", "$T/not_a_mapping.yaml"},
+    c.push_back({n + "NotAMapping",
+                 {bin, "--config", "$T/not_a_mapping.yaml"},
                  {"$T/not_a_mapping.yaml:1:1", "top level must be a YAML mapping"}});
-    c.push_back({n + "SyntaxError", {bin, "--config", "$S/tests/data/config/bad_syntax.yaml"},
+    c.push_back({n + "SyntaxError",
+                 {bin, "--config", "$S/tests/data/config/bad_syntax.yaml"},
                  {"bad_syntax.yaml:", "YAML syntax error"}});
-    c.push_back({n + "OutOfRange", {bin, "--validate-config", "--config", "$T/domain_999.yaml"},
+    c.push_back({n + "OutOfRange",
+                 {bin, "--validate-config", "--config", "$T/domain_999.yaml"},
                  {"$T/domain_999.yaml:2:14: dds.domain_id: must be an integer in [0, 232], got 999"}});
-    c.push_back({n + "LaunchFileAsConfig", {bin, "--config", "$S/config/demo.yaml"}, {"demo.yaml:", "launch: unknown key"}});
+    c.push_back(
+        {n + "LaunchFileAsConfig", {bin, "--config", "$S/config/demo.yaml"}, {"demo.yaml:", "launch: unknown key"}});
     c.push_back({n + "UnknownOption", {bin, "--config", "$S/config/demo.yaml", "--colour"}, {"--colour"}});
     c.push_back({n + "ExtraArgument", {bin, "--config", "$S/config/demo.yaml", "extra"}, {"extra"}});
     c.push_back({n + "TwoConfigs", {bin, "--config", "$T/missing.yaml", "--config", "$T/other.yaml"}, {"--config"}});
-    c.push_back({n + "ValidateWithValue", {bin, "--config", "$S/config/demo.yaml", "--validate-config=maybe"},
+    c.push_back({n + "ValidateWithValue",
+                 {bin, "--config", "$S/config/demo.yaml", "--validate-config=maybe"},
                  {"--validate-config"}});
   }
   return c;
@@ -573,7 +650,8 @@ TEST_P(Cases, ExitsTwoNamingTheProblem) {
   EXPECT_EQ(r.exit_code.value_or(-1), 2) << command << "\nstdout:\n" << r.out << "\nstderr:\n" << r.err;
   for (const auto& fragment : c.expect) {
     EXPECT_NE(r.err.find(expand(fragment)), std::string::npos)
-        << command << "\nstderr lacks: " << expand(fragment) << "\nstderr:\n" << r.err;
+        << command << "\nstderr lacks: " << expand(fragment) << "\nstderr:\n"
+        << r.err;
   }
   // A message, not a flood or a stack trace: bounded, and nothing from a sanitizer.
   EXPECT_LT(r.err.size(), 8000u) << command;

@@ -28,11 +28,10 @@
 #include <string.h>
 #include <time.h>
 
-#include "dds/dds.h"
-
 #include "OwnShipState.h"
 #include "StabilityStatus.h"
 #include "WaveEstimate.h"
+#include "dds/dds.h"
 
 #define MAX_SAMPLES 32
 #define BURST 10000
@@ -78,7 +77,8 @@ static dds_entity_t endpoint(dds_entity_t participant, const dds_topic_descripto
   dds_qset_durability(q, transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, depth);
   if (deadline_ms > 0) dds_qset_deadline(q, DDS_MSECS(deadline_ms));
-  dds_entity_t e = reader ? dds_create_reader(participant, topic, q, NULL) : dds_create_writer(participant, topic, q, NULL);
+  dds_entity_t e =
+      reader ? dds_create_reader(participant, topic, q, NULL) : dds_create_writer(participant, topic, q, NULL);
   dds_delete_qos(q);
   return check_entity(reader ? "create reader" : "create writer", e);
 }
@@ -139,7 +139,9 @@ static bool until_assessed(dds_entity_t own, dds_entity_t wave, dds_entity_t sta
     if (n > 0) dds_return_loan(status, buf, n);
     dds_sleepfor(DDS_MSECS(100));
   }
-  if (!ok) fprintf(stderr, "FAIL: no assessed StabilityStatus with heel 12 within %.0f s; last reason \"%s\"\n", timeout_s, last_reason);
+  if (!ok)
+    fprintf(stderr, "FAIL: no assessed StabilityStatus with heel 12 within %.0f s; last reason \"%s\"\n", timeout_s,
+            last_reason);
   return ok;
 }
 
@@ -164,7 +166,8 @@ int main(int argc, char **argv) {
     return 2;
   }
   check_entity("create domain", dds_create_domain((dds_domainid_t)domain, kLoopbackConfig));
-  dds_entity_t participant = check_entity("create participant", dds_create_participant((dds_domainid_t)domain, NULL, NULL));
+  dds_entity_t participant =
+      check_entity("create participant", dds_create_participant((dds_domainid_t)domain, NULL, NULL));
   dds_entity_t own = endpoint(participant, &shipauto_OwnShipState_desc, "OwnShipState", false, false, 100, 200);
   dds_entity_t wave = endpoint(participant, &shipauto_WaveEstimate_desc, "WaveEstimate", false, true, 100, 500);
   dds_entity_t status = endpoint(participant, &shipauto_StabilityStatus_desc, "StabilityStatus", true, true, 1, 1000);
@@ -229,7 +232,8 @@ int main(int argc, char **argv) {
       if (bad_wave[i].status > shipauto_WAVE_LOST) {
         /* Cyclone's serializer checks enum values: an undeclared one cannot be written. */
         const dds_return_t rc = dds_write(wave, &bad_wave[i]);
-        if (round == 0) printf("WaveEstimate with status %d: dds_write %s\n", (int)bad_wave[i].status, dds_strretcode(rc));
+        if (round == 0)
+          printf("WaveEstimate with status %d: dds_write %s\n", (int)bad_wave[i].status, dds_strretcode(rc));
         continue;
       }
       put(wave, &bad_wave[i]);

@@ -75,8 +75,7 @@ std::string service_config(const std::string& dir, const std::string& file, int 
   return path;
 }
 
-config::TopicSettings topic(const std::string& name, int depth, bool transient_local = false,
-                            double deadline_ms = 0) {
+config::TopicSettings topic(const std::string& name, int depth, bool transient_local = false, double deadline_ms = 0) {
   config::TopicSettings t;
   t.name = name;
   t.depth = depth;
@@ -92,8 +91,8 @@ class RawWriter {
   RawWriter(dds::Participant& participant, const config::TopicSettings& settings, const std::string& type_name)
       : participant_(participant), listener_(settings.name) {
     fdds::Topic* t = participant.topic(settings.name, fdds::TypeSupport(new recorder::RawType(type_name, true)));
-    writer_ = participant.publisher()->create_datawriter(t, dds::writer_qos(settings), &listener_,
-                                                         fdds::StatusMask::all());
+    writer_ =
+        participant.publisher()->create_datawriter(t, dds::writer_qos(settings), &listener_, fdds::StatusMask::all());
     if (writer_ == nullptr) throw std::runtime_error("cannot create a raw writer on " + settings.name);
   }
   ~RawWriter() { participant_.publisher()->delete_datawriter(writer_); }
@@ -104,8 +103,8 @@ class RawWriter {
   }
   int matched() const { return listener_.counters().matched_readers.load(); }
   bool acknowledged(std::chrono::seconds timeout) {
-    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(timeout.count()), 0)) ==
-           ReturnCode_t::RETCODE_OK;
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(timeout.count()),
+                                                                            0)) == ReturnCode_t::RETCODE_OK;
   }
 
  private:
@@ -140,7 +139,7 @@ std::vector<std::vector<std::uint8_t>> garbage(const std::vector<std::uint8_t>& 
     b[2] = b[3] = 0;
     out.push_back(b);
   }
-  out.push_back({0x00, 0x07, 0x00, 0x00, 1, 2, 3, 4, 5, 6, 7, 8});  // unknown encapsulation kind
+  out.push_back({0x00, 0x07, 0x00, 0x00, 1, 2, 3, 4, 5, 6, 7, 8});               // unknown encapsulation kind
   out.push_back({0x00, 0x01, 0x00, 0x00, 0xff, 0xff, 0xff, 0xff, 'a', 'b', 0});  // string length 4 GiB
   out.push_back({0x00, 0x01, 0x00, 0x00, 0x00, 0x00, 0x10, 0x00, 'a', 'b', 0});  // 1 MiB string, 3 bytes here
   for (std::size_t n = 4; n < valid.size(); n += 3) out.emplace_back(valid.begin(), valid.begin() + n);
@@ -268,8 +267,9 @@ TEST(DdsBadInput, WaveEstimatorDropsCountsAndKeepsEstimating) {
   constexpr int kDomain = 220;
   const std::string dir = make_temp_dir("badinput-estimator");
   const auto started = Clock::now();
-  Process estimator({kBin + "/shipauto-wave-estimator", "--config", service_config(dir, "wave_estimator.yaml", kDomain)},
-                    dir + "/estimator.log");
+  Process estimator(
+      {kBin + "/shipauto-wave-estimator", "--config", service_config(dir, "wave_estimator.yaml", kDomain)},
+      dir + "/estimator.log");
   config::DdsSettings dds;
   dds.domain_id = kDomain;
   dds::Participant participant(dds, "badinput-test");
@@ -407,9 +407,9 @@ TEST(DdsBadInput, StabilityMonitorDropsCountsAndKeepsAssessing) {
   constexpr int kDomain = 221;
   const std::string dir = make_temp_dir("badinput-monitor");
   const auto started = Clock::now();
-  Process monitor({kBin + "/shipauto-stability-monitor", "--config",
-                   service_config(dir, "stability_monitor.yaml", kDomain)},
-                  dir + "/monitor.log");
+  Process monitor(
+      {kBin + "/shipauto-stability-monitor", "--config", service_config(dir, "stability_monitor.yaml", kDomain)},
+      dir + "/monitor.log");
   config::DdsSettings dds;
   dds.domain_id = kDomain;
   dds::Participant participant(dds, "badinput-test");
@@ -427,7 +427,8 @@ TEST(DdsBadInput, StabilityMonitorDropsCountsAndKeepsAssessing) {
 
   StabilityStatus last;
   // Publishes (valid own ship always, valid wave when `wave`) until `until(status)` holds.
-  const auto run = [&](std::chrono::milliseconds duration, bool wave, const std::function<bool(const StabilityStatus&)>& until) {
+  const auto run = [&](std::chrono::milliseconds duration, bool wave,
+                       const std::function<bool(const StabilityStatus&)>& until) {
     const auto end = Clock::now() + duration;
     while (Clock::now() < end) {
       own.write(own_ship(utc_now_ns()));
@@ -505,10 +506,11 @@ TEST(DdsBadInput, StabilityMonitorDropsCountsAndKeepsAssessing) {
     waves.write(w);
     statuses.take([&](const StabilityStatus& st, const auto&) {
       last = st;
-      stale_by_rejection = stale_by_rejection ||
-                           (!st.inputs_fresh() && st.reason().find("stale input: WaveEstimate (") != std::string::npos &&
-                            st.reason().find("rejected since the last accepted one; last: WaveEstimate.wavelength_m") !=
-                                std::string::npos);
+      stale_by_rejection =
+          stale_by_rejection ||
+          (!st.inputs_fresh() && st.reason().find("stale input: WaveEstimate (") != std::string::npos &&
+           st.reason().find("rejected since the last accepted one; last: WaveEstimate.wavelength_m") !=
+               std::string::npos);
     });
     std::this_thread::sleep_for(100ms);
   }
@@ -529,18 +531,31 @@ TEST(DdsBadInput, StabilityMonitorDropsCountsAndKeepsAssessing) {
   ASSERT_TRUE(monitor.running()) << monitor.log();
   EXPECT_TRUE(run(5s, true, fresh_and_assessed)) << "no assessed status after the bad input: " << last.reason();
   EXPECT_TRUE(another_status_line(monitor)) << monitor.log();
-  expect_survived_and_counted(
-      monitor, started, static_cast<long long>(bad.size() + bad_own.size()),
-      {"WaveEstimate.amplitude_m not finite", "WaveEstimate.wavelength_m not finite", "WaveEstimate.phase_rad not finite",
-       "WaveEstimate.celerity_mps not finite", "WaveEstimate.quality out of range",
-       "WaveEstimate.relative_heading_deg out of range", "WaveEstimate.status unknown value",
-       "WaveEstimate.wavelength_m out of range", "WaveEstimate.amplitude_m out of range",
-       "WaveEstimate.encounter_period_s out of range", "WaveEstimate.encounter_frequency_radps out of range",
-       "WaveEstimate.vessel_id empty", "WaveEstimate.vessel_id too long", "WaveEstimate.reason too long",
-       "WaveEstimate.stamp_ns not positive", "WaveEstimate.stamp_ns in the future",
-       "WaveEstimate.source_stamp_ns negative", "OwnShipState.heel_deg not finite", "OwnShipState.heel_deg out of range",
-       "OwnShipState.draft_m out of range", "OwnShipState.speed_mps out of range", "OwnShipState.vessel_id empty",
-       "OwnShipState.vessel_id too long", "OwnShipState.stamp_ns in the future"});
+  expect_survived_and_counted(monitor, started, static_cast<long long>(bad.size() + bad_own.size()),
+                              {"WaveEstimate.amplitude_m not finite",
+                               "WaveEstimate.wavelength_m not finite",
+                               "WaveEstimate.phase_rad not finite",
+                               "WaveEstimate.celerity_mps not finite",
+                               "WaveEstimate.quality out of range",
+                               "WaveEstimate.relative_heading_deg out of range",
+                               "WaveEstimate.status unknown value",
+                               "WaveEstimate.wavelength_m out of range",
+                               "WaveEstimate.amplitude_m out of range",
+                               "WaveEstimate.encounter_period_s out of range",
+                               "WaveEstimate.encounter_frequency_radps out of range",
+                               "WaveEstimate.vessel_id empty",
+                               "WaveEstimate.vessel_id too long",
+                               "WaveEstimate.reason too long",
+                               "WaveEstimate.stamp_ns not positive",
+                               "WaveEstimate.stamp_ns in the future",
+                               "WaveEstimate.source_stamp_ns negative",
+                               "OwnShipState.heel_deg not finite",
+                               "OwnShipState.heel_deg out of range",
+                               "OwnShipState.draft_m out of range",
+                               "OwnShipState.speed_mps out of range",
+                               "OwnShipState.vessel_id empty",
+                               "OwnShipState.vessel_id too long",
+                               "OwnShipState.stamp_ns in the future"});
 }
 
 // ---------------------------------------------------------------- return planner ----
@@ -685,17 +700,32 @@ TEST(DdsBadInput, ReturnPlannerDropsCountsAndKeepsPlanning) {
   // The flood of target ids beyond the reader's 64 instances: refused by Fast DDS, counted.
   EXPECT_NE(planner.log().find("more rejected by the DDS readers (resource limits)"), std::string::npos)
       << planner.log();
-  expect_survived_and_counted(
-      planner, started, static_cast<long long>(bad_own.size() + bad_targets.size() + bad_tracks.size()),
-      {"OwnShipState.x_m not finite", "OwnShipState.y_m not finite", "OwnShipState.course_deg not finite",
-       "OwnShipState.course_deg out of range", "OwnShipState.speed_mps out of range",
-       "OwnShipState.rate_of_turn_dps out of range", "OwnShipState.x_m out of range", "OwnShipState.vessel_id empty",
-       "OwnShipState.vessel_id too long", "OwnShipState.stamp_ns not positive", "OwnShipState.stamp_ns in the future",
-       "TargetTrack.target_id empty", "TargetTrack.target_id has a control character", "TargetTrack.target_id too long",
-       "TargetTrack.x_m out of range", "TargetTrack.speed_mps out of range", "TargetTrack.rate_of_turn_dps out of range",
-       "TargetTrack.course_deg not finite", "TargetTrack.stamp_ns not positive", "ProgrammedTrack.course_deg not finite",
-       "ProgrammedTrack.course_deg out of range", "ProgrammedTrack.x_m not finite", "ProgrammedTrack.vessel_id too long",
-       "ProgrammedTrack.stamp_ns not positive"});
+  expect_survived_and_counted(planner, started,
+                              static_cast<long long>(bad_own.size() + bad_targets.size() + bad_tracks.size()),
+                              {"OwnShipState.x_m not finite",
+                               "OwnShipState.y_m not finite",
+                               "OwnShipState.course_deg not finite",
+                               "OwnShipState.course_deg out of range",
+                               "OwnShipState.speed_mps out of range",
+                               "OwnShipState.rate_of_turn_dps out of range",
+                               "OwnShipState.x_m out of range",
+                               "OwnShipState.vessel_id empty",
+                               "OwnShipState.vessel_id too long",
+                               "OwnShipState.stamp_ns not positive",
+                               "OwnShipState.stamp_ns in the future",
+                               "TargetTrack.target_id empty",
+                               "TargetTrack.target_id has a control character",
+                               "TargetTrack.target_id too long",
+                               "TargetTrack.x_m out of range",
+                               "TargetTrack.speed_mps out of range",
+                               "TargetTrack.rate_of_turn_dps out of range",
+                               "TargetTrack.course_deg not finite",
+                               "TargetTrack.stamp_ns not positive",
+                               "ProgrammedTrack.course_deg not finite",
+                               "ProgrammedTrack.course_deg out of range",
+                               "ProgrammedTrack.x_m not finite",
+                               "ProgrammedTrack.vessel_id too long",
+                               "ProgrammedTrack.stamp_ns not positive"});
 }
 
 // Cyclone DDS writes bad samples of our types (NaN, ±inf, out of range, empty and 1 MB key
@@ -708,9 +738,9 @@ TEST(DdsBadInput, CycloneBadSamplesToTheStabilityMonitor) {
   constexpr int kDomain = 225;
   const std::string dir = make_temp_dir("badinput-cyclone");
   const auto started = Clock::now();
-  Process monitor({kBin + "/shipauto-stability-monitor", "--config",
-                   service_config(dir, "stability_monitor.yaml", kDomain, true)},
-                  dir + "/monitor.log");
+  Process monitor(
+      {kBin + "/shipauto-stability-monitor", "--config", service_config(dir, "stability_monitor.yaml", kDomain, true)},
+      dir + "/monitor.log");
   Process cyclone({SHIPAUTO_CYCLONE_BADINPUT, "--domain", std::to_string(kDomain), "--timeout-s", "60"},
                   dir + "/cyclone.log");
   const auto rc = cyclone.wait(90s);
@@ -724,9 +754,10 @@ TEST(DdsBadInput, CycloneBadSamplesToTheStabilityMonitor) {
       {"OwnShipState.heel_deg not finite", "OwnShipState.heel_deg out of range", "OwnShipState.draft_m out of range",
        "OwnShipState.speed_mps out of range", "OwnShipState.vessel_id empty", "OwnShipState.vessel_id too long",
        "OwnShipState.stamp_ns not positive", "OwnShipState.stamp_ns in the future",
-       "WaveEstimate.wavelength_m not finite", "WaveEstimate.phase_rad not finite", "WaveEstimate.amplitude_m not finite",
-       "WaveEstimate.quality out of range", "WaveEstimate.wavelength_m out of range",
-       "WaveEstimate.amplitude_m out of range", "WaveEstimate.reason too long", "WaveEstimate.vessel_id too long"});
+       "WaveEstimate.wavelength_m not finite", "WaveEstimate.phase_rad not finite",
+       "WaveEstimate.amplitude_m not finite", "WaveEstimate.quality out of range",
+       "WaveEstimate.wavelength_m out of range", "WaveEstimate.amplitude_m out of range",
+       "WaveEstimate.reason too long", "WaveEstimate.vessel_id too long"});
   // An undeclared enum value: Cyclone refuses to serialize it (the Fast DDS test sends one).
   EXPECT_NE(log.find("WaveEstimate with status 7: dds_write"), std::string::npos) << log;
 #endif
@@ -736,9 +767,9 @@ TEST(DdsBadInput, CycloneBadSamplesToTheStabilityMonitor) {
 
 struct StoredCounts {
   long long samples = -1;
-  long long big = -1;  // payloads of at least 1 MiB
-  long long dropped = 0;  // by the storage (buffer full)
-  long long gaps = 0;     // missing by sequence number (replaced in the reader's history)
+  long long big = -1;      // payloads of at least 1 MiB
+  long long dropped = 0;   // by the storage (buffer full)
+  long long gaps = 0;      // missing by sequence number (replaced in the reader's history)
   bool big_exact = false;  // the first payload of 1 MiB equals kMegaPayload
 };
 
@@ -797,8 +828,9 @@ void record_garbage(int domain, double max_buffer_mb, bool expect_all) {
   // A reader history deep enough for the whole burst: nothing is replaced before it is
   // taken, so what is not stored was dropped by the storage (and counted).
   EXPECT_TRUE(replace_all(text, "depth: 1000 ", "depth: 20000 "));
-  EXPECT_TRUE(replace_all(text, "allow: [{topic: \"*\", type: \"shipauto::*\"}]",
-                          "allow: [{topic: \"*\", type: \"shipauto::*\"}, {topic: \"Garbage\", type: \"badinput::*\"}]"));
+  EXPECT_TRUE(
+      replace_all(text, "allow: [{topic: \"*\", type: \"shipauto::*\"}]",
+                  "allow: [{topic: \"*\", type: \"shipauto::*\"}, {topic: \"Garbage\", type: \"badinput::*\"}]"));
   write_file(config_path, text);
   const auto started = Clock::now();
   Process recorder({kBin + "/shipauto-recorder", "--config", config_path}, dir + "/recorder.log");
@@ -834,14 +866,17 @@ void record_garbage(int domain, double max_buffer_mb, bool expect_all) {
   }
   // Everything received or counted missing before the recorder is stopped.
   const std::regex status_line("([0-9]+) sample\\(s\\) received, [0-9]+ stored, [0-9]+ dropped, ([0-9]+) missing");
-  ASSERT_TRUE(wait_for(60s, [&] {
-    const std::string log = recorder.log();
-    long long seen = -1;
-    for (std::sregex_iterator it(log.begin(), log.end(), status_line), end; it != end; ++it) {
-      seen = std::stoll((*it)[1]) + std::stoll((*it)[2]);
-    }
-    return seen >= written;
-  })) << "the recorder did not account for every sample\n" << recorder.log();
+  ASSERT_TRUE(wait_for(60s,
+                       [&] {
+                         const std::string log = recorder.log();
+                         long long seen = -1;
+                         for (std::sregex_iterator it(log.begin(), log.end(), status_line), end; it != end; ++it) {
+                           seen = std::stoll((*it)[1]) + std::stoll((*it)[2]);
+                         }
+                         return seen >= written;
+                       }))
+      << "the recorder did not account for every sample\n"
+      << recorder.log();
   // Nothing in flight when the recorder leaves: Fast DDS 2.9.1 (Debian keeps its asserts)
   // can abort in PDP::check_remote_participant_liveliness when a participant that is being
   // removed still sends (seen here with the recorder's acknowledgements of 1 MiB samples).

@@ -27,21 +27,10 @@
 // Domains: 226 (ping-pong), 227 (ddsperf), 228 (elevation -> status), 229 (own -> plan).
 // Exit code 2 on a setup failure; 0 otherwise (a bench reports, the goals are in the table).
 
-#include <fastdds/dds/core/condition/GuardCondition.hpp>
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fmt/format.h>
-#include <spdlog/spdlog.h>
-
 #include <signal.h>
+#include <spdlog/spdlog.h>
 #include <sys/prctl.h>
 #include <time.h>
 #include <unistd.h>
@@ -54,6 +43,16 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstring>
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/TopicDataType.hpp>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -151,7 +150,9 @@ Stats stats_of(std::vector<double> v) {
   s.n = v.size();
   if (v.empty()) return s;
   std::sort(v.begin(), v.end());
-  auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))]; };
+  auto at = [&](double q) {
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+  };
   s.p50 = at(0.50);
   s.p99 = at(0.99);
   s.max = v.back();
@@ -222,20 +223,20 @@ struct Variant {
   std::optional<bool> async;       // publish mode forced (unset: what the QoS says)
   int depth = 0;                   // KEEP_LAST depth (0: the topic's)
   bool keep_all = false;
-  bool zero_delays = false;        // heartbeat/nack response delays 0
+  bool zero_delays = false;  // heartbeat/nack response delays 0
   bool no_intraprocess = false;
-  bool handoff = false;            // answer from an application thread (the services' pattern)
-  bool fixed_type = false;         // the bounded raw type of the same size
-  bool data_sharing = false;       // only with fixed_type (our generated types are unbounded)
-  bool zero_blocking = false;      // reliability max_blocking_time 0
-  bool no_positive_acks = false;   // disable_positive_acks (both sides)
+  bool handoff = false;              // answer from an application thread (the services' pattern)
+  bool fixed_type = false;           // the bounded raw type of the same size
+  bool data_sharing = false;         // only with fixed_type (our generated types are unbounded)
+  bool zero_blocking = false;        // reliability max_blocking_time 0
+  bool no_positive_acks = false;     // disable_positive_acks (both sides)
   std::optional<bool> hb_piggyback;  // forced on/off (unset: what the QoS says)
-  double hb_period_ms = 0;         // writer heartbeatPeriod (0: the QoS's)
-  bool best_effort = false;        // reference only: the issue asks for RELIABLE
+  double hb_period_ms = 0;           // writer heartbeatPeriod (0: the QoS's)
+  bool best_effort = false;          // reference only: the issue asks for RELIABLE
   // The services' output topics (WaveEstimate, StabilityStatus, ReturnPlan) carry a deadline,
   // a liveliness lease and TRANSIENT_LOCAL durability; the inputs measured above do not.
-  double deadline_ms = 0;          // both sides (0: none)
-  double lease_ms = 0;             // AUTOMATIC liveliness lease, both sides (0: infinite)
+  double deadline_ms = 0;  // both sides (0: none)
+  double lease_ms = 0;     // AUTOMATIC liveliness lease, both sides (0: infinite)
   bool transient_local = false;
 };
 
@@ -250,11 +251,13 @@ std::vector<Variant> all_variants() {
   };
   add("fastdds-defaults", "Fast DDS defaults (SHM+UDP, KEEP_LAST 1, reader made reliable)",
       [](Variant& x) { x.fastdds_defaults = true; });
-  add("ours", "common/dds as shipped (participant_qos, writer_qos + apply_writer_settings, reader_qos)", [](Variant&) {});
+  add("ours", "common/dds as shipped (participant_qos, writer_qos + apply_writer_settings, reader_qos)",
+      [](Variant&) {});
   add("ours-handoff", "ours, answered from an app thread woken by the listener", [](Variant& x) { x.handoff = true; });
   add("shm-only", "ours, UDP off (SHM only)", [](Variant& x) { x.udp = false; });
   add("udp-only", "ours, SHM off (UDP only)", [](Variant& x) { x.shm = false; });
-  add("shm-fastdds-sizes", "ours, SHM segment/port queue at Fast DDS's sizes", [](Variant& x) { x.shm_fastdds_sizes = true; });
+  add("shm-fastdds-sizes", "ours, SHM segment/port queue at Fast DDS's sizes",
+      [](Variant& x) { x.shm_fastdds_sizes = true; });
   add("sync", "ours, publish mode SYNCHRONOUS forced", [](Variant& x) { x.async = false; });
   add("async", "ours, publish mode ASYNCHRONOUS", [](Variant& x) { x.async = true; });
   add("depth-1", "ours, KEEP_LAST 1", [](Variant& x) { x.depth = 1; });
@@ -417,7 +420,8 @@ fdds::DataWriterQos variant_writer_qos(const Variant& v, const Kind& k) {
 }
 
 fdds::DataReaderQos variant_reader_qos(const Variant& v, const Kind& k) {
-  fdds::DataReaderQos qos = v.fastdds_defaults ? fdds::DATAREADER_QOS_DEFAULT : shipauto::dds::reader_qos(variant_topic(v, k));
+  fdds::DataReaderQos qos =
+      v.fastdds_defaults ? fdds::DATAREADER_QOS_DEFAULT : shipauto::dds::reader_qos(variant_topic(v, k));
   qos.reliability().kind = v.best_effort ? fdds::BEST_EFFORT_RELIABILITY_QOS : fdds::RELIABLE_RELIABILITY_QOS;
   if (v.fastdds_defaults) return qos;
   apply_common(v, qos);
@@ -449,14 +453,16 @@ class Endpoint : public fdds::DataReaderListener {
     if (p->find_type(type.get_type_name()).empty()) type_.register_type(p);
     auto topic = [&](const std::string& name) {
       fdds::TopicDescription* d = p->lookup_topicdescription(name);
-      return d != nullptr ? static_cast<fdds::Topic*>(d) : p->create_topic(name, type_.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+      return d != nullptr ? static_cast<fdds::Topic*>(d)
+                          : p->create_topic(name, type_.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
     };
     out_topic_ = topic(out);
     in_topic_ = topic(in);
     sample_ = type_->createData();
     writer_ = pub->create_datawriter(out_topic_, wq, nullptr, fdds::StatusMask::none());
     reader_ = sub->create_datareader(in_topic_, rq, this, fdds::StatusMask::data_available());
-    if (writer_ == nullptr || reader_ == nullptr) throw std::runtime_error("cannot create the ping-pong endpoints on " + out);
+    if (writer_ == nullptr || reader_ == nullptr)
+      throw std::runtime_error("cannot create the ping-pong endpoints on " + out);
     if (handoff_) worker_ = std::thread([this] { work(); });
   }
   ~Endpoint() override {
@@ -555,7 +561,8 @@ struct PingParticipant {
   fdds::Subscriber* sub = nullptr;
   PingParticipant(const Variant& v, const std::string& name) {
     set_intraprocess(!v.no_intraprocess);
-    p = fdds::DomainParticipantFactory::get_instance()->create_participant(kPingDomain, variant_participant_qos(v, name));
+    p = fdds::DomainParticipantFactory::get_instance()->create_participant(kPingDomain,
+                                                                           variant_participant_qos(v, name));
     if (p == nullptr) throw std::runtime_error("cannot create the participant");
     pub = p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     sub = p->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -583,10 +590,10 @@ int pong_main(const std::string& variant_name) {
   PingParticipant part(*v, "bench-latency-pong");
   std::vector<std::unique_ptr<Endpoint>> endpoints;
   for (const auto& k : kinds()) {
-    endpoints.push_back(std::make_unique<Endpoint>(
-        part.p, part.pub, part.sub, type_for(*v, k), std::string("LatPong") + k.tag, std::string("LatPing") + k.tag,
-        variant_writer_qos(*v, k), variant_reader_qos(*v, k), v->handoff,
-        [](Endpoint& e, void* sample) { e.write(sample); }));
+    endpoints.push_back(std::make_unique<Endpoint>(part.p, part.pub, part.sub, type_for(*v, k),
+                                                   std::string("LatPong") + k.tag, std::string("LatPing") + k.tag,
+                                                   variant_writer_qos(*v, k), variant_reader_qos(*v, k), v->handoff,
+                                                   [](Endpoint& e, void* sample) { e.write(sample); }));
   }
   std::printf("ready\n");
   std::fflush(stdout);
@@ -628,10 +635,10 @@ class PingRun {
         paced_hz_(paced_hz) {
     rtts_.reserve(static_cast<std::size_t>(total_));
     type_ = type_for(v, k);
-    endpoint_ = std::make_unique<Endpoint>(
-        part.p, part.pub, part.sub, type_, std::string("LatPing") + k.tag, std::string("LatPong") + k.tag,
-        variant_writer_qos(v, k), variant_reader_qos(v, k), v.handoff,
-        [this](Endpoint& e, void* sample) { on_reply(e, sample); });
+    endpoint_ =
+        std::make_unique<Endpoint>(part.p, part.pub, part.sub, type_, std::string("LatPing") + k.tag,
+                                   std::string("LatPong") + k.tag, variant_writer_qos(v, k), variant_reader_qos(v, k),
+                                   v.handoff, [this](Endpoint& e, void* sample) { on_reply(e, sample); });
     if (v.fixed_type) {
       fixed_ = std::make_unique<FixedSample>();
     } else if (std::string(k.tag) == "W") {
@@ -827,7 +834,8 @@ CycloneResult run_ddsperf(const Options& o, std::uint32_t size, int seconds, dou
     return r;
   }
   const std::string dom = std::to_string(kCycloneDomain);
-  const std::string pong_log = o.dir + "/ddsperf-pong.log", ping_log = o.dir + "/ddsperf-ping-" + std::to_string(size) + ".log";
+  const std::string pong_log = o.dir + "/ddsperf-pong.log",
+                    ping_log = o.dir + "/ddsperf-ping-" + std::to_string(size) + ".log";
   auto pong_process = spawn({ddsperf, "-i", dom, "-D", std::to_string(seconds + 10), "pong"}, pong_log);
   Process& pong = *pong_process;
   std::this_thread::sleep_for(300ms);
@@ -845,7 +853,8 @@ CycloneResult run_ddsperf(const Options& o, std::uint32_t size, int seconds, dou
   forget(pong);
   forget(ping);
   // "[pid] 2.005  host:pid size 48 mean 21.8us min 10.9us 50% 12.1us 90% 17.1us 99% 63.7us max 4118.6us cnt 22901"
-  const std::regex line(R"(^\[\d+\]\s+([0-9.]+)\s+\S+\s+size\s+(\d+)\s+mean\s+([0-9.]+)us\s+min\s+([0-9.]+)us\s+50%\s+([0-9.]+)us\s+90%\s+([0-9.]+)us\s+99%\s+([0-9.]+)us\s+max\s+([0-9.]+)us\s+cnt\s+(\d+))");
+  const std::regex line(
+      R"(^\[\d+\]\s+([0-9.]+)\s+\S+\s+size\s+(\d+)\s+mean\s+([0-9.]+)us\s+min\s+([0-9.]+)us\s+50%\s+([0-9.]+)us\s+90%\s+([0-9.]+)us\s+99%\s+([0-9.]+)us\s+max\s+([0-9.]+)us\s+cnt\s+(\d+))");
   std::istringstream in(test::read_file(ping_log));
   std::string text;
   double w = 0, p50 = 0, p99 = 0, mx = 0;
@@ -881,9 +890,9 @@ struct PipelineResult {
   double rate_hz = 0;
   int written = 0;
   Stats latency;
-  int transfers = 0;       // DDS transfers on the measured path (bench -> ... -> bench)
-  int brief_hops = 0;      // the issue's count (service-to-service hops)
-  std::string note;        // "pending keys", failures
+  int transfers = 0;   // DDS transfers on the measured path (bench -> ... -> bench)
+  int brief_hops = 0;  // the issue's count (service-to-service hops)
+  std::string note;    // "pending keys", failures
 };
 
 std::string service_config(const std::string& file, int domain, const std::string& section,
@@ -1067,8 +1076,10 @@ std::vector<PipelineResult> run_wave_pipeline(const Options& o, const std::vecto
   std::string note;
   std::unique_ptr<Process> estimator, monitor;
   try {
-    const std::string est_cfg = service_config("wave_estimator.yaml", kWaveDomain, "estimator", "publish_on_sample: true", o.dir);
-    const std::string mon_cfg = service_config("stability_monitor.yaml", kWaveDomain, "monitor", "publish_on_input: true", o.dir);
+    const std::string est_cfg =
+        service_config("wave_estimator.yaml", kWaveDomain, "estimator", "publish_on_sample: true", o.dir);
+    const std::string mon_cfg =
+        service_config("stability_monitor.yaml", kWaveDomain, "monitor", "publish_on_input: true", o.dir);
     estimator = start_service(SHIPAUTO_BINARY_DIR "/bin/shipauto-wave-estimator", est_cfg, o.dir + "/estimator.log",
                               "publish_on_sample", note);
     if (!estimator) return fail(note);
@@ -1080,7 +1091,8 @@ std::vector<PipelineResult> run_wave_pipeline(const Options& o, const std::vecto
   }
 
   shipauto::dds::Participant participant(bench_dds(kWaveDomain), "bench-latency-wave");
-  shipauto::dds::Writer<shipauto::WaveElevationPubSubType> elevation_writer(participant, topic("WaveElevation", false, 20));
+  shipauto::dds::Writer<shipauto::WaveElevationPubSubType> elevation_writer(participant,
+                                                                            topic("WaveElevation", false, 20));
   // The monitor requests a 500 ms deadline on OwnShipState: offer it (written at 10 Hz).
   config::TopicSettings own_topic = topic("OwnShipState", false, 5);
   own_topic.deadline_ms = 500;
@@ -1094,7 +1106,8 @@ std::vector<PipelineResult> run_wave_pipeline(const Options& o, const std::vecto
   status_reader = std::make_unique<shipauto::dds::Reader<shipauto::StabilityStatusPubSubType>>(
       participant, topic("StabilityStatus", false, 100), [&] {
         if (!readers_ready) return;
-        status_reader->take([&](const shipauto::StabilityStatus& s, const auto&) { arrivals.arrive(s.source_stamp_ns()); });
+        status_reader->take(
+            [&](const shipauto::StabilityStatus& s, const auto&) { arrivals.arrive(s.source_stamp_ns()); });
       });
   estimate_reader = std::make_unique<shipauto::dds::Reader<shipauto::WaveEstimatePubSubType>>(
       participant, topic("WaveEstimate", false, 100), [&] {
@@ -1106,7 +1119,8 @@ std::vector<PipelineResult> run_wave_pipeline(const Options& o, const std::vecto
       });
   readers_ready = true;
   const auto t_match = Clock::now();
-  while ((elevation_writer.counters().matched_readers.load() < 1 || status_reader->counters().matched_writers.load() < 1) &&
+  while ((elevation_writer.counters().matched_readers.load() < 1 ||
+          status_reader->counters().matched_writers.load() < 1) &&
          seconds_since(t_match) < 20) {
     std::this_thread::sleep_for(20ms);
   }
@@ -1156,7 +1170,8 @@ std::vector<PipelineResult> run_wave_pipeline(const Options& o, const std::vecto
   for (const auto& [rate, n] : runs) {
     arrivals.clear();
     estimate_arrivals.clear();
-    const int own_every = std::max(1, static_cast<int>(rate / 10));  // OwnShipState at 10 Hz (the monitor's deadline is 500 ms)
+    const int own_every =
+        std::max(1, static_cast<int>(rate / 10));  // OwnShipState at 10 Hz (the monitor's deadline is 500 ms)
     paced_inputs(rate, n, last_stamp, [&](int i, std::int64_t stamp) {
       write_elevation(stamp, true);
       if (i % own_every == own_every - 1) own_writer.write(own_at(utc_ns()));
@@ -1183,7 +1198,8 @@ std::vector<PipelineResult> run_plan_pipeline(const Options& o, const std::vecto
   std::string note;
   std::unique_ptr<Process> planner;
   try {
-    const std::string cfg = service_config("return_planner.yaml", kPlanDomain, "planner", "replan_on_input: true", o.dir);
+    const std::string cfg =
+        service_config("return_planner.yaml", kPlanDomain, "planner", "replan_on_input: true", o.dir);
     planner = start_service(SHIPAUTO_BINARY_DIR "/bin/shipauto-return-planner", cfg, o.dir + "/planner.log",
                             "replan_on_input", note);
     if (!planner) return fail(note);
@@ -1193,7 +1209,8 @@ std::vector<PipelineResult> run_plan_pipeline(const Options& o, const std::vecto
   shipauto::dds::Participant participant(bench_dds(kPlanDomain), "bench-latency-plan");
   shipauto::dds::Writer<shipauto::OwnShipStatePubSubType> own_writer(participant, topic("OwnShipState", false, 5));
   shipauto::dds::Writer<shipauto::TargetTrackPubSubType> target_writer(participant, topic("TargetTrack", false, 5));
-  shipauto::dds::Writer<shipauto::ProgrammedTrackPubSubType> track_writer(participant, topic("ProgrammedTrack", true, 1));
+  shipauto::dds::Writer<shipauto::ProgrammedTrackPubSubType> track_writer(participant,
+                                                                          topic("ProgrammedTrack", true, 1));
   Arrivals arrivals;
   std::unique_ptr<shipauto::dds::Reader<shipauto::ReturnPlanPubSubType>> plan_reader;
   std::atomic<bool> ready{false};
@@ -1272,7 +1289,8 @@ void print_pipeline(const std::vector<PipelineResult>& results, const std::map<s
   };
   for (const auto& r : results) {
     if (r.latency.n == 0) {
-      std::printf("  %-40s %4.0f Hz %6d  %s\n", r.path.c_str(), r.rate_hz, r.written, r.note.empty() ? "no data" : r.note.c_str());
+      std::printf("  %-40s %4.0f Hz %6d  %s\n", r.path.c_str(), r.rate_hz, r.written,
+                  r.note.empty() ? "no data" : r.note.c_str());
       continue;
     }
     const std::string input = r.path.find("WaveElevation") != std::string::npos ? "WaveElevation" : "OwnShipState";
@@ -1285,11 +1303,13 @@ void print_pipeline(const std::vector<PipelineResult>& results, const std::map<s
                 minus_b2b, minus, minus_brief,
                 std::isnan(minus) ? "(no hop figure)" : (minus <= 200 ? "goal met" : "goal NOT met"), r.note.c_str());
   }
-  std::printf("  hops: DDS transfers on the measured path, bench -> service(s) -> bench; p99-hops charges each at the\n"
-              "  one-hop p99 of 'ours' paced at the same rate (a2), (b2b) at the back-to-back one (a), (br) charges\n"
-              "  only the brief's count (2 and 1) at the paced one. Goal: p99-hops <= 200 us.\n");
-  std::printf("  the services' own time, from Fast DDS receiving the input to the output written (both rates and\n"
-              "  the warm-up; their stop lines):\n");
+  std::printf(
+      "  hops: DDS transfers on the measured path, bench -> service(s) -> bench; p99-hops charges each at the\n"
+      "  one-hop p99 of 'ours' paced at the same rate (a2), (b2b) at the back-to-back one (a), (br) charges\n"
+      "  only the brief's count (2 and 1) at the paced one. Goal: p99-hops <= 200 us.\n");
+  std::printf(
+      "  the services' own time, from Fast DDS receiving the input to the output written (both rates and\n"
+      "  the warm-up; their stop lines):\n");
   for (const auto& line : g_processing_lines) std::printf("    %s\n", line.c_str());
   std::fflush(stdout);
 }
@@ -1331,7 +1351,8 @@ int main(int argc, char** argv) {
       return usage();
     }
   }
-  if (!o.only.empty() && o.only != "raw" && o.only != "levers" && o.only != "cyclone" && o.only != "pipeline") return usage();
+  if (!o.only.empty() && o.only != "raw" && o.only != "levers" && o.only != "cyclone" && o.only != "pipeline")
+    return usage();
   if (o.quick) {
     o.round_trips = std::min(o.round_trips, 2000);
     o.pipeline_scale = std::min(o.pipeline_scale, 0.1);
@@ -1393,8 +1414,8 @@ int main(int argc, char** argv) {
                                cdr_size<shipauto::OwnShipStatePubSubType>(own_sample())}) {
       cyclone.push_back(run_ddsperf(o, size, seconds));
     }
-    std::printf("  %-20s %5s %9s %9s %9s %10s %10s %s\n", "ddsperf", "bytes", "RTT p50", "RTT p99", "RTT max", "hop p50",
-                "hop p99", "round trips");
+    std::printf("  %-20s %5s %9s %9s %9s %10s %10s %s\n", "ddsperf", "bytes", "RTT p50", "RTT p99", "RTT max",
+                "hop p50", "hop p99", "round trips");
     for (const auto& c : cyclone) {
       if (!c.error.empty()) {
         std::printf("  %-20s %5u  FAILED: %s\n", "ping/pong", c.size, c.error.c_str());
@@ -1411,8 +1432,9 @@ int main(int argc, char** argv) {
         const auto it = ours_hop.find(ks[i].label);
         if (it == ours_hop.end() || !cyclone[i].error.empty()) continue;
         const double ratio = it->second.p50 / cyclone[i].rtt.p50;
-        std::printf("    %-14s ours %.1f us / Cyclone %.1f us = %.2fx (p99 %.2fx): %s\n", ks[i].label, it->second.p50 / 2,
-                    cyclone[i].rtt.p50 / 2, ratio, it->second.p99 / cyclone[i].rtt.p99, ratio <= 1.5 ? "met" : "NOT met");
+        std::printf("    %-14s ours %.1f us / Cyclone %.1f us = %.2fx (p99 %.2fx): %s\n", ks[i].label,
+                    it->second.p50 / 2, cyclone[i].rtt.p50 / 2, ratio, it->second.p99 / cyclone[i].rtt.p99,
+                    ratio <= 1.5 ? "met" : "NOT met");
       }
     }
   }
@@ -1427,8 +1449,8 @@ int main(int argc, char** argv) {
     for (const auto& r : paced) {
       if (r.error.empty()) paced_hop[fmt::format("{}@{:g}", r.kind, r.paced_hz)] = r.rtt;
     }
-    std::printf("  %-20s %5s %9s %9s %9s %10s %10s %s\n", "ddsperf", "bytes", "RTT p50", "RTT p99", "RTT max", "hop p50",
-                "hop p99", "round trips (per-second statistics, count-weighted)");
+    std::printf("  %-20s %5s %9s %9s %9s %10s %10s %s\n", "ddsperf", "bytes", "RTT p50", "RTT p99", "RTT max",
+                "hop p50", "hop p99", "round trips (per-second statistics, count-weighted)");
     for (const double hz : {10.0, 100.0}) {
       for (std::uint32_t size : {cdr_size<shipauto::WaveElevationPubSubType>(wave_sample()),
                                  cdr_size<shipauto::OwnShipStatePubSubType>(own_sample())}) {

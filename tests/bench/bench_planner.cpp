@@ -39,8 +39,8 @@ std::vector<ShipState> targets(int n, bool near) {
     const double bearing = deg(360.0 * i / n + 7.0);
     if (near) {
       const double range = 15000 + 5000.0 * ((i * 37) % 100) / 100.0;
-      t.push_back({2500 + range * std::sin(bearing), range * std::cos(bearing), 0.0, 7.5,
-                   (i % 5 == 0) ? deg(0.002) : 0.0});
+      t.push_back(
+          {2500 + range * std::sin(bearing), range * std::cos(bearing), 0.0, 7.5, (i % 5 == 0) ? deg(0.002) : 0.0});
     } else {
       const double range = 80000 + 40000.0 * ((i * 37) % 100) / 100.0;
       t.push_back({range * std::sin(bearing), range * std::cos(bearing), deg((i * 53) % 360), 3.0 + (i % 8),
@@ -100,8 +100,10 @@ double naive_trial(const PlannerSettings& st, const ShipState& own, const ShipSt
     const double u = rudder(t);
     const YawState mid = dyn.propagate(s, u, half);
     const YawState end = dyn.propagate(mid, u, half);
-    x += own.speed_mps * st.dt_s / 6.0 * (std::sin(s.heading_rad) + 4.0 * std::sin(mid.heading_rad) + std::sin(end.heading_rad));
-    y += own.speed_mps * st.dt_s / 6.0 * (std::cos(s.heading_rad) + 4.0 * std::cos(mid.heading_rad) + std::cos(end.heading_rad));
+    x += own.speed_mps * st.dt_s / 6.0 *
+         (std::sin(s.heading_rad) + 4.0 * std::sin(mid.heading_rad) + std::sin(end.heading_rad));
+    y += own.speed_mps * st.dt_s / 6.0 *
+         (std::cos(s.heading_rad) + 4.0 * std::cos(mid.heading_rad) + std::cos(end.heading_rad));
     s = end;
     const ShipState tg = advance_ship(target, t + st.dt_s);
     min_d = std::min(min_d, std::hypot(tg.x_m - x, tg.y_m - y));
@@ -134,8 +136,8 @@ int main() {
   const ShipState own{2500, 0, 0, 7.5};
   const Track track{0, 0, 0};
   PlannerSettings st;  // Δt = 1 s, horizon 1800 s, L_d 1852 m, type-3 step 60 s
-  std::printf("bench_planner: full plan (types 1, 2, 3 tried), dt %.0f s, horizon %.0f s, L_d %.0f m\n",
-              st.dt_s, st.horizon_s, st.safe_distance_m);
+  std::printf("bench_planner: full plan (types 1, 2, 3 tried), dt %.0f s, horizon %.0f s, L_d %.0f m\n", st.dt_s,
+              st.horizon_s, st.safe_distance_m);
 
   bool sane = true;
   const int counts[] = {1, 10, 100};
@@ -161,8 +163,8 @@ int main() {
     std::printf("%s extra targets (%s):\n", near ? "near" : "far",
                 near ? "15-20 km, not ruled out: every target simulated in every trial"
                      : "80-120 km, ruled out by the speed bound");
-    std::printf("%8s %8s %8s %14s %14s %12s %16s\n", "targets", "type", "trials", "ms/plan", "ms/trial",
-                "ratio vs 1", "naive trials");
+    std::printf("%8s %8s %8s %14s %14s %12s %16s\n", "targets", "type", "trials", "ms/plan", "ms/trial", "ratio vs 1",
+                "naive trials");
     for (std::size_t i = 0; i < res.size(); ++i) {
       const Plan& p = res[i].plan;
       std::printf("%8d %8d %8zu %14.4f %14.4f %12.2f %16.2f\n", counts[i], p.trajectory_type, p.trials.size(),

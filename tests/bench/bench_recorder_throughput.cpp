@@ -28,19 +28,11 @@
 //       [--shm-segment-mb X] [--shm-queue N] [--udp-buffer-kb K] [--no-shm]
 //       [--recorder-key "key: value"]   (added to the recorder's `recorder:` section)
 
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
-#include <fastdds/rtps/common/InstanceHandle.h>
 #include <fastcdr/Cdr.h>
-#include <sqlite3.h>
-#include <spdlog/spdlog.h>
-
+#include <fastdds/rtps/common/InstanceHandle.h>
 #include <signal.h>
+#include <spdlog/spdlog.h>
+#include <sqlite3.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -50,6 +42,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -143,10 +142,10 @@ struct Options {
   int writer_depth = 20;
   bool quick = false;
   bool keep = false;
-  std::string only;        // "storage", "null", "recorder": run that part alone (tuning)
+  std::string only;  // "storage", "null", "recorder": run that part alone (tuning)
   std::vector<std::size_t> sizes{100, 4096};
   std::vector<double> rates;  // fixed rates instead of the search (experiments)
-  std::string transports;  // extra `dds.transports` keys (tuning experiments)
+  std::string transports;     // extra `dds.transports` keys (tuning experiments)
   std::string recorder_keys;  // extra `recorder:` keys (tuning experiments)
   std::string binary_dir;
 };
@@ -237,7 +236,8 @@ int null_reader_main(const std::string& dds_file) {
   qos.resource_limits().allocated_samples = 100;
   qos.data_sharing().off();
   NullListener listener;
-  fdds::DataReader* reader = participant.subscriber()->create_datareader(topic, qos, &listener, fdds::StatusMask::all());
+  fdds::DataReader* reader =
+      participant.subscriber()->create_datareader(topic, qos, &listener, fdds::StatusMask::all());
   if (reader == nullptr) return 1;
   std::printf("ready\n");
   std::fflush(stdout);
@@ -253,16 +253,16 @@ int null_reader_main(const std::string& dds_file) {
 struct Step {
   std::string consumer;  // "null" or "recorder"
   std::size_t size = 0;
-  double offered = 0;    // samples/s; 0: flat out
+  double offered = 0;  // samples/s; 0: flat out
   std::uint64_t written = 0;
   double write_s = 0;
   std::string guid;
   std::uint64_t received = 0;  // null reader: received; recorder: rows in the file
   std::uint64_t gaps = 0;
-  double span_s = 0;           // first to last reception
-  double tail_ms = -1;         // recorder: end of writing to everything committed
-  double writer_cpu_s = 0;     // CPU time of this process (the writer) during the step
-  double consumer_cpu_s = 0;   // ... of the null reader or recorder process
+  double span_s = 0;          // first to last reception
+  double tail_ms = -1;        // recorder: end of writing to everything committed
+  double writer_cpu_s = 0;    // CPU time of this process (the writer) during the step
+  double consumer_cpu_s = 0;  // ... of the null reader or recorder process
   bool lossless() const { return written > 0 && received == written && gaps == 0; }
   // The writer kept the offered rate: write() was not held back (it shares the two cores
   // with the reader) by more than 3 % of the step.
@@ -272,7 +272,8 @@ struct Step {
   // For the recorder also its storage: everything committed within 600 ms of the end (one
   // flush interval, 200 ms, and a commit), not drained from its buffer for longer.
   bool kept_up() const {
-    return offered <= 0 || (delivered() >= 0.95 * offered && (consumer != "recorder" || (tail_ms >= 0 && tail_ms <= 600)));
+    return offered <= 0 ||
+           (delivered() >= 0.95 * offered && (consumer != "recorder" || (tail_ms >= 0 && tail_ms <= 600)));
   }
   bool passed() const { return lossless() && sustained() && kept_up(); }
   double delivered() const { return span_s > 0 ? (received > 1 ? (received - 1) / span_s : 0) : 0; }
@@ -308,16 +309,17 @@ class RecordingProbe {
     return v;
   }
   void rows_after(std::int64_t after, Step& step) {
-    query("SELECT COUNT(*), IFNULL(MIN(sequence_number), 0), IFNULL(MAX(sequence_number), 0), "
-          "IFNULL(MIN(reception_timestamp_ns), 0), IFNULL(MAX(reception_timestamp_ns), 0) FROM samples "
-          "WHERE id > ? AND writer_guid = ?",
-          after, step.guid, [&](sqlite3_stmt* s) {
-            const auto n = sqlite3_column_int64(s, 0);
-            const auto lo = sqlite3_column_int64(s, 1), hi = sqlite3_column_int64(s, 2);
-            step.received = static_cast<std::uint64_t>(n);
-            step.gaps = n > 0 ? static_cast<std::uint64_t>(hi - lo + 1 - n) : 0;
-            step.span_s = static_cast<double>(sqlite3_column_int64(s, 4) - sqlite3_column_int64(s, 3)) * 1e-9;
-          });
+    query(
+        "SELECT COUNT(*), IFNULL(MIN(sequence_number), 0), IFNULL(MAX(sequence_number), 0), "
+        "IFNULL(MIN(reception_timestamp_ns), 0), IFNULL(MAX(reception_timestamp_ns), 0) FROM samples "
+        "WHERE id > ? AND writer_guid = ?",
+        after, step.guid, [&](sqlite3_stmt* s) {
+          const auto n = sqlite3_column_int64(s, 0);
+          const auto lo = sqlite3_column_int64(s, 1), hi = sqlite3_column_int64(s, 2);
+          step.received = static_cast<std::uint64_t>(n);
+          step.gaps = n > 0 ? static_cast<std::uint64_t>(hi - lo + 1 - n) : 0;
+          step.span_s = static_cast<double>(sqlite3_column_int64(s, 4) - sqlite3_column_int64(s, 3)) * 1e-9;
+        });
   }
 
  private:
@@ -359,7 +361,8 @@ class Bench {
     fdds::DataWriter* dw = participant.publisher()->lookup_datawriter(kTopic);
     step.guid = guid_text(dw->guid());
     const auto t_match = Clock::now();
-    while (writer.counters().matched_readers.load() < 1 && seconds_since(t_match) < 15) std::this_thread::sleep_for(5ms);
+    while (writer.counters().matched_readers.load() < 1 && seconds_since(t_match) < 15)
+      std::this_thread::sleep_for(5ms);
     if (writer.counters().matched_readers.load() < 1) {
       std::printf("  %s: no reader matched within 15 s\n", consumer.c_str());
       return step;
@@ -375,8 +378,8 @@ class Bench {
       const double elapsed = seconds_since(t0);
       if (rate <= 0 && elapsed >= seconds) break;
       if (rate > 0 && elapsed >= 1.5 * seconds) break;  // held back far below the rate: failed anyway
-      const std::uint64_t due = rate > 0 ? std::min<std::uint64_t>(total, static_cast<std::uint64_t>(elapsed * rate) + 1)
-                                         : i + 256;
+      const std::uint64_t due =
+          rate > 0 ? std::min<std::uint64_t>(total, static_cast<std::uint64_t>(elapsed * rate) + 1) : i + 256;
       if (i >= due) {
         // A 1 kHz tick: writes come in bursts of rate/1000 samples. A finer tick costs the
         // writer more CPU (a sleep is a system call, expensive on this VM) than it smooths.
@@ -452,8 +455,8 @@ class Bench {
   }
 
   // ---- b) null reader
-  std::optional<Step> null_step(shipauto::dds::Participant& p, test::Process& reader, const std::string& log, std::size_t size,
-                                double rate, double seconds) {
+  std::optional<Step> null_step(shipauto::dds::Participant& p, test::Process& reader, const std::string& log,
+                                std::size_t size, double rate, double seconds) {
     Step step = stream(p, "null", size, rate, seconds);
     if (step.guid.empty() || step.written == 0) return std::nullopt;
     // The writer is gone now (end of stream()): the reader prints its line.
@@ -481,7 +484,8 @@ class Bench {
   }
 
   // ---- c) recorder
-  Step recorder_step(shipauto::dds::Participant& p, RecordingProbe& probe, std::size_t size, double rate, double seconds) {
+  Step recorder_step(shipauto::dds::Participant& p, RecordingProbe& probe, std::size_t size, double rate,
+                     double seconds) {
     probe.open();
     const std::int64_t before = probe.max_id();
     Step step = stream(p, "recorder", size, rate, seconds);
@@ -563,19 +567,21 @@ class Bench {
   }
 
   void report_step(const Step& s, int attempt) {
-    std::printf("  %-8s %5zu B  offered %7.0f/s  written %8llu in %5.2f s  %s %8llu  gaps %6llu  lost %7lld"
-                "  delivered %7.0f/s  cpu/sample: writer %4.1f us, %s %4.1f us%s%s%s\n",
-                s.consumer.c_str(), s.size, s.offered > 0 ? s.offered : s.written / std::max(s.write_s, 1e-9),
-                static_cast<unsigned long long>(s.written), s.write_s, s.consumer == "null" ? "received" : "stored  ",
-                static_cast<unsigned long long>(s.received), static_cast<unsigned long long>(s.gaps),
-                static_cast<long long>(s.written) - static_cast<long long>(s.received), s.delivered(),
-                s.written ? s.writer_cpu_s / s.written * 1e6 : 0.0, s.consumer.c_str(),
-                s.written ? s.consumer_cpu_s / s.written * 1e6 : 0.0,
-                s.tail_ms >= 0 ? ("  committed " + std::to_string(static_cast<int>(s.tail_ms)) + " ms after").c_str() : "",
-                s.sustained() ? (s.kept_up() ? "" : s.delivered() >= 0.95 * s.offered ? "  (storage fell behind)"
-                                                                                         : "  (reader fell behind)")
-                              : "  (writer held back)",
-                attempt > 0 ? "  (second try)" : "");
+    std::printf(
+        "  %-8s %5zu B  offered %7.0f/s  written %8llu in %5.2f s  %s %8llu  gaps %6llu  lost %7lld"
+        "  delivered %7.0f/s  cpu/sample: writer %4.1f us, %s %4.1f us%s%s%s\n",
+        s.consumer.c_str(), s.size, s.offered > 0 ? s.offered : s.written / std::max(s.write_s, 1e-9),
+        static_cast<unsigned long long>(s.written), s.write_s, s.consumer == "null" ? "received" : "stored  ",
+        static_cast<unsigned long long>(s.received), static_cast<unsigned long long>(s.gaps),
+        static_cast<long long>(s.written) - static_cast<long long>(s.received), s.delivered(),
+        s.written ? s.writer_cpu_s / s.written * 1e6 : 0.0, s.consumer.c_str(),
+        s.written ? s.consumer_cpu_s / s.written * 1e6 : 0.0,
+        s.tail_ms >= 0 ? ("  committed " + std::to_string(static_cast<int>(s.tail_ms)) + " ms after").c_str() : "",
+        s.sustained() ? (s.kept_up()                         ? ""
+                         : s.delivered() >= 0.95 * s.offered ? "  (storage fell behind)"
+                                                             : "  (reader fell behind)")
+                      : "  (writer held back)",
+        attempt > 0 ? "  (second try)" : "");
     std::fflush(stdout);
   }
 
@@ -595,14 +601,16 @@ class Bench {
     if (mkdtemp(tmpl) == nullptr) return 2;
     dir_ = tmpl;
     const config::DdsSettings shipped = parse_dds(dds_yaml(o_, o_.domain), "dds");
-    std::printf("bench_recorder_throughput: %u cores (std::thread::hardware_concurrency), %d processors in "
-                "/proc/cpuinfo (%s); load average %s\n",
-                hc, processors, model.c_str(), load_average().c_str());
-    std::printf("transports: UDP %s (buffers %d/%d KiB), SHM %s (segment %g MiB, port queue %d); writer RELIABLE, "
-                "VOLATILE, KEEP_LAST %d; steps of %.1f s; files in %s\n",
-                shipped.udp ? "on" : "off", shipped.udp_send_buffer_kb, shipped.udp_receive_buffer_kb,
-                shipped.shm ? "on" : "off", shipped.shm_segment_mb, shipped.shm_port_queue_capacity, o_.writer_depth,
-                o_.step_s, dir_.c_str());
+    std::printf(
+        "bench_recorder_throughput: %u cores (std::thread::hardware_concurrency), %d processors in "
+        "/proc/cpuinfo (%s); load average %s\n",
+        hc, processors, model.c_str(), load_average().c_str());
+    std::printf(
+        "transports: UDP %s (buffers %d/%d KiB), SHM %s (segment %g MiB, port queue %d); writer RELIABLE, "
+        "VOLATILE, KEEP_LAST %d; steps of %.1f s; files in %s\n",
+        shipped.udp ? "on" : "off", shipped.udp_send_buffer_kb, shipped.udp_receive_buffer_kb,
+        shipped.shm ? "on" : "off", shipped.shm_segment_mb, shipped.shm_port_queue_capacity, o_.writer_depth, o_.step_s,
+        dir_.c_str());
     const std::vector<std::size_t>& sizes = o_.sizes;
     auto part = [&](const char* name) { return o_.only.empty() || o_.only == name; };
 
@@ -652,7 +660,8 @@ class Bench {
       const int domain = o_.domain + 1;
       const std::string config = dir_ + "/recorder.yaml";
       test::write_file(config, "service: {name: bench-recorder, log_level: info}\n" + dds_yaml(o_, domain) +
-                                   "recorder:\n  file: recording.db\n  allow: [{topic: " + kTopic + ", type: \"*\"}]\n" +
+                                   "recorder:\n  file: recording.db\n  allow: [{topic: " + kTopic +
+                                   ", type: \"*\"}]\n" +
                                    (o_.recorder_keys.empty() ? "" : "  " + o_.recorder_keys + "\n"));
       recorder_log = dir_ + "/recorder.log";
       test::Process rec({o_.binary_dir + "/shipauto-recorder", "--config", config}, recorder_log);
@@ -698,8 +707,8 @@ class Bench {
         st = nullptr;
         sqlite3_prepare_v2(db, "SELECT value FROM meta WHERE key = 'dropped_samples'", -1, &st, nullptr);
         if (st != nullptr && sqlite3_step(st) == SQLITE_ROW) {
-          storage_dropped = static_cast<std::uint64_t>(std::strtoull(
-              reinterpret_cast<const char*>(sqlite3_column_text(st, 0)), nullptr, 10));
+          storage_dropped = static_cast<std::uint64_t>(
+              std::strtoull(reinterpret_cast<const char*>(sqlite3_column_text(st, 0)), nullptr, 10));
         }
         sqlite3_finalize(st);
       }
@@ -731,32 +740,34 @@ class Bench {
         continue;
       }
       ++mismatches;
-      std::printf("  writers table disagrees for %s: %llu samples, %llu gaps (file rows: %llu, %llu)\n",
-                  s.guid.c_str(), static_cast<unsigned long long>(samples), static_cast<unsigned long long>(gaps),
+      std::printf("  writers table disagrees for %s: %llu samples, %llu gaps (file rows: %llu, %llu)\n", s.guid.c_str(),
+                  static_cast<unsigned long long>(samples), static_cast<unsigned long long>(gaps),
                   static_cast<unsigned long long>(s.received), static_cast<unsigned long long>(s.gaps));
     }
     if (explained > 0) {
       std::string list;
       for (const auto& e : explained_steps) list += (list.empty() ? "" : ", ") + e;
       if (explained == storage_dropped) {
-        std::printf("  writers table: %llu received sample(s) not in the file, all dropped by the recorder's storage "
-                    "(dropped_samples %llu): %s\n",
-                    static_cast<unsigned long long>(explained), static_cast<unsigned long long>(storage_dropped),
-                    list.c_str());
+        std::printf(
+            "  writers table: %llu received sample(s) not in the file, all dropped by the recorder's storage "
+            "(dropped_samples %llu): %s\n",
+            static_cast<unsigned long long>(explained), static_cast<unsigned long long>(storage_dropped), list.c_str());
       } else {
         ++mismatches;
-        std::printf("  writers table disagrees: %llu received sample(s) not in the file, but dropped_samples is %llu: "
-                    "%s\n",
-                    static_cast<unsigned long long>(explained), static_cast<unsigned long long>(storage_dropped),
-                    list.c_str());
+        std::printf(
+            "  writers table disagrees: %llu received sample(s) not in the file, but dropped_samples is %llu: "
+            "%s\n",
+            static_cast<unsigned long long>(explained), static_cast<unsigned long long>(storage_dropped), list.c_str());
       }
     }
 
-    std::printf("\nResult (%u cores, load average now %s; zero-loss rates found by stepping the offered rate, %.1f s "
-                "per step)\n\n",
-                hc, load_average().c_str(), o_.step_s);
-    std::printf("| payload | storage alone | null reader, zero loss | recorder, zero loss | recorder / min(null, "
-                "storage) | flat out: null reader / recorder delivered (lost) |\n");
+    std::printf(
+        "\nResult (%u cores, load average now %s; zero-loss rates found by stepping the offered rate, %.1f s "
+        "per step)\n\n",
+        hc, load_average().c_str(), o_.step_s);
+    std::printf(
+        "| payload | storage alone | null reader, zero loss | recorder, zero loss | recorder / min(null, "
+        "storage) | flat out: null reader / recorder delivered (lost) |\n");
     std::printf("|---|---|---|---|---|---|\n");
     bool ratio_ok = true;
     for (std::size_t size : sizes) {
@@ -766,12 +777,13 @@ class Bench {
       ratio_ok = ratio_ok && ratio >= 0.8;
       const Step& nf = null_flat[size];
       const Step& rf = rec_flat[size];
-      std::printf("| %zu B | %.0f/s, %.1f MB/s | %.0f/s, %.1f MB/s | %.0f/s, %.1f MB/s | %.2f | %.0f/s (%lld) / %.0f/s "
-                  "(%lld) |\n",
-                  size, st, st * size / 1e6, null_rate[size], null_rate[size] * size / 1e6, rec_rate[size],
-                  rec_rate[size] * size / 1e6, ratio, nf.delivered(),
-                  static_cast<long long>(nf.written) - static_cast<long long>(nf.received), rf.delivered(),
-                  static_cast<long long>(rf.written) - static_cast<long long>(rf.received));
+      std::printf(
+          "| %zu B | %.0f/s, %.1f MB/s | %.0f/s, %.1f MB/s | %.0f/s, %.1f MB/s | %.2f | %.0f/s (%lld) / %.0f/s "
+          "(%lld) |\n",
+          size, st, st * size / 1e6, null_rate[size], null_rate[size] * size / 1e6, rec_rate[size],
+          rec_rate[size] * size / 1e6, ratio, nf.delivered(),
+          static_cast<long long>(nf.written) - static_cast<long long>(nf.received), rf.delivered(),
+          static_cast<long long>(rf.written) - static_cast<long long>(rf.received));
     }
     // Where the CPU goes (user + system time of each process over the step / samples written).
     for (std::size_t size : sizes) {
@@ -779,15 +791,16 @@ class Bench {
         auto it = best_.find(what + " " + std::to_string(size) + " B");
         return it == best_.end() || it->second.written == 0 ? 0.0 : it->second.*field / it->second.written * 1e6;
       };
-      std::printf("%sCPU per sample at the highest zero-loss step, %zu B: null reader %.1f us (writer %.1f us), "
-                  "recorder %.1f us (writer %.1f us)\n",
-                  size == sizes.front() ? "\n" : "", size, cpu("null reader", &Step::consumer_cpu_s),
-                  cpu("null reader", &Step::writer_cpu_s), cpu("recorder", &Step::consumer_cpu_s),
-                  cpu("recorder", &Step::writer_cpu_s));
+      std::printf(
+          "%sCPU per sample at the highest zero-loss step, %zu B: null reader %.1f us (writer %.1f us), "
+          "recorder %.1f us (writer %.1f us)\n",
+          size == sizes.front() ? "\n" : "", size, cpu("null reader", &Step::consumer_cpu_s),
+          cpu("null reader", &Step::writer_cpu_s), cpu("recorder", &Step::consumer_cpu_s),
+          cpu("recorder", &Step::writer_cpu_s));
     }
     const bool at20k_ok = at20k && at20k->passed() && mismatches == 0;
-    const char* verdict = at20k_ok                       ? "zero loss"
-                          : at20k && at20k->passed()   ? "zero loss in the step, but the writers table disagrees (above)"
+    const char* verdict = at20k_ok                   ? "zero loss"
+                          : at20k && at20k->passed() ? "zero loss in the step, but the writers table disagrees (above)"
                           : at20k && at20k->lossless() ? "nothing lost, but the rate was not held (see the step)"
                                                        : "LOSS";
     std::printf("\nrecorder at 20 000 samples/s of 100 B: %s (%llu written, %llu stored, %llu gaps)\n", verdict,
@@ -797,9 +810,10 @@ class Bench {
     std::printf("recorder's writers table: %zu writers, %s the counts from the file's rows\n", writers_table.size(),
                 mismatches == 0 ? "agrees with" : "DISAGREES with");
     const bool ok = ratio_ok && at20k_ok;
-    std::printf("goal (recorder >= 0.8 x min(null reader, storage) for 100 B and 4 KiB; zero loss at 20 000/s of "
-                "100 B): %s\n",
-                ok ? "met" : "NOT met");
+    std::printf(
+        "goal (recorder >= 0.8 x min(null reader, storage) for 100 B and 4 KiB; zero loss at 20 000/s of "
+        "100 B): %s\n",
+        ok ? "met" : "NOT met");
     if (!o_.keep) {
       std::error_code ec;
       std::filesystem::remove_all(dir_, ec);

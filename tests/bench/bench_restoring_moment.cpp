@@ -71,8 +71,8 @@ double lean_section(double w, double t, double b, double h) {
 }
 
 template <class F>
-double simpson(const F& f, double a, double fa, double m, double fm, double b, double fb,
-               double whole, double tol, int depth) {
+double simpson(const F& f, double a, double fa, double m, double fm, double b, double fb, double whole, double tol,
+               int depth) {
   const double lm = (a + m) / 2, rm = (m + b) / 2;
   const double flm = f(lm), frm = f(rm);
   const double left = (m - a) / 6 * (fa + 4 * flm + fm), right = (b - m) / 6 * (fm + 4 * frm + fb);
@@ -86,18 +86,15 @@ double lean_quadrature(const Case& c, double rel_tol) {
   const Hull& hl = c.hull;
   const double t = std::tan(c.heel_rad), k = 2 * kPiD / c.wave.wavelength_m;
   const auto f = [&](double x) {
-    return lean_section(hl.draft_m + c.wave.amplitude_m * std::sin(k * x + c.wave.phase_rad), t,
-                        hl.beam_m, hl.depth_m);
+    return lean_section(hl.draft_m + c.wave.amplitude_m * std::sin(k * x + c.wave.phase_rad), t, hl.beam_m, hl.depth_m);
   };
   const double scale = t * hl.beam_m * hl.beam_m * hl.beam_m / 12 * hl.length_m;
-  const int panels =
-      std::max(1, static_cast<int>(std::ceil(4 * hl.length_m / c.wave.wavelength_m)));
+  const int panels = std::max(1, static_cast<int>(std::ceil(4 * hl.length_m / c.wave.wavelength_m)));
   double sum = 0;
   for (int i = 0; i < panels; ++i) {
     const double a = hl.length_m * i / panels, b = hl.length_m * (i + 1) / panels;
     const double m = (a + b) / 2, fa = f(a), fm = f(m), fb = f(b);
-    sum += simpson(f, a, fa, m, fm, b, fb, (b - a) / 6 * (fa + 4 * fm + fb),
-                   rel_tol * scale / panels, 0);
+    sum += simpson(f, a, fa, m, fm, b, fb, (b - a) / 6 * (fa + 4 * fm + fb), rel_tol * scale / panels, 0);
   }
   return sum * 1025.0 * 9.81;  // default Water
 }
@@ -120,8 +117,7 @@ void analytical(benchmark::State& state, const Case& c) {
 
 void quadrature(benchmark::State& state, const Case& c) {
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        shipauto::test::oracle_moment(c.hull, c.heel_rad, c.wave, {}, kQuadratureRelTol));
+    benchmark::DoNotOptimize(shipauto::test::oracle_moment(c.hull, c.heel_rad, c.wave, {}, kQuadratureRelTol));
   }
 }
 
@@ -132,15 +128,13 @@ void assessment(benchmark::State& state) {
   const shipauto::stability::WaveState wave{4.0, 150.0, 0.0, 0.3, 0.8};
   const shipauto::stability::AssessmentSettings settings;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        shipauto::stability::assess(kTable1, deg(12), wave, 0.5, settings).moment_min_Nm);
+    benchmark::DoNotOptimize(shipauto::stability::assess(kTable1, deg(12), wave, 0.5, settings).moment_min_Nm);
   }
 }
 
 void minimum_over_phase(benchmark::State& state) {
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        shipauto::stability::minimum_over_phase(kTable1, deg(20), 4.0, 150.0).moment_Nm);
+    benchmark::DoNotOptimize(shipauto::stability::minimum_over_phase(kTable1, deg(20), 4.0, 150.0).moment_Nm);
   }
 }
 
@@ -175,21 +169,18 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark((std::string("lean_simpson/") + c.name).c_str(), lean, c)
         ->Unit(benchmark::kNanosecond);
   }
-  benchmark::RegisterBenchmark("assessment/table1_3_reference_heels", assessment)
-      ->Unit(benchmark::kNanosecond);
-  benchmark::RegisterBenchmark("minimum_over_phase/table1_heel20", minimum_over_phase)
-      ->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark("assessment/table1_3_reference_heels", assessment)->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark("minimum_over_phase/table1_heel20", minimum_over_phase)->Unit(benchmark::kNanosecond);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
 
   // Accuracy first, so the ratio compares like with like.
-  std::printf("accuracy of the quadrature oracle at rel_tol %.0Le against the analytical model:\n",
-              kQuadratureRelTol);
+  std::printf("accuracy of the quadrature oracle at rel_tol %.0Le against the analytical model:\n", kQuadratureRelTol);
   for (const Case& c : cases()) {
     const double a = shipauto::stability::restoring_moment(c.hull, c.heel_rad, c.wave);
-    const shipauto::test::OracleResult o = shipauto::test::oracle(
-        c.hull, c.heel_rad, c.wave.amplitude_m, 2 * kPiD / c.wave.wavelength_m, c.wave.phase_rad,
-        {}, kQuadratureRelTol);
+    const shipauto::test::OracleResult o =
+        shipauto::test::oracle(c.hull, c.heel_rad, c.wave.amplitude_m, 2 * kPiD / c.wave.wavelength_m, c.wave.phase_rad,
+                               {}, kQuadratureRelTol);
     const double q = static_cast<double>(o.moment);
     int n_cases = 0;
     for (const bool seen : o.seen) n_cases += seen ? 1 : 0;
@@ -237,8 +228,8 @@ int main(int argc, char** argv) {
         "lean double adaptive Simpson at 1e-9: %.0f ns mean, %.0fx the analytical mean "
         "(smallest ratio %.0f)\n",
         sum_l / n, sum_l / sum_a, min_lean_ratio);
-    std::printf("goal <= 1 us per evaluation: %s (slowest case %.1f ns)\n",
-                worst_a <= 1000.0 ? "met" : "NOT met", worst_a);
+    std::printf("goal <= 1 us per evaluation: %s (slowest case %.1f ns)\n", worst_a <= 1000.0 ? "met" : "NOT met",
+                worst_a);
     std::printf("goal >= 100x faster than the quadrature: %s (smallest ratio %.0f)\n",
                 min_ratio >= 100.0 ? "met" : "NOT met", min_ratio);
   }

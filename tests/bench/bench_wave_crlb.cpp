@@ -36,11 +36,11 @@ using shipauto::wave::Status;
 using shipauto::wave::WaveEstimator;
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kN = 600;          // samples per sensor
-constexpr double kTs = 0.1;      // sample interval [s]
-constexpr int kTrials = 400;     // per SNR; the RMSE itself then scatters by ~ 1/sqrt(2 x 400) = 3.5 %
-constexpr double kA = 2.0;       // amplitude [m]
-constexpr double kSpeed = 5.0;   // ship speed [m/s], only for the dispersion step
+constexpr int kN = 600;         // samples per sensor
+constexpr double kTs = 0.1;     // sample interval [s]
+constexpr int kTrials = 400;    // per SNR; the RMSE itself then scatters by ~ 1/sqrt(2 x 400) = 3.5 %
+constexpr double kA = 2.0;      // amplitude [m]
+constexpr double kSpeed = 5.0;  // ship speed [m/s], only for the dispersion step
 constexpr unsigned kSeed = 20240601;
 
 double thread_cpu_s() {
@@ -152,9 +152,10 @@ Cost measure_cost(const std::vector<SensorGeometry>& sensors) {
 }  // namespace
 
 int main() {
-  std::printf("Wave estimator vs the Cramer-Rao bound: one sensor, N = %d samples, Ts = %.1f s, "
-              "%d trials per SNR, seed %u\n",
-              kN, kTs, kTrials, kSeed);
+  std::printf(
+      "Wave estimator vs the Cramer-Rao bound: one sensor, N = %d samples, Ts = %.1f s, "
+      "%d trials per SNR, seed %u\n",
+      kN, kTs, kTrials, kSeed);
   std::fprintf(stderr, "Monte Carlo ...\n");
   const double snrs[] = {10.0, 20.0};
   Accuracy acc[2];
@@ -163,8 +164,9 @@ int main() {
   const Cost cost1 = measure_cost({{"radar", 0.0, 0.0}});
   const Cost cost4 = measure_cost({{"bow", 40, 0}, {"forward", 30, 0}, {"aft_port", -40, -6}, {"aft_stbd", -40, 6}});
 
-  std::printf("\n| SNR | sqrt(CRLB) w [rad/s] | RMSE w [rad/s] | bias w [rad/s] | RMSE/sqrt(CRLB) w | "
-              "sqrt(2s^2/N) A [m] | RMSE A [m] | RMSE/bound A | failed |\n");
+  std::printf(
+      "\n| SNR | sqrt(CRLB) w [rad/s] | RMSE w [rad/s] | bias w [rad/s] | RMSE/sqrt(CRLB) w | "
+      "sqrt(2s^2/N) A [m] | RMSE A [m] | RMSE/bound A | failed |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   bool ok = true;
   for (int i = 0; i < 2; ++i) {

@@ -117,16 +117,18 @@ int main(int argc, char** argv) {
   std::printf("soak_memory: demo at 10x sample rates on domain %d for %.0f s (warm-up %.0f s), %u cores; logs in %s\n",
               kDomain, duration_s, warmup_s, std::thread::hardware_concurrency(), dir.c_str());
 
-  const std::vector<std::pair<std::string, std::string>> services = {
-      {"recorder", "recorder.yaml"},           {"stability-monitor", "stability_monitor.yaml"},
-      {"wave-estimator", "wave_estimator.yaml"}, {"return-planner", "return_planner.yaml"},
-      {"simulator", "simulator.yaml"}};
+  const std::vector<std::pair<std::string, std::string>> services = {{"recorder", "recorder.yaml"},
+                                                                     {"stability-monitor", "stability_monitor.yaml"},
+                                                                     {"wave-estimator", "wave_estimator.yaml"},
+                                                                     {"return-planner", "return_planner.yaml"},
+                                                                     {"simulator", "simulator.yaml"}};
   std::vector<Series> all;
   for (const auto& [name, file] : services) {
     Series s;
     s.name = name;
-    s.proc = std::make_unique<Process>(
-        std::vector<std::string>{bin + "shipauto-" + name, "--config", config_for(dir, file)}, dir + "/" + name + ".log");
+    s.proc =
+        std::make_unique<Process>(std::vector<std::string>{bin + "shipauto-" + name, "--config", config_for(dir, file)},
+                                  dir + "/" + name + ".log");
     if (name == "recorder") s.limit_mb = kServiceLimitMb + 64.0;  // + max_buffer_mb of config/recorder.yaml
     all.push_back(std::move(s));
     std::this_thread::sleep_for(std::chrono::milliseconds(300));  // recorder first, as in the demo
@@ -162,13 +164,15 @@ int main(int argc, char** argv) {
     std::printf("%-18s %10.1f %10.1f %10.1f %10.1f %+10.2f %8s%s\n", s.name.c_str(), s.rss.front(), first, last, peak,
                 growth, good ? "met" : "MISSED", died ? " (process died)" : "");
   }
-  std::printf("goals: steady state <= %.0f MB per service (recorder: + 64 MB max_buffer_mb), growth <= %.0f MB "
-              "(mean of the last %.0f s minus the mean of the %.0f s after warm-up)\n",
-              kServiceLimitMb, kGrowthLimitMb, kWindowS, kWindowS);
+  std::printf(
+      "goals: steady state <= %.0f MB per service (recorder: + 64 MB max_buffer_mb), growth <= %.0f MB "
+      "(mean of the last %.0f s minus the mean of the %.0f s after warm-up)\n",
+      kServiceLimitMb, kGrowthLimitMb, kWindowS, kWindowS);
   for (auto it = all.rbegin(); it != all.rend(); ++it) {
     const auto rc = it->proc->terminate(std::chrono::seconds(5));
     if (!rc || *rc != 0) {
-      std::printf("%s did not exit 0 on SIGTERM (%s)\n", it->name.c_str(), rc ? std::to_string(*rc).c_str() : "timeout");
+      std::printf("%s did not exit 0 on SIGTERM (%s)\n", it->name.c_str(),
+                  rc ? std::to_string(*rc).c_str() : "timeout");
       ok = false;
     }
   }

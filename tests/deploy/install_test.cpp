@@ -4,7 +4,6 @@
 // the system user through `systemd-sysusers --dry-run`, and every installed and example
 // configuration file accepted by its service's --validate-config.
 #include <gtest/gtest.h>
-
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -38,9 +37,12 @@ const Service kServices[] = {
     {"return-planner", "return_planner"},
     {"recorder", "recorder"},
 };
-const char* const kUnits[] = {"shipauto-simulator.service",      "shipauto-wave-estimator.service",
-                              "shipauto-stability-monitor.service", "shipauto-return-planner.service",
-                              "shipauto-recorder.service",       "shipauto-discovery-server.service",
+const char* const kUnits[] = {"shipauto-simulator.service",
+                              "shipauto-wave-estimator.service",
+                              "shipauto-stability-monitor.service",
+                              "shipauto-return-planner.service",
+                              "shipauto-recorder.service",
+                              "shipauto-discovery-server.service",
                               "shipauto.target"};
 
 struct Outcome {
@@ -101,8 +103,8 @@ class Install : public ::testing::Test {
 
 TEST_F(Install, LaysOutProgramsConfigurationUnitsAndUser) {
   install_to("/usr");
-  for (const char* program : {"shipauto", "shipauto-simulator", "shipauto-wave-estimator",
-                              "shipauto-stability-monitor", "shipauto-return-planner", "shipauto-recorder"}) {
+  for (const char* program : {"shipauto", "shipauto-simulator", "shipauto-wave-estimator", "shipauto-stability-monitor",
+                              "shipauto-return-planner", "shipauto-recorder"}) {
     EXPECT_TRUE(is_executable(under_prefix(std::string("bin/") + program))) << program;
   }
   for (const auto& s : kServices) {
@@ -207,8 +209,8 @@ TEST_F(Install, SystemdAnalyzeVerifiesEveryUnit) {
 
   // The check has teeth: a unit whose program is missing fails.
   fs::remove(root() / "usr/bin/shipauto-recorder");
-  const Outcome missing = run({analyze, "verify", "--root=" + destdir_, "shipauto-recorder.service"},
-                          destdir_ + ".verify-missing.log");
+  const Outcome missing =
+      run({analyze, "verify", "--root=" + destdir_, "shipauto-recorder.service"}, destdir_ + ".verify-missing.log");
   ASSERT_TRUE(missing.rc.has_value());
   EXPECT_NE(*missing.rc, 0) << missing.output;
   EXPECT_NE(missing.output.find("shipauto-recorder"), std::string::npos) << missing.output;
@@ -229,17 +231,19 @@ TEST_F(Install, SysusersCreatesTheSystemUser) {
 TEST(DeployExamples, EveryConfigurationIsValid) {
   const fs::path examples = kSource + "/deploy/examples";
   ASSERT_TRUE(fs::is_directory(examples));
-  const std::map<std::string, std::string> programs = {
-      {"simulator", "shipauto-simulator"},           {"wave_estimator", "shipauto-wave-estimator"},
-      {"stability_monitor", "shipauto-stability-monitor"}, {"return_planner", "shipauto-return-planner"},
-      {"recorder", "shipauto-recorder"}};
+  const std::map<std::string, std::string> programs = {{"simulator", "shipauto-simulator"},
+                                                       {"wave_estimator", "shipauto-wave-estimator"},
+                                                       {"stability_monitor", "shipauto-stability-monitor"},
+                                                       {"return_planner", "shipauto-return-planner"},
+                                                       {"recorder", "shipauto-recorder"}};
   const std::string log = make_temp_dir("deploy-examples") + "/validate.log";
   int checked = 0;
   for (const auto& entry : fs::recursive_directory_iterator(examples)) {
     if (entry.path().extension() != ".yaml") continue;
     const auto program = programs.find(entry.path().stem().string());
     ASSERT_NE(program, programs.end()) << entry.path() << ": not named after a service";
-    const Outcome r = run({kBuild + "/bin/" + program->second, "--config", entry.path().string(), "--validate-config"}, log);
+    const Outcome r =
+        run({kBuild + "/bin/" + program->second, "--config", entry.path().string(), "--validate-config"}, log);
     ASSERT_TRUE(r.rc.has_value());
     EXPECT_EQ(*r.rc, 0) << entry.path() << ":\n" << r.output;
     ++checked;

@@ -179,8 +179,8 @@ std::string Subnet::create(const std::vector<std::string>& hosts, bool block_mul
   if (!(err = step({"netns", "add", bridge})).empty()) return err;
   // Without IGMP snooping every multicast frame is "unregistered", and ports with
   // mcast_flood off get none of them (broadcast, hence ARP, still floods).
-  if (!(err = step({"-n", bridge, "link", "add", "br0", "type", "bridge", "mcast_snooping",
-                    block_multicast ? "0" : "1"}))
+  if (!(err =
+            step({"-n", bridge, "link", "add", "br0", "type", "bridge", "mcast_snooping", block_multicast ? "0" : "1"}))
            .empty()) {
     return err;
   }

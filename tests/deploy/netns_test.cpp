@@ -6,7 +6,6 @@
 // configured mechanism can make them meet. The recorder's file must hold every topic of
 // the three other hosts. Needs root and iproute2, else skipped.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <chrono>
@@ -46,8 +45,8 @@ const Service kServices[] = {
 
 // Topic -> the host whose service writes it.
 const std::map<std::string, std::string> kTopics = {
-    {"OwnShipState", "simulator"}, {"WaveElevation", "simulator"},  {"TargetTrack", "simulator"},
-    {"ProgrammedTrack", "simulator"}, {"WaveEstimate", "estimator"}, {"StabilityStatus", "monitor"},
+    {"OwnShipState", "simulator"},    {"WaveElevation", "simulator"}, {"TargetTrack", "simulator"},
+    {"ProgrammedTrack", "simulator"}, {"WaveEstimate", "estimator"},  {"StabilityStatus", "monitor"},
 };
 
 std::string yaml_list(const std::vector<std::string>& items) {
@@ -112,8 +111,8 @@ class SeparateHosts : public ::testing::Test {
     if (discovery == Discovery::kServer) {
       server_address = subnet_->host("discovery").address;
       server_ = std::make_unique<Process>(
-          subnet_->exec_argv("discovery", {kDiscoveryServer, "-i", "0", "-l", server_address, "-p",
-                                           std::to_string(kServerPort)}),
+          subnet_->exec_argv("discovery",
+                             {kDiscoveryServer, "-i", "0", "-l", server_address, "-p", std::to_string(kServerPort)}),
           dir + "/discovery-server.log");
       const auto server_limit = std::chrono::steady_clock::now() + 60s;  // only a stuck test
       while (server_->log().find("Server is running") == std::string::npos &&
@@ -200,8 +199,8 @@ class SeparateHosts : public ::testing::Test {
       EXPECT_GT(eth.tx_packets, 0u) << s.host;
       EXPECT_EQ(lo.tx_packets, 0u) << s.host << " sent over its loopback";
     }
-    std::cout << tag << ": " << std::chrono::duration_cast<std::chrono::milliseconds>(
-                                     std::chrono::steady_clock::now() - t0).count()
+    std::cout << tag << ": "
+              << std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0).count()
               << " ms in all\n";
   }
 
@@ -210,13 +209,9 @@ class SeparateHosts : public ::testing::Test {
   std::vector<std::unique_ptr<Process>> services_;
 };
 
-TEST_F(SeparateHosts, EveryTopicCrossesWithUnicastInitialPeers) {
-  run_variant("peers", 141, Discovery::kInitialPeers);
-}
+TEST_F(SeparateHosts, EveryTopicCrossesWithUnicastInitialPeers) { run_variant("peers", 141, Discovery::kInitialPeers); }
 
-TEST_F(SeparateHosts, EveryTopicCrossesThroughADiscoveryServer) {
-  run_variant("server", 142, Discovery::kServer);
-}
+TEST_F(SeparateHosts, EveryTopicCrossesThroughADiscoveryServer) { run_variant("server", 142, Discovery::kServer); }
 
 }  // namespace
 }  // namespace shipauto::test

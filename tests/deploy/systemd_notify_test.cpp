@@ -5,7 +5,6 @@
 // then exit 0. The services run on their own domain each, from the configuration files
 // that `cmake --install` puts into /etc/shipauto.
 #include <gtest/gtest.h>
-
 #include <poll.h>
 #include <sys/socket.h>
 #include <sys/un.h>
@@ -173,10 +172,10 @@ TEST_P(SystemdNotify, ReadyWatchdogStopping) {
 
   const int ready = socket.wait_for("READY=1", 60s);
   ASSERT_GE(ready, 0) << "no READY=1 within 60 s ("
-                       << (service->running() ? std::string("still running")
-                                              : "exited with " + std::to_string(*service->wait(0ms)))
-                       << "); log:\n"
-                       << service->log();
+                      << (service->running() ? std::string("still running")
+                                             : "exited with " + std::to_string(*service->wait(0ms)))
+                      << "); log:\n"
+                      << service->log();
   auto messages = socket.messages();
   const auto ready_at = messages[ready].at;
   const auto ready_ms = std::chrono::duration_cast<std::chrono::milliseconds>(ready_at - started).count();
@@ -233,10 +232,9 @@ TEST_P(SystemdNotify, ReadyWatchdogStopping) {
   EXPECT_GT(stopping, ready);
 
   std::ostringstream report;
-  report << s.binary << ": READY=1 " << ready_ms << " ms after start; " << pings.size()
-         << " WATCHDOG=1, mean interval " << mean << " ms, max gap " << max_gap
-         << " ms (READY->first ping " << gaps_ms.front() << " ms); exit " << *rc << " " << took.count()
-         << " ms after SIGTERM";
+  report << s.binary << ": READY=1 " << ready_ms << " ms after start; " << pings.size() << " WATCHDOG=1, mean interval "
+         << mean << " ms, max gap " << max_gap << " ms (READY->first ping " << gaps_ms.front() << " ms); exit " << *rc
+         << " " << took.count() << " ms after SIGTERM";
   std::cout << report.str() << std::endl;
   RecordProperty("ready_ms", static_cast<int>(ready_ms));
   RecordProperty("watchdog_pings", static_cast<int>(pings.size()));

@@ -8,16 +8,15 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstdint>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
-
-#include <algorithm>
-#include <cerrno>
-#include <chrono>
-#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -65,8 +64,8 @@ class Probe : public fdds::DataReaderListener {
   Probe(dds::Participant& participant, const config::TopicSettings& settings)
       : participant_(participant), settings_(settings) {
     fdds::Topic* topic = participant.topic(settings.name, fdds::TypeSupport(new PubSubType()));
-    reader_ = participant.subscriber()->create_datareader(topic, dds::reader_qos(settings), this,
-                                                          fdds::StatusMask::all());
+    reader_ =
+        participant.subscriber()->create_datareader(topic, dds::reader_qos(settings), this, fdds::StatusMask::all());
     if (reader_ == nullptr) throw std::runtime_error("cannot create a probe reader on " + settings.name);
   }
   ~Probe() override { participant_.subscriber()->delete_datareader(reader_); }
@@ -91,8 +90,8 @@ class Probe : public fdds::DataReaderListener {
   }
   void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& s) override {
     std::lock_guard<std::mutex> lock(mutex_);
-    liveliness_.push_back({Clock::now(), s.alive_count, s.not_alive_count, s.alive_count_change,
-                           s.not_alive_count_change});
+    liveliness_.push_back(
+        {Clock::now(), s.alive_count, s.not_alive_count, s.alive_count_change, s.not_alive_count_change});
   }
   void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -133,8 +132,8 @@ class Probe : public fdds::DataReaderListener {
     }
     return std::nullopt;
   }
-  std::optional<Clock::time_point> first_sample_after(
-      Clock::time_point t, const std::function<bool(const Sample&)>& pred = nullptr) const {
+  std::optional<Clock::time_point> first_sample_after(Clock::time_point t,
+                                                      const std::function<bool(const Sample&)>& pred = nullptr) const {
     std::lock_guard<std::mutex> lock(mutex_);
     for (const auto& r : samples_) {
       if (r.at > t && (!pred || pred(r.sample))) return r.at;
@@ -216,8 +215,7 @@ class ParticipantCounter : public fdds::DomainParticipantListener {
         ++dropped_;
         known_.erase(guid.str());
         break;
-      default:
-        break;
+      default: break;
     }
     max_count_ = std::max(max_count_, count_locked());
   }

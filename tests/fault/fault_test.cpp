@@ -9,9 +9,8 @@
 //  - RestartStorm.*: each service started and killed (SIGTERM and SIGKILL) 20 times; no
 //    shared-memory files, zombie processes or zombie DDS participants are left.
 // Measured times are printed ("FAULT ..." lines) for the note.
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <semaphore.h>
 #include <signal.h>
 #include <sqlite3.h>
@@ -351,8 +350,8 @@ TEST(Faults, KillEachServiceInTurn) {
     for (const auto& [other, outs] : outputs) {
       if (other == name) continue;
       for (const auto& o : outs) {
-        EXPECT_GT(o.between(t_kill + 200ms, t_outage_end), 0u) << o.topic << " (" << other << ") stopped while "
-                                                              << name << " was dead";
+        EXPECT_GT(o.between(t_kill + 200ms, t_outage_end), 0u)
+            << o.topic << " (" << other << ") stopped while " << name << " was dead";
       }
     }
     if (name != "recorder") {
@@ -369,9 +368,9 @@ TEST(Faults, KillEachServiceInTurn) {
       const auto last = o.last_before(t_kill + 1ms);
       std::cout << "FAULT " << name << " SIGKILL: " << o.topic << " (requested deadline " << o.deadline_ms
                 << " ms, lease " << (o.lease_ms > 0 ? std::to_string(static_cast<int>(o.lease_ms)) + " ms" : "infinite")
-                << "): last sample " << (last ? ms_between(*last, t_kill) : -1) << " ms before the kill; deadline missed after "
-                << fmt_ms(missed, t_kill) << ", liveliness lost after " << fmt_ms(lost, t_kill) << ", writer unmatched after "
-                << fmt_ms(o.unmatched(t_kill), t_kill) << "\n";
+                << "): last sample " << (last ? ms_between(*last, t_kill) : -1)
+                << " ms before the kill; deadline missed after " << fmt_ms(missed, t_kill) << ", liveliness lost after "
+                << fmt_ms(lost, t_kill) << ", writer unmatched after " << fmt_ms(o.unmatched(t_kill), t_kill) << "\n";
       if (o.deadline_ms > 0) {
         ASSERT_TRUE(missed.has_value()) << o.topic << ": requested deadline never missed";
         // It fires one deadline after the last sample received (which came before the kill):
@@ -396,8 +395,8 @@ TEST(Faults, KillEachServiceInTurn) {
       // (printed above; not asserted, for the same reason as the deadline).
     }
     if (!stale_topic.empty()) {
-      ASSERT_TRUE(stale_at.has_value()) << "the monitor never named " << stale_topic << "; last reason: "
-                                        << (status.last() ? status.last()->reason() : "<none>");
+      ASSERT_TRUE(stale_at.has_value()) << "the monitor never named " << stale_topic
+                                        << "; last reason: " << (status.last() ? status.last()->reason() : "<none>");
       std::cout << "FAULT " << name << " SIGKILL: monitor's StabilityStatus inputs_fresh=false naming " << stale_topic
                 << " after " << fmt_ms(stale_at, t_kill) << "\n";
       // The monitor's own deadline on its input, then its next tick (100 ms), then the hop.
@@ -431,7 +430,8 @@ TEST(Faults, KillEachServiceInTurn) {
       for (const auto& o : killed_outputs) need(o.sample(t_restart));
       // The monitor assesses fresh inputs again (after a simulator or estimator restart, or
       // its own).
-      if (name == "simulator" || name == "estimator" || name == "monitor") need(status.first_sample_after(t_restart, fresh));
+      if (name == "simulator" || name == "estimator" || name == "monitor")
+        need(status.first_sample_after(t_restart, fresh));
       return all;
     };
     std::optional<Clock::time_point> restored_at;
@@ -454,7 +454,8 @@ TEST(Faults, KillEachServiceInTurn) {
     ASSERT_TRUE(procs[name]->running()) << procs[name]->log();
     std::cout << "FAULT " << name << " restart: flow restored after " << std::fixed << std::setprecision(0)
               << ms_between(t_restart, *restored_at) << " ms";
-    for (const auto& o : killed_outputs) std::cout << "; first " << o.topic << " after " << fmt_ms(o.sample(t_restart), t_restart);
+    for (const auto& o : killed_outputs)
+      std::cout << "; first " << o.topic << " after " << fmt_ms(o.sample(t_restart), t_restart);
     if (name != "planner" && name != "recorder") {
       std::cout << "; monitor fresh after " << fmt_ms(status.first_sample_after(t_restart, fresh), t_restart);
     }
@@ -465,8 +466,8 @@ TEST(Faults, KillEachServiceInTurn) {
 
     for (const auto& o : killed_outputs) {
       table << "FAULT table | " << name << " | " << o.topic << " | " << fmt_ms(o.deadline_missed(t_kill), t_kill)
-            << " | " << fmt_ms(o.liveliness_lost(t_kill), t_kill) << " | " << (stale_at ? fmt_ms(stale_at, t_kill) : "-")
-            << " | " << fmt_ms(restored_at, t_restart) << " |\n";
+            << " | " << fmt_ms(o.liveliness_lost(t_kill), t_kill) << " | "
+            << (stale_at ? fmt_ms(stale_at, t_kill) : "-") << " | " << fmt_ms(restored_at, t_restart) << " |\n";
     }
     if (killed_outputs.empty()) {
       table << "FAULT table | " << name << " | (none) | - | - | - | " << fmt_ms(restored_at, t_restart) << " |\n";
@@ -518,19 +519,20 @@ TEST(Faults, StoppedServiceStopsItsWatchdog) {
   std::map<std::string, std::unique_ptr<Process>> procs;
   for (const auto& s : kServices) {
     sockets[s.name] = std::make_unique<NotifySocket>();
-    procs[s.name] = start(s, dir, std::string(s.name) + ".log",
-                          {"NOTIFY_SOCKET=" + sockets[s.name]->address(),
-                           "WATCHDOG_USEC=" + std::to_string(kWatchdogUsec)});
+    procs[s.name] =
+        start(s, dir, std::string(s.name) + ".log",
+              {"NOTIFY_SOCKET=" + sockets[s.name]->address(), "WATCHDOG_USEC=" + std::to_string(kWatchdogUsec)});
   }
   for (const auto& s : kServices) {
-    ASSERT_GE(sockets[s.name]->wait_for("READY=1", kStuck, procs[s.name]->pid()), 0)
-        << s.name << ": no READY=1\n" << procs[s.name]->log();
+    ASSERT_GE(sockets[s.name]->wait_for("READY=1", kStuck, procs[s.name]->pid()), 0) << s.name << ": no READY=1\n"
+                                                                                     << procs[s.name]->log();
   }
   std::this_thread::sleep_for(1s);  // matched, pinging
 
   std::ostringstream table;
-  table << "FAULT watchdog | service | stopped for | WATCHDOG=1 while stopped | gap (last ping before -> first after) | "
-           "first ping after SIGCONT | others' max gap meanwhile |\n";
+  table
+      << "FAULT watchdog | service | stopped for | WATCHDOG=1 while stopped | gap (last ping before -> first after) | "
+         "first ping after SIGCONT | others' max gap meanwhile |\n";
   for (const auto& s : kServices) {
     SCOPED_TRACE(s.name);
     NotifySocket& socket = *sockets[s.name];
@@ -653,7 +655,8 @@ TEST_P(RestartStorm, LeavesNoShmFilesZombiesOrParticipants) {
   }
   const std::set<std::string> baseline = list_shm();  // what other (live) processes hold now
   ASSERT_TRUE(shm_files_of_domain(domain).empty())
-      << "files of domain " << domain << " in use before the storm: " << ::testing::PrintToString(shm_files_of_domain(domain));
+      << "files of domain " << domain
+      << " in use before the storm: " << ::testing::PrintToString(shm_files_of_domain(domain));
   const auto may_touch = [&baseline](const std::string& f) { return baseline.count(f) == 0; };
 
   // What a kill inside Fast DDS's port set-up can leave (seen once on CI): the port's mutex
@@ -680,8 +683,8 @@ TEST_P(RestartStorm, LeavesNoShmFilesZombiesOrParticipants) {
     for (const auto& f : previous_leftovers) {
       EXPECT_FALSE(std::filesystem::exists(kShmDir + "/" + f)) << f << " survived the clean before the next start";
     }
-    auto p = start(s, dir, std::string(s.name) + "." + std::to_string(i) + ".log",
-                   {"NOTIFY_SOCKET=" + socket.address()});
+    auto p =
+        start(s, dir, std::string(s.name) + "." + std::to_string(i) + ".log", {"NOTIFY_SOCKET=" + socket.address()});
     const pid_t pid = p->pid();
     // Even cycles SIGTERM once READY=1; odd ones SIGKILL, every other one of those during
     // start-up (0-250 ms after the fork: before, during or after the participant exists).
@@ -812,17 +815,19 @@ TEST_P(RestartStorm, LeavesNoShmFilesZombiesOrParticipants) {
             << " during start-up); SIGKILL left up to " << kill_leftovers_max << " files (" << kill_leftovers_total
             << " in all, " << kill_orphans
             << " orphans without a lock file, reused and removed by the next start), the next start's clean removed "
-            << cleaned_total << "; /dev/shm Fast DDS files: "
-            << files_before << " before (" << baseline.size() << " after fastdds shm clean), " << after.size()
-            << " after the storm, " << shm_files_of_domain(domain).size() << " of domain " << domain << ", "
-            << leaked.size() << " leaked; participants: up to " << max_seen << " seen during the storm, exactly the live one "
+            << cleaned_total << "; /dev/shm Fast DDS files: " << files_before << " before (" << baseline.size()
+            << " after fastdds shm clean), " << after.size() << " after the storm, "
+            << shm_files_of_domain(domain).size() << " of domain " << domain << ", " << leaked.size()
+            << " leaked; participants: up to " << max_seen << " seen during the storm, exactly the live one "
             << *converged_ms << " ms after the last death (lease " << lease_ms << " ms), none "
-            << (removed_ms ? *removed_ms : -1) << " ms after its SIGTERM; zombie children "
-            << zombie_children().size() << "\n";
+            << (removed_ms ? *removed_ms : -1) << " ms after its SIGTERM; zombie children " << zombie_children().size()
+            << "\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryService, RestartStorm, ::testing::ValuesIn(kServices),
-                         [](const ::testing::TestParamInfo<ServiceSpec>& info) { return std::string(info.param.name); });
+                         [](const ::testing::TestParamInfo<ServiceSpec>& info) {
+                           return std::string(info.param.name);
+                         });
 
 }  // namespace
 }  // namespace shipauto::test

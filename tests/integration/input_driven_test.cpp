@@ -118,9 +118,11 @@ TEST(InputDriven, EveryAcceptedElevationSampleGivesAWaveEstimateAndAStatusCarryi
   Process estimator({kBin + "/shipauto-wave-estimator", "--config", dir + "/estimator.yaml"}, dir + "/estimator.log");
   Process monitor({kBin + "/shipauto-stability-monitor", "--config", dir + "/monitor.yaml"}, dir + "/monitor.log");
   ASSERT_TRUE(wait_for([&] {
-    return elevation_writer.counters().matched_readers.load() >= 1 && own_writer.counters().matched_readers.load() >= 1 &&
-           status_reader.counters().matched_writers.load() >= 1 && estimate_reader.counters().matched_writers.load() >= 1;
-  })) << estimator.log() << monitor.log();
+    return elevation_writer.counters().matched_readers.load() >= 1 &&
+           own_writer.counters().matched_readers.load() >= 1 && status_reader.counters().matched_writers.load() >= 1 &&
+           estimate_reader.counters().matched_writers.load() >= 1;
+  })) << estimator.log()
+      << monitor.log();
 
   const Wave wave;
   const StampNs t0_ns = utc_now_ns() - 30 * kNsPerSecond;  // the wave's t = 0
@@ -160,7 +162,8 @@ TEST(InputDriven, EveryAcceptedElevationSampleGivesAWaveEstimateAndAStatusCarryi
     last_stamp = std::max(last_stamp + 100'000'000, utc_now_ns());
     for (const auto& s : kSensors) elevation(s, last_stamp);
     own_ship();
-    estimate_reader.take([&](const WaveEstimate& e, const auto&) { tracking = tracking || e.status() == WAVE_TRACKING; });
+    estimate_reader.take(
+        [&](const WaveEstimate& e, const auto&) { tracking = tracking || e.status() == WAVE_TRACKING; });
     std::this_thread::sleep_for(100ms);  // the sensors' 10 Hz
   }
   ASSERT_TRUE(tracking) << estimator.log();
@@ -171,8 +174,8 @@ TEST(InputDriven, EveryAcceptedElevationSampleGivesAWaveEstimateAndAStatusCarryi
   // stamped now; 4 s, 160 samples.
   std::map<StampNs, Clock::time_point> written_at;
   std::vector<double> estimate_latency_us, status_latency_us, status_stamp_latency_us;
-  std::map<StampNs, WaveEstimate> estimates;        // input-driven: stamp == source_stamp
-  std::map<StampNs, StabilityStatus> statuses;      // first status per source stamp
+  std::map<StampNs, WaveEstimate> estimates;    // input-driven: stamp == source_stamp
+  std::map<StampNs, StabilityStatus> statuses;  // first status per source stamp
   std::map<StampNs, int> statuses_per_stamp;
   const auto poll = [&] {
     const auto now = Clock::now();
@@ -331,8 +334,9 @@ TEST(InputDriven, EveryOwnShipStateGivesAReturnPlanCarryingItsStamp) {
     // The target was taken into account, as in a periodic replan.
     EXPECT_NE(p.reason().find("situation with target 'T1'"), std::string::npos) << p.reason();
   }
-  std::printf("[ latency  ] OwnShipState written -> input-driven ReturnPlan received (2 hops + one plan, 1 target): %s\n",
-              percentiles_us(latency_us).c_str());
+  std::printf(
+      "[ latency  ] OwnShipState written -> input-driven ReturnPlan received (2 hops + one plan, 1 target): %s\n",
+      percentiles_us(latency_us).c_str());
 
   EXPECT_EQ(planner.terminate(60s), 0) << planner.log();
   EXPECT_NE(planner.log().find("mode: input-driven (planner.replan_on_input)"), std::string::npos) << planner.log();

@@ -2,7 +2,6 @@
 // estimator, monitor, planner and recorder from the shipped configuration files (on a
 // test domain), a subscriber in the test checking what arrives, and the recording.
 #include <gtest/gtest.h>
-
 #include <signal.h>
 
 #include <chrono>
@@ -87,13 +86,25 @@ struct Observer {
   }
 
   void poll() {
-    own.take([&](const OwnShipState& s, const auto&) { ++counts["OwnShipState"]; last_own = s; });
+    own.take([&](const OwnShipState& s, const auto&) {
+      ++counts["OwnShipState"];
+      last_own = s;
+    });
     elevation.take([&](const WaveElevation&, const auto&) { ++counts["WaveElevation"]; });
     target.take([&](const TargetTrack&, const auto&) { ++counts["TargetTrack"]; });
     track.take([&](const ProgrammedTrack&, const auto&) { ++counts["ProgrammedTrack"]; });
-    estimate.take([&](const WaveEstimate& s, const auto&) { ++counts["WaveEstimate"]; last_estimate = s; });
-    status.take([&](const StabilityStatus& s, const auto&) { ++counts["StabilityStatus"]; last_status = s; });
-    plan.take([&](const ReturnPlan& s, const auto&) { ++counts["ReturnPlan"]; last_plan = s; });
+    estimate.take([&](const WaveEstimate& s, const auto&) {
+      ++counts["WaveEstimate"];
+      last_estimate = s;
+    });
+    status.take([&](const StabilityStatus& s, const auto&) {
+      ++counts["StabilityStatus"];
+      last_status = s;
+    });
+    plan.take([&](const ReturnPlan& s, const auto&) {
+      ++counts["ReturnPlan"];
+      last_plan = s;
+    });
   }
 
   bool tracking() const { return last_estimate.status() == WAVE_TRACKING; }
@@ -126,17 +137,19 @@ TEST(Pipeline, EveryTopicArrivesWithRealValuesAndIsRecorded) {
 
   std::vector<std::unique_ptr<Process>> procs;
   for (const auto& s : kServices) {
-    procs.push_back(std::make_unique<Process>(
-        std::vector<std::string>{kBin + "/" + s.binary, "--config", dir + "/" + s.config},
-        dir + "/" + s.name + ".log"));
+    procs.push_back(
+        std::make_unique<Process>(std::vector<std::string>{kBin + "/" + s.binary, "--config", dir + "/" + s.config},
+                                  dir + "/" + s.name + ".log"));
   }
 
   // The estimator needs two encounter periods (~7 s each) in its window to track.
-  eventually([&] {
-    observer.poll();
-    return observer.counts.size() == 7 && observer.tracking() && observer.assessed() &&
-           observer.last_plan.trajectory_type() > 0;
-  }, 2 * kStuck);
+  eventually(
+      [&] {
+        observer.poll();
+        return observer.counts.size() == 7 && observer.tracking() && observer.assessed() &&
+               observer.last_plan.trajectory_type() > 0;
+      },
+      2 * kStuck);
   for (auto& p : procs) ASSERT_TRUE(p->running()) << p->log();
 
   for (const char* t : {"OwnShipState", "WaveElevation", "TargetTrack", "ProgrammedTrack", "WaveEstimate",
@@ -161,7 +174,7 @@ TEST(Pipeline, EveryTopicArrivesWithRealValuesAndIsRecorded) {
   const auto& plan = observer.last_plan;
   EXPECT_GE(plan.trajectory_type(), 1);
   EXPECT_LE(plan.trajectory_type(), 3);
-  EXPECT_GT(plan.cross_track_m(), 590.0);   // to starboard: positive, and growing on the evasion course
+  EXPECT_GT(plan.cross_track_m(), 590.0);  // to starboard: positive, and growing on the evasion course
   EXPECT_LT(plan.cross_track_m(), 1000.0);
   EXPECT_LE(plan.t_bn_s(), plan.t_bk_s());
   EXPECT_LE(plan.t_kn_s(), plan.t_kk_s());
@@ -169,8 +182,9 @@ TEST(Pipeline, EveryTopicArrivesWithRealValuesAndIsRecorded) {
   // "target-1"), so the planner evaluates Table 1: no row fits the demo's geometry (the
   // target is forward of the beam), so the situation is empty and the reason says why.
   EXPECT_EQ(plan.situation(), "");
-  EXPECT_NE(plan.reason().find("situation with target 'target-1': unclassified, no row of Table 1 for q_v = -1, q_c = 0"),
-            std::string::npos)
+  EXPECT_NE(
+      plan.reason().find("situation with target 'target-1': unclassified, no row of Table 1 for q_v = -1, q_c = 0"),
+      std::string::npos)
       << plan.reason();
 
   // SIGTERM ends every service with exit code 0 (the recorder last, so that it records

@@ -63,14 +63,13 @@ class PlannerSituation : public ::testing::Test {
     participant_ = std::make_unique<dds::Participant>(dds, "planner-situation-test");
     own_writer_ = std::make_unique<dds::Writer<OwnShipStatePubSubType>>(*participant_, topic("OwnShipState", false));
     target_writer_ = std::make_unique<dds::Writer<TargetTrackPubSubType>>(*participant_, topic("TargetTrack", false));
-    track_writer_ = std::make_unique<dds::Writer<ProgrammedTrackPubSubType>>(*participant_,
-                                                                             topic("ProgrammedTrack", true));
+    track_writer_ =
+        std::make_unique<dds::Writer<ProgrammedTrackPubSubType>>(*participant_, topic("ProgrammedTrack", true));
     plan_reader_ = std::make_unique<dds::Reader<ReturnPlanPubSubType>>(*participant_,
                                                                        topic("ReturnPlan", true, 2000, 3000), nullptr);
-    planner_ = std::make_unique<Process>(
-        std::vector<std::string>{SHIPAUTO_BINARY_DIR "/bin/shipauto-return-planner", "--config",
-                                 dir_ + "/planner.yaml"},
-        dir_ + "/planner.log");
+    planner_ = std::make_unique<Process>(std::vector<std::string>{SHIPAUTO_BINARY_DIR "/bin/shipauto-return-planner",
+                                                                  "--config", dir_ + "/planner.yaml"},
+                                         dir_ + "/planner.log");
   }
 
   // passed_g1.yaml: own ship 1 km to port of its northbound track, the target on its
@@ -104,7 +103,8 @@ class PlannerSituation : public ::testing::Test {
 TEST_F(PlannerSituation, TargetTrackKeyedByTargetIdClassifiesTheSituation) {
   track_writer_->write(track("own", 0, 0, 0));
   // No track of T1 yet: a plan, with an empty situation and the reason.
-  auto first = publish_until(kStuck, [](const ReturnPlan& p) { return p.reason().find("situation with target") != std::string::npos; });
+  auto first = publish_until(
+      kStuck, [](const ReturnPlan& p) { return p.reason().find("situation with target") != std::string::npos; });
   ASSERT_TRUE(first) << planner_->log();
   EXPECT_TRUE(first->admissible()) << first->reason();
   EXPECT_EQ(first->situation(), "");

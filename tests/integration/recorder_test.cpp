@@ -3,16 +3,15 @@
 // history for a late joiner, allow/block patterns, the loss bound after SIGKILL, and clear
 // failures for an unopenable file and a full disk.
 #include <gtest/gtest.h>
-
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <sqlite3.h>
 #include <sys/mount.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -35,8 +34,11 @@ const std::string kRecorder = SHIPAUTO_BINARY_DIR "/bin/shipauto-recorder";
 
 std::string recorder_yaml(int domain, const std::string& file, int flush_ms, const std::string& rules) {
   return "service: {name: recorder-test, log_level: info}\n"
-         "dds:\n  domain_id: " + std::to_string(domain) + "\n"
-         "recorder:\n  file: " + file + "\n  flush_interval_ms: " + std::to_string(flush_ms) + "\n" + rules;
+         "dds:\n  domain_id: " +
+         std::to_string(domain) +
+         "\n"
+         "recorder:\n  file: " +
+         file + "\n  flush_interval_ms: " + std::to_string(flush_ms) + "\n" + rules;
 }
 
 // A raw writer in the test process, of any type name.
@@ -76,7 +78,6 @@ struct RawWriter {
   dds::Participant* participant = nullptr;
   fdds::DataWriter* writer = nullptr;
 };
-
 
 config::DdsSettings dds_settings(int domain) {
   config::DdsSettings s;
@@ -197,7 +198,8 @@ TEST(Recorder, LateJoinerRecordsTransientLocalHistoryOfAnUnknownTypeByteExact) {
     for (std::size_t k = want.size(); k < got.size(); ++k) EXPECT_EQ(got[k], 0) << i;
     ++padding[got.size() - want.size()];
   }
-  for (const auto& kv : padding) std::cout << "payloads with " << kv.first << " trailing padding byte(s): " << kv.second << "\n";
+  for (const auto& kv : padding)
+    std::cout << "payloads with " << kv.first << " trailing padding byte(s): " << kv.second << "\n";
   auto writers = db.rows("SELECT vendor, qos, samples, gaps FROM writers");
   ASSERT_EQ(writers.size(), 1u);
   EXPECT_EQ(writers[0][0], "eProsima");
@@ -267,12 +269,12 @@ TEST(Recorder, AfterSigkillTheFileIsIntactAndLossIsBoundedByTheFlushInterval) {
     if (written[s - 1] < killed) ++before_kill;
     if (have[s]) last_recorded = s;
   }
-  const double lost_ms =
-      last_recorded < before_kill
-          ? std::chrono::duration<double, std::milli>(killed - written[last_recorded]).count()
-          : 0.0;
-  std::cout << "written before kill: " << before_kill << ", committed when killed (seen by a reader): "
-            << committed_at_kill << ", in the file after the kill: " << recorded << "; the newest sample lost was "
+  const double lost_ms = last_recorded < before_kill
+                             ? std::chrono::duration<double, std::milli>(killed - written[last_recorded]).count()
+                             : 0.0;
+  std::cout << "written before kill: " << before_kill
+            << ", committed when killed (seen by a reader): " << committed_at_kill
+            << ", in the file after the kill: " << recorded << "; the newest sample lost was "
             << "written " << lost_ms << " ms before the kill (flush interval " << flush_ms << " ms)\n";
   EXPECT_EQ(missing, 0u) << "samples committed before the kill are missing from the file";
   EXPECT_GE(recorded, static_cast<std::size_t>(committed_at_kill));

@@ -1,16 +1,15 @@
 // shipauto replay, echo and the recorder together over real Fast DDS on this machine:
 // record -> replay -> record again gives the same payloads in the same order; the replay
 // keeps the recorded timing scaled by --rate; echo prints live samples.
-#include <gtest/gtest.h>
-
 #include <fastdds/rtps/common/SerializedPayload.h>
-#include <nlohmann/json.hpp>
+#include <gtest/gtest.h>
 
 #include <chrono>
 #include <iostream>
 #include <map>
-#include <regex>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -149,8 +148,8 @@ TEST(Replay, TimingScalesWithRateAndPayloadsKeepTheirBytes) {
   {
     recorder::Storage storage(recorder::StorageSettings{file});
     storage.set_meta("domain_id", "42");
-    const auto own_id = storage.add_topic("OwnShipState", "shipauto::OwnShipState", true,
-                                          "RELIABLE, VOLATILE, KEEP_LAST 1000", "");
+    const auto own_id =
+        storage.add_topic("OwnShipState", "shipauto::OwnShipState", true, "RELIABLE, VOLATILE, KEEP_LAST 1000", "");
     const auto status_id = storage.add_topic("StabilityStatus", "shipauto::StabilityStatus", true,
                                              "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1000", "");
     const std::int64_t t0 = 1'700'000'000'000'000'000LL;
@@ -226,8 +225,8 @@ TEST(Replay, TimingScalesWithRateAndPayloadsKeepTheirBytes) {
       EXPECT_TRUE(std::equal(s.begin(), s.end(), g.begin())) << topic << " " << i;
       for (std::size_t k = s.size(); k < g.size(); ++k) EXPECT_EQ(g[k], 0) << topic << " " << i;
       (g.size() == s.size() ? exact : padded)++;
-      std::cout << "[padding] " << topic << " #" << i << ": serialized " << s.size() << " B, re-recorded "
-                << g.size() << " B" << std::endl;
+      std::cout << "[padding] " << topic << " #" << i << ": serialized " << s.size() << " B, re-recorded " << g.size()
+                << " B" << std::endl;
     }
     std::cout << "[padding] " << topic << ": " << exact << " identical, " << padded
               << " with trailing zero padding only" << std::endl;
@@ -241,7 +240,8 @@ TEST(Replay, LoopStopsOnSigterm) {
   const std::string file = dir + "/loop.db";
   {
     recorder::Storage storage(recorder::StorageSettings{file});
-    const auto id = storage.add_topic("OwnShipState", "shipauto::OwnShipState", true, "RELIABLE, VOLATILE, KEEP_LAST 1", "");
+    const auto id =
+        storage.add_topic("OwnShipState", "shipauto::OwnShipState", true, "RELIABLE, VOLATILE, KEEP_LAST 1", "");
     for (int i = 0; i < 3; ++i) {
       OwnShipState s;
       s.vessel_id("own");

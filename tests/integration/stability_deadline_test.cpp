@@ -5,13 +5,12 @@
 // again) eventually, and every bad sample is counted. How long each took is printed, not
 // asserted: a loaded machine may stall any process for seconds.
 #include <gtest/gtest.h>
-
 #include <signal.h>
 
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <iostream>
+#include <limits>
 #include <thread>
 
 #include "common/core/time.hpp"
@@ -93,17 +92,16 @@ class MonitorDeadlines : public ::testing::Test {
     dds.domain_id = kDomain;
     participant_ = std::make_unique<dds::Participant>(dds, "deadline-test");
     // Offered deadlines within the monitor's requested ones (1000 ms and 500 ms).
-    wave_writer_ = std::make_unique<dds::Writer<WaveEstimatePubSubType>>(
-        *participant_, topic("WaveEstimate", 500, 0, true));
-    own_writer_ = std::make_unique<dds::Writer<OwnShipStatePubSubType>>(*participant_,
-                                                                         topic("OwnShipState", 200, 0, false));
+    wave_writer_ =
+        std::make_unique<dds::Writer<WaveEstimatePubSubType>>(*participant_, topic("WaveEstimate", 500, 0, true));
+    own_writer_ =
+        std::make_unique<dds::Writer<OwnShipStatePubSubType>>(*participant_, topic("OwnShipState", 200, 0, false));
     // Requested as any consumer of the monitor would: its offered deadline and lease.
     status_reader_ = std::make_unique<dds::Reader<StabilityStatusPubSubType>>(
         *participant_, topic("StabilityStatus", 1000, 2000, true), nullptr);
-    monitor_ = std::make_unique<Process>(
-        std::vector<std::string>{SHIPAUTO_BINARY_DIR "/bin/shipauto-stability-monitor", "--config",
-                                 dir_ + "/monitor.yaml"},
-        dir_ + "/monitor.log");
+    monitor_ = std::make_unique<Process>(std::vector<std::string>{SHIPAUTO_BINARY_DIR "/bin/shipauto-stability-monitor",
+                                                                  "--config", dir_ + "/monitor.yaml"},
+                                         dir_ + "/monitor.log");
   }
 
   // Publishes at the inputs' own rates (OwnShipState 10 Hz, WaveEstimate 5 Hz; wave only
@@ -157,7 +155,8 @@ TEST_F(MonitorDeadlines, StaleWaveInputWithinTheDeadlineAndFreshAgain) {
   // Stop the wave source: the monitor's requested 1000 ms deadline expires.
   const auto last_wave = last_wave_write_;
   Clock::time_point stale_at;
-  ASSERT_TRUE(run(false, [](const StabilityStatus& s) { return !s.inputs_fresh(); }, &stale_at))
+  ASSERT_TRUE(run(
+      false, [](const StabilityStatus& s) { return !s.inputs_fresh(); }, &stale_at))
       << monitor_->log();
   const auto stale_after = std::chrono::duration_cast<std::chrono::milliseconds>(stale_at - last_wave);
   std::cout << "inputs_fresh false " << stale_after.count() << " ms after the last WaveEstimate (deadline 1000 ms)\n";
@@ -255,11 +254,14 @@ TEST_F(MonitorDeadlines, ImpossibleSamplesAreDroppedCountedAndLogged) {
         seen = seen || (std::abs(st.heel_deg() - heel) < 1e-9 && st.reason().find(rejected) != std::string::npos);
       });
       return seen;
-    })) << "round " << round << ": " << last_.reason() << "\n" << monitor_->log();
+    })) << "round "
+        << round << ": " << last_.reason() << "\n"
+        << monitor_->log();
   }
   // Good samples keep the status fresh and assessed at the good heel.
-  ASSERT_TRUE(run(true, [](const StabilityStatus& s) { return fresh_and_assessed(s) && std::abs(s.heel_deg() - 15.0) < 1e-9; }))
-      << last_.reason();
+  ASSERT_TRUE(run(true, [](const StabilityStatus& s) {
+    return fresh_and_assessed(s) && std::abs(s.heel_deg() - 15.0) < 1e-9;
+  })) << last_.reason();
   EXPECT_TRUE(monitor_->running());
   EXPECT_EQ(monitor_->terminate(60s), 0);
   const std::string log = monitor_->log();
@@ -275,7 +277,8 @@ TEST_F(MonitorDeadlines, ImpossibleSamplesAreDroppedCountedAndLogged) {
   }
   // Rate-limited: a handful of lines for hundreds of bad samples, and the total in the final status.
   std::size_t lines = 0;
-  for (auto pos = log.find("dropped sample:"); pos != std::string::npos; pos = log.find("dropped sample:", pos + 1)) ++lines;
+  for (auto pos = log.find("dropped sample:"); pos != std::string::npos; pos = log.find("dropped sample:", pos + 1))
+    ++lines;
   EXPECT_LE(lines, 3u) << log;
   const auto total_at = log.rfind(" samples dropped");
   ASSERT_NE(total_at, std::string::npos) << log;

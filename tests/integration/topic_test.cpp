@@ -3,11 +3,10 @@
 // is on a condition (a listed topic, a printed rate, a received sample), never a sleep.
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
 #include <chrono>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "common/dds/participant.hpp"
@@ -120,7 +119,8 @@ TEST(TopicList, NamesTheSimulatorsTopicsWithTypesAndCountsButNotItsOwn) {
         return topics["OwnShipState"].readers == 1;
       },
       kStuck);
-  ASSERT_TRUE(complete) << "after " << runs << " run(s); last: " << read_file(dir + "/list-" + std::to_string(runs) + ".log");
+  ASSERT_TRUE(complete) << "after " << runs
+                        << " run(s); last: " << read_file(dir + "/list-" + std::to_string(runs) + ".log");
   for (const auto& [name, type] : kSimulatorTopics) {
     EXPECT_EQ(topics[name].type, type) << name;
     EXPECT_EQ(topics[name].writers, 1) << name;
@@ -168,7 +168,8 @@ TEST(TopicHz, RateCloseToTheConfiguredOneAndStopsOnSigterm) {
     if (lines.empty()) return false;
     last = nlohmann::json::parse(lines.back());
     return last.at("window").get<int>() >= 50;  // a full window of periods
-  })) << hz.log() << simulator->log();
+  })) << hz.log()
+      << simulator->log();
   EXPECT_EQ(last.at("topic"), "OwnShipState");
   EXPECT_NEAR(last.at("rate_hz").get<double>(), 10.0, 3.0) << last.dump();
   EXPECT_GE(last.at("min_s").get<double>(), 0.0) << last.dump();

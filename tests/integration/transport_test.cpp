@@ -77,10 +77,9 @@ TEST(Transports, ThroughADiscoveryServer) {
   int port = 0;
   for (int attempt = 0; attempt < 5 && !server; ++attempt) {
     port = free_udp_port();
-    server = std::make_unique<Process>(
-        std::vector<std::string>{"/usr/bin/fast-discovery-server", "-i", "0", "-l", "127.0.0.1", "-p",
-                                 std::to_string(port)},
-        dir + "/server.log");
+    server = std::make_unique<Process>(std::vector<std::string>{"/usr/bin/fast-discovery-server", "-i", "0", "-l",
+                                                                "127.0.0.1", "-p", std::to_string(port)},
+                                       dir + "/server.log");
     ASSERT_TRUE(eventually([&] { return udp_port_bound(port) || !server->running(); })) << server->log();
     if (!server->running()) server.reset();
   }
@@ -88,7 +87,8 @@ TEST(Transports, ThroughADiscoveryServer) {
   const std::string address = "127.0.0.1:" + std::to_string(port);
   expect_samples_cross("discovery-server",
                        "dds:\n  domain_id: 113\n  transports: {udp: true, shm: false}\n"
-                       "  discovery_server: \"" + address + "\"\n",
+                       "  discovery_server: \"" +
+                           address + "\"\n",
                        settings(113, true, false, {}, {}, address));
   server->terminate(60s);
 }

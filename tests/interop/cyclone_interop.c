@@ -32,15 +32,14 @@
 #include <string.h>
 #include <time.h>
 
-#include "dds/dds.h"
-#include "dds/version.h"
-
 #include "OwnShipState.h"
 #include "ProgrammedTrack.h"
 #include "ReturnPlan.h"
 #include "StabilityStatus.h"
 #include "TargetTrack.h"
 #include "WaveEstimate.h"
+#include "dds/dds.h"
+#include "dds/version.h"
 
 #define MAX_SAMPLES 32
 #define PI 3.14159265358979323846
@@ -108,7 +107,8 @@ static endpoint make_endpoint(dds_entity_t participant, const dds_topic_descript
   endpoint ep = {name, 0, is_reader};
   dds_entity_t topic = check_entity(name, dds_create_topic(participant, desc, name, NULL, NULL));
   dds_qos_t *q = make_qos(transient_local, depth, deadline_ms);
-  ep.entity = is_reader ? dds_create_reader(participant, topic, q, NULL) : dds_create_writer(participant, topic, q, NULL);
+  ep.entity =
+      is_reader ? dds_create_reader(participant, topic, q, NULL) : dds_create_writer(participant, topic, q, NULL);
   dds_delete_qos(q);
   check_entity(is_reader ? "create reader" : "create writer", ep.entity);
   return ep;
@@ -125,15 +125,17 @@ static void report_endpoint(const endpoint *ep) {
     dds_get_requested_deadline_missed_status(ep->entity, &dm);
     printf("  reader %-16s matched writers %u, incompatible QoS %u (last policy id %u), deadline missed %u\n",
            ep->topic, m.current_count, iq.total_count, iq.last_policy_id, dm.total_count);
-    if (iq.total_count > 0) fail("%s reader: incompatible QoS with a writer (policy id %u)", ep->topic, iq.last_policy_id);
+    if (iq.total_count > 0)
+      fail("%s reader: incompatible QoS with a writer (policy id %u)", ep->topic, iq.last_policy_id);
   } else {
     dds_publication_matched_status_t m;
     dds_offered_incompatible_qos_status_t iq;
     dds_get_publication_matched_status(ep->entity, &m);
     dds_get_offered_incompatible_qos_status(ep->entity, &iq);
-    printf("  writer %-16s matched readers %u, incompatible QoS %u (last policy id %u)\n", ep->topic,
-           m.current_count, iq.total_count, iq.last_policy_id);
-    if (iq.total_count > 0) fail("%s writer: incompatible QoS with a reader (policy id %u)", ep->topic, iq.last_policy_id);
+    printf("  writer %-16s matched readers %u, incompatible QoS %u (last policy id %u)\n", ep->topic, m.current_count,
+           iq.total_count, iq.last_policy_id);
+    if (iq.total_count > 0)
+      fail("%s writer: incompatible QoS with a reader (policy id %u)", ep->topic, iq.last_policy_id);
   }
 }
 
@@ -177,12 +179,20 @@ static int run_subscribe(dds_entity_t participant, double timeout_s) {
       if (!info[i].valid_data) continue;
       const shipauto_WaveEstimate *e = buf[i];
       ++n_estimate;
-      const double v[] = {e->amplitude_m, e->wavelength_m, e->wave_period_s, e->encounter_period_s,
-                          e->encounter_frequency_radps, e->celerity_mps, e->relative_heading_deg, e->phase_rad,
+      const double v[] = {e->amplitude_m,
+                          e->wavelength_m,
+                          e->wave_period_s,
+                          e->encounter_period_s,
+                          e->encounter_frequency_radps,
+                          e->celerity_mps,
+                          e->relative_heading_deg,
+                          e->phase_rad,
                           e->quality};
-      if (!is_own(e->vessel_id)) fail("WaveEstimate vessel_id \"%s\", expected \"own\"", e->vessel_id ? e->vessel_id : "");
+      if (!is_own(e->vessel_id))
+        fail("WaveEstimate vessel_id \"%s\", expected \"own\"", e->vessel_id ? e->vessel_id : "");
       if (!finite_all(v, sizeof v / sizeof v[0])) fail("WaveEstimate with a non-finite field");
-      if ((int)e->status < 0 || (int)e->status > (int)shipauto_WAVE_LOST) fail("WaveEstimate status %d", (int)e->status);
+      if ((int)e->status < 0 || (int)e->status > (int)shipauto_WAVE_LOST)
+        fail("WaveEstimate status %d", (int)e->status);
       if (e->quality < 0 || e->quality > 1) fail("WaveEstimate quality %g not in [0, 1]", e->quality);
       if (e->stamp_ns <= 0) fail("WaveEstimate stamp_ns %lld", (long long)e->stamp_ns);
       last_e = *e;
@@ -205,16 +215,19 @@ static int run_subscribe(dds_entity_t participant, double timeout_s) {
       if (!info[i].valid_data) continue;
       const shipauto_StabilityStatus *s = sbuf[i];
       ++n_status;
-      const double v[] = {s->heel_deg, s->restoring_moment_Nm, s->restoring_moment_min_Nm,
-                          s->restoring_moment_calm_Nm, s->reduction_pct};
-      if (!is_own(s->vessel_id)) fail("StabilityStatus vessel_id \"%s\", expected \"own\"", s->vessel_id ? s->vessel_id : "");
+      const double v[] = {s->heel_deg, s->restoring_moment_Nm, s->restoring_moment_min_Nm, s->restoring_moment_calm_Nm,
+                          s->reduction_pct};
+      if (!is_own(s->vessel_id))
+        fail("StabilityStatus vessel_id \"%s\", expected \"own\"", s->vessel_id ? s->vessel_id : "");
       if (!finite_all(v, sizeof v / sizeof v[0])) fail("StabilityStatus with a non-finite field");
-      if ((int)s->level < 0 || (int)s->level > (int)shipauto_STABILITY_ALARM) fail("StabilityStatus level %d", (int)s->level);
+      if ((int)s->level < 0 || (int)s->level > (int)shipauto_STABILITY_ALARM)
+        fail("StabilityStatus level %d", (int)s->level);
       if (s->reference_heel_deg._length != 3 || s->reference_moment_min_Nm._length != 3 ||
           s->reference_reduction_pct._length != 3) {
         fail("StabilityStatus reference sequences of length %u/%u/%u, expected 3 (reference_heels_deg [10, 20, 30])",
              s->reference_heel_deg._length, s->reference_moment_min_Nm._length, s->reference_reduction_pct._length);
-      } else if (fabs(s->reference_heel_deg._buffer[0] - 10) > 1e-6 || fabs(s->reference_heel_deg._buffer[1] - 20) > 1e-6 ||
+      } else if (fabs(s->reference_heel_deg._buffer[0] - 10) > 1e-6 ||
+                 fabs(s->reference_heel_deg._buffer[1] - 20) > 1e-6 ||
                  fabs(s->reference_heel_deg._buffer[2] - 30) > 1e-6) {
         fail("StabilityStatus reference_heel_deg [%g, %g, %g], expected [10, 20, 30]", s->reference_heel_deg._buffer[0],
              s->reference_heel_deg._buffer[1], s->reference_heel_deg._buffer[2]);
@@ -237,21 +250,28 @@ static int run_subscribe(dds_entity_t participant, double timeout_s) {
     dds_sleepfor(DDS_MSECS(50));
   }
 
-  printf("WaveEstimate: %d received (%d TRACKING); last: status %d A %.3f m lambda %.2f m T %.2f s Te %.2f s "
-         "q %.2f deg quality %.2f reason \"%s\"\n",
-         n_estimate, n_tracking, (int)last_e.status, last_e.amplitude_m, last_e.wavelength_m, last_e.wave_period_s,
-         last_e.encounter_period_s, last_e.relative_heading_deg, last_e.quality, last_e_reason);
-  printf("StabilityStatus: %d received; last: level %d heel %.2f deg M_x %.4e N*m min %.4e calm %.4e "
-         "reduction %.2f %% refs %u fresh %d reason \"%s\"\n",
-         n_status, (int)last_s.level, last_s.heel_deg, last_s.restoring_moment_Nm, last_s.restoring_moment_min_Nm,
-         last_s.restoring_moment_calm_Nm, last_s.reduction_pct, last_s_nref, (int)last_s.inputs_fresh, last_s_reason);
+  printf(
+      "WaveEstimate: %d received (%d TRACKING); last: status %d A %.3f m lambda %.2f m T %.2f s Te %.2f s "
+      "q %.2f deg quality %.2f reason \"%s\"\n",
+      n_estimate, n_tracking, (int)last_e.status, last_e.amplitude_m, last_e.wavelength_m, last_e.wave_period_s,
+      last_e.encounter_period_s, last_e.relative_heading_deg, last_e.quality, last_e_reason);
+  printf(
+      "StabilityStatus: %d received; last: level %d heel %.2f deg M_x %.4e N*m min %.4e calm %.4e "
+      "reduction %.2f %% refs %u fresh %d reason \"%s\"\n",
+      n_status, (int)last_s.level, last_s.heel_deg, last_s.restoring_moment_Nm, last_s.restoring_moment_min_Nm,
+      last_s.restoring_moment_calm_Nm, last_s.reduction_pct, last_s_nref, (int)last_s.inputs_fresh, last_s_reason);
   report_endpoint(&estimate);
   report_endpoint(&status);
   if (g_failures == 0) {
-    if (n_estimate == 0) fail("no WaveEstimate within %.0f s", timeout_s);
-    else if (!estimate_ok) fail("no TRACKING WaveEstimate with A 3 +- 0.15 m, lambda 150 +- 7.5 m, q 30 +- 3 deg within %.0f s", timeout_s);
-    if (n_status == 0) fail("no StabilityStatus within %.0f s", timeout_s);
-    else if (!status_ok) fail("no StabilityStatus assessed on the tracked wave with fresh inputs and moments > 0 within %.0f s", timeout_s);
+    if (n_estimate == 0)
+      fail("no WaveEstimate within %.0f s", timeout_s);
+    else if (!estimate_ok)
+      fail("no TRACKING WaveEstimate with A 3 +- 0.15 m, lambda 150 +- 7.5 m, q 30 +- 3 deg within %.0f s", timeout_s);
+    if (n_status == 0)
+      fail("no StabilityStatus within %.0f s", timeout_s);
+    else if (!status_ok)
+      fail("no StabilityStatus assessed on the tracked wave with fresh inputs and moments > 0 within %.0f s",
+           timeout_s);
   }
   return g_failures == 0 ? 0 : 1;
 }
@@ -304,15 +324,16 @@ static int run_publish(dds_entity_t participant, double timeout_s, double offset
       const double t = tick * 0.1;
       const int64_t stamp = t0_ns + (int64_t)tick * 100000000LL;
       const double c = course_deg * PI / 180;
-      shipauto_OwnShipState s = {(char *)"own", stamp, speed_mps * sin(c) * t, speed_mps * cos(c) * t, course_deg,
-                                 course_deg, speed_mps, 0.0, heel_deg, 4.0};
+      shipauto_OwnShipState s = {
+          (char *)"own", stamp, speed_mps * sin(c) * t, speed_mps * cos(c) * t, course_deg, course_deg, speed_mps, 0.0,
+          heel_deg,      4.0};
       dds_return_t rc = dds_write(own.entity, &s);
       if (rc != DDS_RETCODE_OK) fail("write OwnShipState: %s", dds_strretcode(rc));
       if (n_states < max_states) states[n_states++] = (published_state){stamp, s.x_m, s.y_m};
       if (tick % 10 == 0) {
         const double tc = tcourse * PI / 180;
-        shipauto_TargetTrack tt = {(char *)"target-1", stamp, tx0 + tspeed * sin(tc) * t, ty0 + tspeed * cos(tc) * t,
-                                   tcourse, tspeed, 0.0};
+        shipauto_TargetTrack tt = {
+            (char *)"target-1", stamp, tx0 + tspeed * sin(tc) * t, ty0 + tspeed * cos(tc) * t, tcourse, tspeed, 0.0};
         rc = dds_write(target.entity, &tt);
         if (rc != DDS_RETCODE_OK) fail("write TargetTrack: %s", dds_strretcode(rc));
       }
@@ -332,7 +353,8 @@ static int run_publish(dds_entity_t participant, double timeout_s, double offset
       if (!info[i].valid_data) continue;
       const shipauto_ReturnPlan *p = buf[i];
       ++n_plan;
-      if (!is_own(p->vessel_id)) fail("ReturnPlan vessel_id \"%s\", expected \"own\"", p->vessel_id ? p->vessel_id : "");
+      if (!is_own(p->vessel_id))
+        fail("ReturnPlan vessel_id \"%s\", expected \"own\"", p->vessel_id ? p->vessel_id : "");
       last_p = *p;
       snprintf(last_p_reason, sizeof last_p_reason, "%s", p->reason ? p->reason : "");
       last_p.vessel_id = last_p.situation = last_p.paired_maneuver = last_p.reason = NULL;
@@ -347,9 +369,11 @@ static int run_publish(dds_entity_t participant, double timeout_s, double offset
           break;
         }
       }
-      if (isnan(expected_cross)) fail("ReturnPlan source_stamp_ns %lld is not a stamp this program published", (long long)p->source_stamp_ns);
+      if (isnan(expected_cross))
+        fail("ReturnPlan source_stamp_ns %lld is not a stamp this program published", (long long)p->source_stamp_ns);
       else if (fabs(p->cross_track_m - expected_cross) > 1.0)
-        fail("ReturnPlan cross_track_m %.2f m, expected %.2f m (own ship's offset when planned)", p->cross_track_m, expected_cross);
+        fail("ReturnPlan cross_track_m %.2f m, expected %.2f m (own ship's offset when planned)", p->cross_track_m,
+             expected_cross);
       /* Planned with the target known (min L is -1 without targets), types 1..3, admissible. */
       plan_ok = p->trajectory_type >= 1 && p->trajectory_type <= 3 && p->admissible && p->min_distance_m > 0 &&
                 fabs(p->cross_track_m - offset_m) <= 50.0 && p->t_bn_s <= p->t_bk_s && p->t_kn_s <= p->t_kk_s;
@@ -362,7 +386,8 @@ static int run_publish(dds_entity_t participant, double timeout_s, double offset
       if (!info[i].valid_data) continue;
       const shipauto_StabilityStatus *s = sbuf[i];
       ++n_status;
-      if (!is_own(s->vessel_id)) fail("StabilityStatus vessel_id \"%s\", expected \"own\"", s->vessel_id ? s->vessel_id : "");
+      if (!is_own(s->vessel_id))
+        fail("StabilityStatus vessel_id \"%s\", expected \"own\"", s->vessel_id ? s->vessel_id : "");
       last_s = *s;
       snprintf(last_s_reason, sizeof last_s_reason, "%s", s->reason ? s->reason : "");
       last_s.vessel_id = last_s.reason = NULL;
@@ -387,17 +412,19 @@ static int run_publish(dds_entity_t participant, double timeout_s, double offset
     if (wait > 0) dds_sleepfor(wait < DDS_MSECS(20) ? wait : DDS_MSECS(20));
   }
 
-  printf("published %d OwnShipState (heel %.1f deg), %d TargetTrack, %d ProgrammedTrack (offset %.0f m)\n", tick, heel_deg,
-         (tick + 9) / 10, (tick + 19) / 20, offset_m);
-  printf("ReturnPlan: %d received; last: type %d admissible %d K_b %.1f deg t_bn %.1f t_bk %.1f t_kn %.1f t_kk %.1f s "
-         "min L %.1f m L_d %.0f m cross_track %.2f m (expected %.2f m) reason \"%s\"\n",
-         n_plan, (int)last_p.trajectory_type, (int)last_p.admissible, last_p.return_course_deg, last_p.t_bn_s,
-         last_p.t_bk_s, last_p.t_kn_s, last_p.t_kk_s, last_p.min_distance_m, last_p.safe_distance_m, last_cross,
-         expected_cross, last_p_reason);
-  printf("StabilityStatus: %d received, %d with heel %.1f and OwnShipState fresh; last: level %d heel %.3f deg "
-         "M_x %.4e calm %.4e fresh %d reason \"%s\"\n",
-         n_status, n_status_heel, heel_deg, (int)last_s.level, last_s.heel_deg, last_s.restoring_moment_Nm,
-         last_s.restoring_moment_calm_Nm, (int)last_s.inputs_fresh, last_s_reason);
+  printf("published %d OwnShipState (heel %.1f deg), %d TargetTrack, %d ProgrammedTrack (offset %.0f m)\n", tick,
+         heel_deg, (tick + 9) / 10, (tick + 19) / 20, offset_m);
+  printf(
+      "ReturnPlan: %d received; last: type %d admissible %d K_b %.1f deg t_bn %.1f t_bk %.1f t_kn %.1f t_kk %.1f s "
+      "min L %.1f m L_d %.0f m cross_track %.2f m (expected %.2f m) reason \"%s\"\n",
+      n_plan, (int)last_p.trajectory_type, (int)last_p.admissible, last_p.return_course_deg, last_p.t_bn_s,
+      last_p.t_bk_s, last_p.t_kn_s, last_p.t_kk_s, last_p.min_distance_m, last_p.safe_distance_m, last_cross,
+      expected_cross, last_p_reason);
+  printf(
+      "StabilityStatus: %d received, %d with heel %.1f and OwnShipState fresh; last: level %d heel %.3f deg "
+      "M_x %.4e calm %.4e fresh %d reason \"%s\"\n",
+      n_status, n_status_heel, heel_deg, (int)last_s.level, last_s.heel_deg, last_s.restoring_moment_Nm,
+      last_s.restoring_moment_calm_Nm, (int)last_s.inputs_fresh, last_s_reason);
   report_endpoint(&own);
   report_endpoint(&target);
   report_endpoint(&track);
@@ -405,10 +432,16 @@ static int run_publish(dds_entity_t participant, double timeout_s, double offset
   report_endpoint(&status);
   free(states);
   if (g_failures == 0) {
-    if (n_plan == 0) fail("no ReturnPlan within %.0f s", timeout_s);
-    else if (!plan_ok) fail("no admissible ReturnPlan of type 1..3 with the target and cross-track %.0f +- 50 m within %.0f s", offset_m, timeout_s);
-    if (n_status == 0) fail("no StabilityStatus within %.0f s", timeout_s);
-    else if (!status_ok) fail("no StabilityStatus with heel %.1f deg and OwnShipState fresh for %.1f s within %.0f s", heel_deg, hold_s, timeout_s);
+    if (n_plan == 0)
+      fail("no ReturnPlan within %.0f s", timeout_s);
+    else if (!plan_ok)
+      fail("no admissible ReturnPlan of type 1..3 with the target and cross-track %.0f +- 50 m within %.0f s", offset_m,
+           timeout_s);
+    if (n_status == 0)
+      fail("no StabilityStatus within %.0f s", timeout_s);
+    else if (!status_ok)
+      fail("no StabilityStatus with heel %.1f deg and OwnShipState fresh for %.1f s within %.0f s", heel_deg, hold_s,
+           timeout_s);
   }
   return g_failures == 0 ? 0 : 1;
 }
@@ -416,9 +449,10 @@ static int run_publish(dds_entity_t participant, double timeout_s, double offset
 /* --------------------------------------------------------------------- main ---- */
 
 static void usage(FILE *out) {
-  fprintf(out,
-          "usage: shipauto_cyclone_interop subscribe|publish [--domain N] [--timeout-s S] [--network loopback|default]\n"
-          "                                [--offset-m D] [--heel-deg H] [--hold-s S]   (publish only)\n");
+  fprintf(
+      out,
+      "usage: shipauto_cyclone_interop subscribe|publish [--domain N] [--timeout-s S] [--network loopback|default]\n"
+      "                                [--offset-m D] [--heel-deg H] [--hold-s S]   (publish only)\n");
 }
 
 static bool parse_double(const char *s, double lo, double hi, double *out) {
@@ -452,15 +486,21 @@ int main(int argc, char **argv) {
     const char *opt = argv[i];
     const char *val = i + 1 < argc ? argv[i + 1] : NULL;
     bool ok = val != NULL;
-    if (ok && strcmp(opt, "--domain") == 0) ok = parse_double(val, 0, 232, &domain) && domain == floor(domain);
-    else if (ok && strcmp(opt, "--timeout-s") == 0) ok = parse_double(val, 1, 3600, &timeout_s);
-    else if (ok && strcmp(opt, "--offset-m") == 0) ok = parse_double(val, 1, 100000, &offset_m);
-    else if (ok && strcmp(opt, "--heel-deg") == 0) ok = parse_double(val, -89, 89, &heel_deg);
-    else if (ok && strcmp(opt, "--hold-s") == 0) ok = parse_double(val, 0, 600, &hold_s);
+    if (ok && strcmp(opt, "--domain") == 0)
+      ok = parse_double(val, 0, 232, &domain) && domain == floor(domain);
+    else if (ok && strcmp(opt, "--timeout-s") == 0)
+      ok = parse_double(val, 1, 3600, &timeout_s);
+    else if (ok && strcmp(opt, "--offset-m") == 0)
+      ok = parse_double(val, 1, 100000, &offset_m);
+    else if (ok && strcmp(opt, "--heel-deg") == 0)
+      ok = parse_double(val, -89, 89, &heel_deg);
+    else if (ok && strcmp(opt, "--hold-s") == 0)
+      ok = parse_double(val, 0, 600, &hold_s);
     else if (ok && strcmp(opt, "--network") == 0) {
       ok = strcmp(val, "loopback") == 0 || strcmp(val, "default") == 0;
       loopback = strcmp(val, "loopback") == 0;
-    } else ok = false;
+    } else
+      ok = false;
     if (!ok) {
       fprintf(stderr, "bad option or value: %s %s\n", opt, val ? val : "");
       usage(stderr);
@@ -479,9 +519,12 @@ int main(int argc, char **argv) {
          loopback ? "loopback 127.0.0.1 unicast" : "default", mode, timeout_s);
   fflush(stdout);
 
-  const int rc = subscribe ? run_subscribe(participant, timeout_s) : run_publish(participant, timeout_s, offset_m, heel_deg, hold_s);
-  if (rc == 0) printf("OK: %s checks passed\n", mode);
-  else printf("FAILED: %s (%d problem(s), see stderr)\n", mode, g_failures);
+  const int rc = subscribe ? run_subscribe(participant, timeout_s)
+                           : run_publish(participant, timeout_s, offset_m, heel_deg, hold_s);
+  if (rc == 0)
+    printf("OK: %s checks passed\n", mode);
+  else
+    printf("FAILED: %s (%d problem(s), see stderr)\n", mode, g_failures);
   fflush(stdout);
   dds_delete(DDS_CYCLONEDDS_HANDLE);
   return rc;

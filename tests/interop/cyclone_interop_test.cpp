@@ -51,9 +51,9 @@ void run_interop(const std::string& name, int domain, const std::vector<Service>
   std::vector<std::unique_ptr<Process>> procs;
   for (const auto& s : services) {
     write_config(dir, s, domain);
-    procs.push_back(std::make_unique<Process>(
-        std::vector<std::string>{kBin + "/" + s.binary, "--config", dir + "/" + s.config},
-        dir + "/" + s.name + ".log"));
+    procs.push_back(
+        std::make_unique<Process>(std::vector<std::string>{kBin + "/" + s.binary, "--config", dir + "/" + s.config},
+                                  dir + "/" + s.name + ".log"));
   }
 
   std::vector<std::string> argv = {kCyclone};

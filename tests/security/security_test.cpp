@@ -35,8 +35,8 @@ config::SecuritySettings identity(const std::string& certs, const std::string& s
 
 std::string security_yaml(const config::SecuritySettings& s) {
   return "  security: {enabled: true, identity_ca: " + s.identity_ca + ", permissions_ca: " + s.permissions_ca +
-         ", governance: " + s.governance + ", cert: " + s.cert + ", key: " + s.key +
-         ", permissions: " + s.permissions + "}\n";
+         ", governance: " + s.governance + ", cert: " + s.cert + ", key: " + s.key + ", permissions: " + s.permissions +
+         "}\n";
 }
 
 config::TopicSettings topic(const std::string& name, bool transient_local) {
@@ -72,8 +72,8 @@ class Security : public ::testing::Test {
   }
 
   std::unique_ptr<Process> start(const std::string& binary, const std::string& config, const std::string& log) {
-    return std::make_unique<Process>(
-        std::vector<std::string>{SHIPAUTO_BINARY_DIR "/bin/" + binary, "--config", config}, dir_ + "/" + log);
+    return std::make_unique<Process>(std::vector<std::string>{SHIPAUTO_BINARY_DIR "/bin/" + binary, "--config", config},
+                                     dir_ + "/" + log);
   }
 
   config::DdsSettings dds(const config::SecuritySettings* security) const {
@@ -89,8 +89,8 @@ class Security : public ::testing::Test {
 
 TEST_F(Security, SecuredServicesExchangeDataAndOutsidersGetNothing) {
   auto sim = start("shipauto-simulator", secured_config("simulator.yaml", "simulator"), "simulator.log");
-  auto mon = start("shipauto-stability-monitor", secured_config("stability_monitor.yaml", "stability-monitor"),
-                   "monitor.log");
+  auto mon =
+      start("shipauto-stability-monitor", secured_config("stability_monitor.yaml", "stability-monitor"), "monitor.log");
   // A bridge display with the operator identity (read-only on every topic).
   const auto operator_id = identity(certs_, "operator");
   dds::Participant op(dds(&operator_id), "operator");
@@ -103,7 +103,9 @@ TEST_F(Security, SecuredServicesExchangeDataAndOutsidersGetNothing) {
   // With a certificate of another CA (valid in itself).
   const std::string other = dir_ + "/other-ca";
   ASSERT_EQ(std::system((std::string(SHIPAUTO_SOURCE_DIR "/deploy/security/make-certs.sh ") + other +
-                         " localhost > /dev/null 2>&1").c_str()), 0);
+                         " localhost > /dev/null 2>&1")
+                            .c_str()),
+            0);
   // (its own permissions let the operator identity read and the simulator identity write)
   const auto foreign_reader_id = identity(other, "operator");
   const auto foreign_writer_id = identity(other, "simulator");

@@ -56,8 +56,7 @@ const GaussLegendre& gauss() {
 // Adaptive bisection with a fixed (not halved) tolerance per interval and a depth cap, so
 // the cost stays bounded even where rounding keeps the estimate from settling.
 template <class F>
-long double adaptive(const F& f, long double a, long double b, long double whole, long double tol,
-                     int depth) {
+long double adaptive(const F& f, long double a, long double b, long double whole, long double tol, int depth) {
   const long double m = (a + b) / 2;
   const long double l = gauss()(f, a, m), r = gauss()(f, m, b);
   if (std::fabs(l + r - whole) <= tol || depth >= 12) return l + r;
@@ -85,8 +84,8 @@ SectionCase classify(long double w, long double t, long double b, long double h)
   return kBothWet;
 }
 
-OracleResult oracle(const Hull& hull, double heel, double amp, double kx, double phase,
-                    const Water& water, long double rel_tol) {
+OracleResult oracle(const Hull& hull, double heel, double amp, double kx, double phase, const Water& water,
+                    long double rel_tol) {
   const long double t = std::tan(static_cast<long double>(heel));
   const long double b = hull.beam_m, h = hull.depth_m, d = hull.draft_m, len = hull.length_m;
   const long double a = amp, k = kx, ph = phase;
@@ -139,11 +138,9 @@ OracleResult oracle(const Hull& hull, double heel, double amp, double kx, double
   return res;
 }
 
-double oracle_moment(const Hull& hull, double heel, const WaveProfile& wave, const Water& water,
-                     long double rel_tol) {
-  return static_cast<double>(oracle(hull, heel, wave.amplitude_m, 2 * kPiD / wave.wavelength_m,
-                                    wave.phase_rad, water, rel_tol)
-                                 .moment);
+double oracle_moment(const Hull& hull, double heel, const WaveProfile& wave, const Water& water, long double rel_tol) {
+  return static_cast<double>(
+      oracle(hull, heel, wave.amplitude_m, 2 * kPiD / wave.wavelength_m, wave.phase_rad, water, rel_tol).moment);
 }
 
 }  // namespace shipauto::test

@@ -43,7 +43,6 @@ OracleResult oracle(const stability::Hull& hull, double heel, double amp, double
 
 // M_x [N·m] for a WaveProfile (kx = 2π/λ), rounded to double.
 double oracle_moment(const stability::Hull& hull, double heel, const stability::WaveProfile& wave,
-                     const stability::Water& water = {},
-                     long double rel_tol = kOracleDefaultRelTol);
+                     const stability::Water& water = {}, long double rel_tol = kOracleDefaultRelTol);
 
 }  // namespace shipauto::test

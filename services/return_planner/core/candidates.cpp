@@ -9,16 +9,16 @@ namespace shipauto::planner::detail {
 
 namespace {
 
-constexpr double kOnTrackM = 1e-3;        // |offset| at or below: on the track
-constexpr double kOnCourseRad = 1e-9;     // |K − K0| at or below: on the programmed course
-constexpr double kMinTurnRad = 1e-9;      // first turns smaller than this are skipped
+constexpr double kOnTrackM = 1e-3;              // |offset| at or below: on the track
+constexpr double kOnCourseRad = 1e-9;           // |K − K0| at or below: on the programmed course
+constexpr double kMinTurnRad = 1e-9;            // first turns smaller than this are skipped
 constexpr double kCrossTrackToleranceM = 1e-3;  // t_kn correction stops below this offset
 constexpr int kMaxTknCorrections = 6;
 
 }  // namespace
 
-const TurnAlone& TurnCache::get(const YawDynamics& dyn, double course0, const TurnCommand& turn,
-                                double t_end, double speed, double dt) {
+const TurnAlone& TurnCache::get(const YawDynamics& dyn, double course0, const TurnCommand& turn, double t_end,
+                                double speed, double dt) {
   for (const TurnAlone& r : runs_) {
     if (r.course0 == course0 && r.turn.dk_rad == turn.dk_rad && r.turn.tau1_s == turn.tau1_s &&
         r.turn.tau2_s == turn.tau2_s && r.t_end == t_end) {
@@ -33,9 +33,9 @@ const TurnAlone& TurnCache::get(const YawDynamics& dyn, double course0, const Tu
   Schedule sch;
   sch.course0 = course0;
   sch.add_turn(r.turn);
-  r.t_reach = turn.dk_rad == 0.0 ? 0.0
-                                  : first_heading_crossing(dyn, sch, course0 + turn.dk_rad,
-                                                           sign_of(turn.dk_rad), 0.0, t_end, dt);
+  r.t_reach = turn.dk_rad == 0.0
+                  ? 0.0
+                  : first_heading_crossing(dyn, sch, course0 + turn.dk_rad, sign_of(turn.dk_rad), 0.0, t_end, dt);
   run_own(dyn, sch, 0.0, 0.0, 0.0, t_end, speed, dt, r.dx, r.dy);
   runs_.push_back(r);
   return runs_.back();
@@ -89,8 +89,7 @@ Candidate build_candidate(const Context& cx, int type, double hold) {
 
   // First turn alone (from p_bn): t_bk, and the settled leg line.
   const double t1_end = t_b + cx.settle_s;
-  const TurnAlone& run1 =
-      cx.turns->get(cx.dyn, kv, TurnCommand{0.0, dk1, s1.tau1_s, s1.tau2_s}, t1_end, v, dt);
+  const TurnAlone& run1 = cx.turns->get(cx.dyn, kv, TurnCommand{0.0, dk1, s1.tau1_s, s1.tau2_s}, t1_end, v, dt);
   const double t_bk_rel = run1.t_reach;
   if (!std::isfinite(t_bk_rel)) {
     c.note = "simulated heading never reached the return course";
@@ -104,8 +103,7 @@ Candidate build_candidate(const Context& cx, int type, double hold) {
 
   // Final turn alone (from the origin on K_b): τ_k and L_k.
   const double t2_end = t_k + cx.settle_s;
-  const TurnAlone& run2 =
-      cx.turns->get(cx.dyn, c.k_b, TurnCommand{0.0, dk2, s2.tau1_s, s2.tau2_s}, t2_end, v, dt);
+  const TurnAlone& run2 = cx.turns->get(cx.dyn, c.k_b, TurnCommand{0.0, dk2, s2.tau1_s, s2.tau2_s}, t2_end, v, dt);
   const double xk = run2.dx;
   const double yk = run2.dy;
   const double d_k = xk * std::cos(k0) - yk * std::sin(k0);  // signed, towards the track
@@ -113,8 +111,7 @@ Candidate build_candidate(const Context& cx, int type, double hold) {
   // Seed 001: t_kn = t_bk + (L_b − L_k)/(Vv·sin(K0 − K_b)), here with signed offsets.
   c.t_kn = c.t_bk + (-d_k - l_b) / v_n;
   const double earliest_kn = hold + t_b;
-  const char* too_close =
-      "too close to the programmed track to return at the intercept angle from here";
+  const char* too_close = "too close to the programmed track to return at the intercept angle from here";
   if (!(c.t_kn >= earliest_kn)) {
     c.note = too_close;
     return c;
@@ -140,8 +137,7 @@ Candidate build_candidate(const Context& cx, int type, double hold) {
       return c;
     }
   }
-  c.t_kk = first_heading_crossing(cx.dyn, c.schedule, kv + dk1 + dk2, sign_of(dk2), c.t_kn,
-                                  c.t_kn + t2_end, dt);
+  c.t_kk = first_heading_crossing(cx.dyn, c.schedule, kv + dk1 + dk2, sign_of(dk2), c.t_kn, c.t_kn + t2_end, dt);
   if (!std::isfinite(c.t_kk)) {
     c.note = "simulated heading never reached the programmed course";
     return c;
@@ -152,8 +148,7 @@ Candidate build_candidate(const Context& cx, int type, double hold) {
     return c;
   }
   c.feasible = true;
-  c.exposure = min_distance_over_horizon(cx.dyn, c.schedule, own, st.horizon_s, dt, *cx.positions,
-                                         cx.turns->own_xy);
+  c.exposure = min_distance_over_horizon(cx.dyn, c.schedule, own, st.horizon_s, dt, *cx.positions, cx.turns->own_xy);
   return c;
 }
 

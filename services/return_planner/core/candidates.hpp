@@ -27,9 +27,9 @@ inline constexpr double kSettleTimeConstants = 16.0;
 // only by a translation, so each is simulated once per plan.
 struct TurnAlone {
   double course0 = 0.0;
-  TurnCommand turn;   // start_s = 0
+  TurnCommand turn;  // start_s = 0
   double t_end = 0.0;
-  double dx = 0.0;    // displacement over [0, t_end]
+  double dx = 0.0;  // displacement over [0, t_end]
   double dy = 0.0;
   double t_reach = 0.0;  // first time the heading reaches course0 + dk (NaN: never)
 };
@@ -48,11 +48,11 @@ class TurnCache {
     solutions_.emplace_back(dk_rad, solve_settled_turn(params, dk_rad, speed_mps, false));
     return solutions_.back().second;
   }
-  const TurnAlone& get(const YawDynamics& dyn, double course0, const TurnCommand& turn,
-                       double t_end, double speed, double dt);
+  const TurnAlone& get(const YawDynamics& dyn, double course0, const TurnCommand& turn, double t_end, double speed,
+                       double dt);
 
  private:
-  std::deque<TurnAlone> runs_;  // stable references
+  std::deque<TurnAlone> runs_;                             // stable references
   std::deque<std::pair<double, TurnSolution>> solutions_;  // one plan: same params and speed
 };
 

@@ -5,8 +5,7 @@
 
 namespace shipauto::planner::detail {
 
-TargetPositions::TargetPositions(const std::vector<ShipState>& targets, double horizon, double dt)
-    : targets_(targets) {
+TargetPositions::TargetPositions(const std::vector<ShipState>& targets, double horizon, double dt) : targets_(targets) {
   double t = 0.0;
   times_.push_back(t);
   while (t < horizon) {
@@ -25,10 +24,8 @@ TargetPositions::TargetPositions(const std::vector<ShipState>& targets, double h
   }
 }
 
-Exposure min_distance_over_horizon(const YawDynamics& dyn, const Schedule& sch,
-                                   const ShipState& own, double horizon, double dt,
-                                   TargetPositions& tp, std::vector<double>& own_xy,
-                                   OwnShipSink* sink) {
+Exposure min_distance_over_horizon(const YawDynamics& dyn, const Schedule& sch, const ShipState& own, double horizon,
+                                   double dt, TargetPositions& tp, std::vector<double>& own_xy, OwnShipSink* sink) {
   const std::vector<double>& times = tp.times();
   const std::size_t nk = times.size();
   own_xy.resize(2 * nk);

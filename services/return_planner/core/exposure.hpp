@@ -97,9 +97,8 @@ class OwnShipSink {
 // |r(0)| − (V_own + V_target)·horizon at every time (both speeds are constant), so a target
 // for which that bound is not below the current minimum cannot change min L or its time, and
 // is skipped. The result is exactly the unpruned minimum, and the same with or without sink.
-[[nodiscard]] Exposure min_distance_over_horizon(const YawDynamics& dyn, const Schedule& sch,
-                                                 const ShipState& own, double horizon, double dt,
-                                                 TargetPositions& tp, std::vector<double>& own_xy,
-                                                 OwnShipSink* sink = nullptr);
+[[nodiscard]] Exposure min_distance_over_horizon(const YawDynamics& dyn, const Schedule& sch, const ShipState& own,
+                                                 double horizon, double dt, TargetPositions& tp,
+                                                 std::vector<double>& own_xy, OwnShipSink* sink = nullptr);
 
 }  // namespace shipauto::planner::detail

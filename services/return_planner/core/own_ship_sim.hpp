@@ -38,10 +38,8 @@ inline void sincos_near(double s0, double c0, double d, double& s, double& c) {
 // (the legs and the run along the track), instead of from libm. dyn and sch must outlive it.
 class OwnSim {
  public:
-  OwnSim(const YawDynamics& dyn, const Schedule& sch, double x, double y, double t0,
-         double speed, double dt)
-      : dyn_(dyn), sch_(sch), half_(dyn.step(0.5 * dt)), dt_(dt), speed_(speed), t_(t0), x_(x),
-        y_(y) {
+  OwnSim(const YawDynamics& dyn, const Schedule& sch, double x, double y, double t0, double speed, double dt)
+      : dyn_(dyn), sch_(sch), half_(dyn.step(0.5 * dt)), dt_(dt), speed_(speed), t_(t0), x_(x), y_(y) {
     s_.heading_rad = sch.course0;
     sin_ = std::sin(s_.heading_rad);
     cos_ = std::cos(s_.heading_rad);
@@ -115,8 +113,7 @@ class OwnSim {
     cos_ = ce;
     if (u_ == 0.0 && rest_valid_ && std::fabs(s_.heading_rad - rest_heading_) <= kRestRad &&
         std::fabs(s_.yaw_rate_radps) * dyn_.slow_time_constant_s() <= kRestRad &&
-        std::fabs(s_.yaw_accel_radps2) * dyn_.slow_time_constant_s() * dyn_.slow_time_constant_s() <=
-            kRestRad) {
+        std::fabs(s_.yaw_accel_radps2) * dyn_.slow_time_constant_s() * dyn_.slow_time_constant_s() <= kRestRad) {
       at_rest_ = true;
       s_ = YawState{rest_heading_, 0.0, 0.0};
       sin_ = rest_sin_;
@@ -138,7 +135,7 @@ class OwnSim {
   double u_ = 0.0;
   int next_ = 0;
   bool rest_valid_ = false;
-  bool at_rest_ = false;   // u = 0 and the yaw motion left is below kRestRad
+  bool at_rest_ = false;  // u = 0 and the yaw motion left is below kRestRad
   double rest_heading_ = 0.0;
   double rest_sin_ = 0.0;
   double rest_cos_ = 1.0;
@@ -146,7 +143,7 @@ class OwnSim {
 
 // Runs own ship alone from (x, y) at t0 to t1 in steps of dt (the last one shorter);
 // returns the end position.
-void run_own(const YawDynamics& dyn, const Schedule& sch, double x, double y, double t0,
-             double t1, double speed, double dt, double& xe, double& ye);
+void run_own(const YawDynamics& dyn, const Schedule& sch, double x, double y, double t0, double t1, double speed,
+             double dt, double& xe, double& ye);
 
 }  // namespace shipauto::planner::detail

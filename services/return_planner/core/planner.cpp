@@ -21,17 +21,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMaxSteps = 1e7;  // horizon_s / dt_s bound (run time)
 
 bool finite_ship(const ShipState& s) {
-  return std::isfinite(s.x_m) && std::isfinite(s.y_m) && std::isfinite(s.course_rad) &&
-         std::isfinite(s.speed_mps) && std::isfinite(s.rate_of_turn_radps);
+  return std::isfinite(s.x_m) && std::isfinite(s.y_m) && std::isfinite(s.course_rad) && std::isfinite(s.speed_mps) &&
+         std::isfinite(s.rate_of_turn_radps);
 }
 
 [[nodiscard]] std::string validate_inputs(const ShipState& own, const Track& track,
-                                          const std::vector<ShipState>& targets,
-                                          const PlannerSettings& settings) {
+                                          const std::vector<ShipState>& targets, const PlannerSettings& settings) {
   if (!finite_ship(own)) return "own ship state is not finite";
   if (!(own.speed_mps > 0.0)) return "own ship speed must be > 0";
-  if (!std::isfinite(track.x_m) || !std::isfinite(track.y_m) ||
-      !std::isfinite(track.course_rad)) {
+  if (!std::isfinite(track.x_m) || !std::isfinite(track.y_m) || !std::isfinite(track.course_rad)) {
     return "programmed track is not finite";
   }
   for (std::size_t i = 0; i < targets.size(); ++i) {
@@ -53,15 +51,19 @@ Plan invalid_input(const PlannerSettings& settings, std::string why) {
 // trace_plan's sink: one TraceSample per sample of own ship, with the targets at that time.
 class TraceRecorder final : public detail::OwnShipSink {
  public:
-  TraceRecorder(const Track& track, const std::vector<ShipState>& targets,
-                std::vector<TraceSample>& out)
+  TraceRecorder(const Track& track, const std::vector<ShipState>& targets, std::vector<TraceSample>& out)
       : track_(track), targets_(targets), out_(out) {}
 
   void sample(const detail::OwnSim& sim) override {
     const double t = sim.t();
-    out_.push_back(TraceSample{t, sim.x(), sim.y(), wrap_two_pi(sim.yaw().heading_rad),
-                               sim.yaw().yaw_rate_radps, cross_track_offset(track_, sim.x(), sim.y()),
-                               kNaN, {}});
+    out_.push_back(TraceSample{t,
+                               sim.x(),
+                               sim.y(),
+                               wrap_two_pi(sim.yaw().heading_rad),
+                               sim.yaw().yaw_rate_radps,
+                               cross_track_offset(track_, sim.x(), sim.y()),
+                               kNaN,
+                               {}});
     TraceSample& ts = out_.back();
     ts.targets.reserve(targets_.size());
     double nearest = kInf;
@@ -83,29 +85,23 @@ class TraceRecorder final : public detail::OwnShipSink {
 
 const char* to_string(PlanOutcome outcome) {
   switch (outcome) {
-    case PlanOutcome::kPlanned:
-      return "planned";
-    case PlanOutcome::kAlreadyOnTrack:
-      return "own ship is already on the programmed track and course";
-    case PlanOutcome::kNoAdmissibleReturn:
-      return "no admissible return within the horizon";
-    case PlanOutcome::kInvalidInput:
-      return "invalid input";
+    case PlanOutcome::kPlanned: return "planned";
+    case PlanOutcome::kAlreadyOnTrack: return "own ship is already on the programmed track and course";
+    case PlanOutcome::kNoAdmissibleReturn: return "no admissible return within the horizon";
+    case PlanOutcome::kInvalidInput: return "invalid input";
   }
   return "unknown plan outcome";
 }
 
 double cross_track_offset(const Track& track, double x_m, double y_m) {
   // Starboard normal of the track direction (sin K0, cos K0) is (cos K0, −sin K0).
-  return (x_m - track.x_m) * std::cos(track.course_rad) -
-         (y_m - track.y_m) * std::sin(track.course_rad);
+  return (x_m - track.x_m) * std::cos(track.course_rad) - (y_m - track.y_m) * std::sin(track.course_rad);
 }
 
 std::string validate_settings(const PlannerSettings& s) {
   std::string bad = validate_turn_params(s.turn);
   if (!bad.empty()) return bad;
-  if (!std::isfinite(s.intercept_angle_rad) || !(s.intercept_angle_rad > 0.0) ||
-      s.intercept_angle_rad > 0.5 * kPi) {
+  if (!std::isfinite(s.intercept_angle_rad) || !(s.intercept_angle_rad > 0.0) || s.intercept_angle_rad > 0.5 * kPi) {
     return "intercept_angle_rad must be in (0, pi/2]";
   }
   if (!std::isfinite(s.safe_distance_m) || s.safe_distance_m < 0.0) {
@@ -123,8 +119,8 @@ std::string validate_settings(const PlannerSettings& s) {
   return {};
 }
 
-Plan plan_return(const ShipState& own, const Track& programmed,
-                 const std::vector<ShipState>& targets, const PlannerSettings& settings) {
+Plan plan_return(const ShipState& own, const Track& programmed, const std::vector<ShipState>& targets,
+                 const PlannerSettings& settings) {
   std::string bad = validate_inputs(own, programmed, targets, settings);
   if (!bad.empty()) return invalid_input(settings, std::move(bad));
   Plan plan;
@@ -138,9 +134,8 @@ Plan plan_return(const ShipState& own, const Track& programmed,
   const YawDynamics dyn(settings.turn);
   detail::TargetPositions positions(targets, settings.horizon_s, settings.dt_s);
   detail::TurnCache turns;
-  const detail::Context cx{own,      programmed,
-                           targets,  settings,
-                           dyn,      detail::kSettleTimeConstants * dyn.slow_time_constant_s(),
+  const detail::Context cx{own,        programmed, targets,
+                           settings,   dyn,        detail::kSettleTimeConstants * dyn.slow_time_constant_s(),
                            &positions, &turns};
   const double ld = settings.safe_distance_m;
 
@@ -200,10 +195,8 @@ Plan plan_return(const ShipState& own, const Track& programmed,
   return plan;
 }
 
-Plan plan_return(const ShipState& own, const Track& programmed,
-                 const std::vector<ShipState>& targets,
-                 const std::vector<std::optional<Track>>& target_tracks,
-                 const PlannerSettings& settings) {
+Plan plan_return(const ShipState& own, const Track& programmed, const std::vector<ShipState>& targets,
+                 const std::vector<std::optional<Track>>& target_tracks, const PlannerSettings& settings) {
   if (!target_tracks.empty() && target_tracks.size() != targets.size()) {
     return invalid_input(settings, "target_tracks must be empty or have one entry per target");
   }
@@ -223,8 +216,7 @@ Plan plan_return(const ShipState& own, const Track& programmed,
   const auto& tr = target_tracks[i];
   if (!tr) {
     plan.situation_details = Situation{};
-    plan.situation_details.reason =
-        "programmed track of target " + std::to_string(i) + " not given (q_c undefined)";
+    plan.situation_details.reason = "programmed track of target " + std::to_string(i) + " not given (q_c undefined)";
   } else {
     const int q_v = side_from_offset(cross_track_offset(programmed, own.x_m, own.y_m));
     const int q_c = side_from_offset(cross_track_offset(*tr, targets[i].x_m, targets[i].y_m));
@@ -237,20 +229,19 @@ Plan plan_return(const ShipState& own, const Track& programmed,
 }
 
 std::vector<TraceSample> trace_plan(const ShipState& own, const Track& programmed,
-                                    const std::vector<ShipState>& targets,
-                                    const PlannerSettings& settings, const Plan& plan) {
+                                    const std::vector<ShipState>& targets, const PlannerSettings& settings,
+                                    const Plan& plan) {
   std::vector<TraceSample> trace;
   if (!plan.ok || !validate_inputs(own, programmed, targets, settings).empty()) return trace;
   const YawDynamics dyn(settings.turn);
-  const detail::Schedule sch =
-      detail::two_turn_schedule(own.course_rad, plan.first_turn, plan.final_turn);
+  const detail::Schedule sch = detail::two_turn_schedule(own.course_rad, plan.first_turn, plan.final_turn);
   detail::TargetPositions positions(targets, settings.horizon_s, settings.dt_s);
   trace.reserve(positions.times().size());
   TraceRecorder recorder(programmed, targets, trace);
   std::vector<double> own_xy;
   // The min L is the plan's own (the same loop); the trace is what is wanted here.
-  (void)detail::min_distance_over_horizon(dyn, sch, own, settings.horizon_s, settings.dt_s,
-                                          positions, own_xy, &recorder);
+  (void)detail::min_distance_over_horizon(dyn, sch, own, settings.horizon_s, settings.dt_s, positions, own_xy,
+                                          &recorder);
   return trace;
 }
 

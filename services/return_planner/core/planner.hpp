@@ -98,11 +98,11 @@ struct PlannerSettings {
 [[nodiscard]] std::string validate_settings(const PlannerSettings& settings);
 
 struct TypeTrial {
-  int trajectory_type = 0;   // 1, 2, 3
-  bool admissible = false;   // min L ≥ L_d and the return completes within the horizon
-  double min_distance_m = 0; // min L over all targets (NaN if not simulated)
-  double hold_s = 0;         // type 3: the extra time on the evasion course t_e
-  std::string note;          // why not admissible (empty if admissible)
+  int trajectory_type = 0;    // 1, 2, 3
+  bool admissible = false;    // min L ≥ L_d and the return completes within the horizon
+  double min_distance_m = 0;  // min L over all targets (NaN if not simulated)
+  double hold_s = 0;          // type 3: the extra time on the evasion course t_e
+  std::string note;           // why not admissible (empty if admissible)
 };
 
 // TurnCommand, one two-phase rudder turn of a plan: rudder_schedule.hpp.
@@ -122,34 +122,33 @@ const char* to_string(PlanOutcome outcome);
 
 struct Plan {
   PlanOutcome outcome = PlanOutcome::kInvalidInput;
-  bool ok = false;     // outcome == kPlanned
-  std::string reason;  // "" if ok; else to_string(outcome), or the problem of invalid input
-  int trajectory_type = 0;        // 1..3 (0 if none)
-  double return_course_rad = 0;   // K_b in [0, 2π)
+  bool ok = false;               // outcome == kPlanned
+  std::string reason;            // "" if ok; else to_string(outcome), or the problem of invalid input
+  int trajectory_type = 0;       // 1..3 (0 if none)
+  double return_course_rad = 0;  // K_b in [0, 2π)
   double t_bn_s = 0;
   double t_bk_s = 0;
   double t_kn_s = 0;
   double t_kk_s = 0;
-  double min_distance_m = 0;      // min L of the chosen plan (or best trial if none)
-  double min_distance_time_s = 0; // when min L occurs
-  double safe_distance_m = 0;     // L_d used
+  double min_distance_m = 0;       // min L of the chosen plan (or best trial if none)
+  double min_distance_time_s = 0;  // when min L occurs
+  double safe_distance_m = 0;      // L_d used
   bool admissible = false;
-  int iterations = 0;             // type-3 lengthening iterations (0 for types 1, 2)
-  std::string situation;          // to_string(situation_details) ("G1".."G18" / "unclassified:
-                                  // <why>"); "" if not asked
-  std::string paired_maneuver;    // Table 1 "M(+,-)" etc.; "" if unclassified or not asked
-  int situation_target = -1;      // index of the target classified (-1: none)
-  Situation situation_details;    // the full classification (classified = false if none)
-  std::vector<TypeTrial> trials;  // every simulated candidate, in order
-  double cross_track_m = 0;       // own ship's offset at t = 0, + to starboard of the track
-  int turn_side = 0;              // q = −sign(offset) used for the chosen return
-  TurnCommand first_turn;         // onto K_b (dk_rad = 0: already on K_b)
-  TurnCommand final_turn;         // onto K0
-  double final_cross_track_m = 0; // offset once the final turn has settled (≈ 0)
+  int iterations = 0;              // type-3 lengthening iterations (0 for types 1, 2)
+  std::string situation;           // to_string(situation_details) ("G1".."G18" / "unclassified:
+                                   // <why>"); "" if not asked
+  std::string paired_maneuver;     // Table 1 "M(+,-)" etc.; "" if unclassified or not asked
+  int situation_target = -1;       // index of the target classified (-1: none)
+  Situation situation_details;     // the full classification (classified = false if none)
+  std::vector<TypeTrial> trials;   // every simulated candidate, in order
+  double cross_track_m = 0;        // own ship's offset at t = 0, + to starboard of the track
+  int turn_side = 0;               // q = −sign(offset) used for the chosen return
+  TurnCommand first_turn;          // onto K_b (dk_rad = 0: already on K_b)
+  TurnCommand final_turn;          // onto K0
+  double final_cross_track_m = 0;  // offset once the final turn has settled (≈ 0)
 };
 
-[[nodiscard]] Plan plan_return(const ShipState& own, const Track& programmed,
-                               const std::vector<ShipState>& targets,
+[[nodiscard]] Plan plan_return(const ShipState& own, const Track& programmed, const std::vector<ShipState>& targets,
                                const PlannerSettings& settings);
 
 // As above, and classifies the initial situation (Table 1) of own ship and the target
@@ -157,10 +156,8 @@ struct Plan {
 // entry per target, its programmed track or nullopt if unknown (→ "unclassified: ...").
 // Any other size is invalid input (ok = false). The situation is filled whenever the inputs
 // are valid, whatever the plan's outcome.
-[[nodiscard]] Plan plan_return(const ShipState& own, const Track& programmed,
-                               const std::vector<ShipState>& targets,
-                               const std::vector<std::optional<Track>>& target_tracks,
-                               const PlannerSettings& settings);
+[[nodiscard]] Plan plan_return(const ShipState& own, const Track& programmed, const std::vector<ShipState>& targets,
+                               const std::vector<std::optional<Track>>& target_tracks, const PlannerSettings& settings);
 
 // Signed cross-track offset of (x, y) from the track, + to starboard of its direction.
 double cross_track_offset(const Track& track, double x_m, double y_m);
@@ -170,18 +167,17 @@ struct TraceSample {
   double t_s;
   double x_m;
   double y_m;
-  double course_rad;                // own heading in [0, 2π)
+  double course_rad;  // own heading in [0, 2π)
   double yaw_rate_radps;
-  double cross_track_m;             // own offset from the programmed track
-  double min_target_distance_m;     // distance to the nearest target (NaN if none)
-  std::vector<ShipState> targets;   // target states at t_s
+  double cross_track_m;            // own offset from the programmed track
+  double min_target_distance_m;    // distance to the nearest target (NaN if none)
+  std::vector<ShipState> targets;  // target states at t_s
 };
 // Own ship from the same simulation as the plan's min L (exposure.hpp); the targets (and the
 // nearest one's distance) as advance_ship puts them at each sample. Empty if plan.ok is
 // false or the inputs are invalid.
 [[nodiscard]] std::vector<TraceSample> trace_plan(const ShipState& own, const Track& programmed,
                                                   const std::vector<ShipState>& targets,
-                                                  const PlannerSettings& settings,
-                                                  const Plan& plan);
+                                                  const PlannerSettings& settings, const Plan& plan);
 
 }  // namespace shipauto::planner

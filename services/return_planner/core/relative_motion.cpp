@@ -13,8 +13,8 @@ namespace {
 constexpr double kStraightTurnAngleRad = 1e-9;
 
 bool finite_state(const ShipState& s) {
-  return std::isfinite(s.x_m) && std::isfinite(s.y_m) && std::isfinite(s.course_rad) &&
-         std::isfinite(s.speed_mps) && std::isfinite(s.rate_of_turn_radps);
+  return std::isfinite(s.x_m) && std::isfinite(s.y_m) && std::isfinite(s.course_rad) && std::isfinite(s.speed_mps) &&
+         std::isfinite(s.rate_of_turn_radps);
 }
 
 }  // namespace
@@ -52,7 +52,7 @@ RelativeMotion relative_motion(const ShipState& own, const ShipState& target) {
   const double dk = own.course_rad - target.course_rad;  // ΔK = Kv − Kc
   const double c = std::cos(dk);
   const double s = std::sin(dk);
-  out.dkot_dkv = vv * (vv - vc * c) / vot2;                          // eq. 2
+  out.dkot_dkv = vv * (vv - vc * c) / vot2;                               // eq. 2
   out.d2kot_dkv_dkc = vv * vc * (vv * vv - vc * vc) * s / (vot2 * vot2);  // eq. 4
   out.dkot_dkc = vc * (vc - vv * c) / vot2;
   // w = v_c − v_v = −(Vx, Vy).

@@ -18,11 +18,11 @@
 namespace shipauto::planner {
 
 struct ShipState {
-  double x_m;                      // east [m]
-  double y_m;                      // north [m]
-  double course_rad;               // clockwise from north [rad]
-  double speed_mps;                // ≥ 0 [m/s]
-  double rate_of_turn_radps = 0;   // dK/dt [rad/s], + to starboard
+  double x_m;                     // east [m]
+  double y_m;                     // north [m]
+  double course_rad;              // clockwise from north [rad]
+  double speed_mps;               // ≥ 0 [m/s]
+  double rate_of_turn_radps = 0;  // dK/dt [rad/s], + to starboard
 };
 
 struct RelativeMotion {

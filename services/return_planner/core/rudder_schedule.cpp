@@ -12,8 +12,8 @@ Schedule two_turn_schedule(double course0, const TurnCommand& first, const TurnC
   return sch;
 }
 
-double first_heading_crossing(const YawDynamics& dyn, const Schedule& sch, double course, double side,
-                              double t_from, double t_to, double dt) {
+double first_heading_crossing(const YawDynamics& dyn, const Schedule& sch, double course, double side, double t_from,
+                              double t_to, double dt) {
   return first_root([&](double t) { return side * (sch.heading(dyn, t) - course); }, t_from, t_to, dt);
 }
 

@@ -63,8 +63,8 @@ Schedule two_turn_schedule(double course0, const TurnCommand& first, const TurnC
 // First t in [t_from, t_to] with side·(K(t) − course) ≥ 0, K the schedule's closed-form
 // heading: scanned at dt, then refined to the resolution of t (root_finder.hpp). NaN if the
 // heading never gets there.
-[[nodiscard]] double first_heading_crossing(const YawDynamics& dyn, const Schedule& sch, double course,
-                                            double side, double t_from, double t_to, double dt);
+[[nodiscard]] double first_heading_crossing(const YawDynamics& dyn, const Schedule& sch, double course, double side,
+                                            double t_from, double t_to, double dt);
 
 }  // namespace detail
 }  // namespace shipauto::planner

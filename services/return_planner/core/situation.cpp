@@ -109,8 +109,7 @@ std::string failed_condition(const Table1Row& r, const Derived& d) {
       const bool min_max = r.course == CC::kTargetCourseMinMax;
       if (min_max ? !on_arc(d.kc_deg, kmin, kmax) : !on_arc(d.kc_deg, kmax, kmin)) {
         return std::string("needs Kc in ") + (min_max ? "[Kc_min, Kc_max] = [" : "[Kc_max, Kc_min] = [") +
-               fmt_deg(wrap_360(min_max ? kmin : kmax)) + ", " + fmt_deg(wrap_360(min_max ? kmax : kmin)) +
-               "] deg";
+               fmt_deg(wrap_360(min_max ? kmin : kmax)) + ", " + fmt_deg(wrap_360(min_max ? kmax : kmin)) + "] deg";
       }
       break;
     }
@@ -123,8 +122,7 @@ std::string failed_condition(const Table1Row& r, const Derived& d) {
       const bool min_max = r.course == CC::kOwnCourseMinMax;
       if (min_max ? !on_arc(d.kv_deg, kmin, kmax) : !on_arc(d.kv_deg, kmax, kmin)) {
         return std::string("needs Kv in ") + (min_max ? "[Kv_min, Kv_max] = [" : "[Kv_max, Kv_min] = [") +
-               fmt_deg(wrap_360(min_max ? kmin : kmax)) + ", " + fmt_deg(wrap_360(min_max ? kmax : kmin)) +
-               "] deg";
+               fmt_deg(wrap_360(min_max ? kmin : kmax)) + ", " + fmt_deg(wrap_360(min_max ? kmax : kmin)) + "] deg";
       }
       break;
     }
@@ -144,9 +142,7 @@ Situation unclassified(const std::string& why, double dk_deg, double gamma_deg) 
 
 }  // namespace
 
-bool operator==(const PairedManeuver& a, const PairedManeuver& b) {
-  return a.own == b.own && a.target == b.target;
-}
+bool operator==(const PairedManeuver& a, const PairedManeuver& b) { return a.own == b.own && a.target == b.target; }
 
 std::string maneuver_name(const PairedManeuver& m) {
   auto c = [](int s) { return s > 0 ? '+' : (s < 0 ? '-' : '0'); };
@@ -191,16 +187,20 @@ Situation classify_rows(const SituationInput& in) {
     return unclassified("speeds must be >= 0", dk_deg, gamma_deg);
   }
   if (in.q_v == 0 && in.q_c == 0) {
-    return unclassified("both ships on their programmed tracks (q_v = q_c = 0): no paired manoeuvre "
-                        "(M(0,0) is excluded by the paper)",
-                        dk_deg, gamma_deg);
+    return unclassified(
+        "both ships on their programmed tracks (q_v = q_c = 0): no paired manoeuvre "
+        "(M(0,0) is excluded by the paper)",
+        dk_deg, gamma_deg);
   }
   if (!std::isfinite(gamma_deg)) {
-    return unclassified("relative bearing gamma undefined (target at own ship's position)", dk_deg,
-                        gamma_deg);
+    return unclassified("relative bearing gamma undefined (target at own ship's position)", dk_deg, gamma_deg);
   }
-  const Derived d{wrap_360(rad_to_deg(in.own_course_rad)), wrap_360(rad_to_deg(in.target_course_rad)),
-                  dk_deg, gamma_deg, in.own_speed_mps, in.target_speed_mps};
+  const Derived d{wrap_360(rad_to_deg(in.own_course_rad)),
+                  wrap_360(rad_to_deg(in.target_course_rad)),
+                  dk_deg,
+                  gamma_deg,
+                  in.own_speed_mps,
+                  in.target_speed_mps};
   Situation out;
   std::string why;
   for (const Table1Row& r : kTable1) {

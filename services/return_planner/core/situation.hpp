@@ -77,8 +77,8 @@ std::string maneuver_name(const PairedManeuver& m);
 
 // Condition of the ΔK column of Table 1.
 enum class CourseCondition {
-  kAny,             // "–"
-  kDeltaKArc,       // ΔK in [dk_lo_deg, dk_hi_deg]
+  kAny,                 // "–"
+  kDeltaKArc,           // ΔK in [dk_lo_deg, dk_hi_deg]
   kTargetCourseMinMax,  // Kc in [K_cmin, K_cmax]
   kTargetCourseMaxMin,  // Kc in [K_cmax, K_cmin]
   kOwnCourseMinMax,     // Kv in [K_vmin, K_vmax]
@@ -95,8 +95,8 @@ enum class SpeedCondition {
 };
 
 struct Table1Row {
-  int g;       // ξ of G_ξ
-  int q_v;     // −1, 0, +1
+  int g;    // ξ of G_ξ
+  int q_v;  // −1, 0, +1
   int q_c;
   CourseCondition course;
   double dk_lo_deg;  // kDeltaKArc only
@@ -107,10 +107,10 @@ struct Table1Row {
   PairedManeuver printed_maneuver;  // as printed in the paper
   int printed_tr_v;                 // 1, 2; 0 for "–"
   int printed_tr_c;
-  PairedManeuver maneuver;          // as used (typos corrected)
+  PairedManeuver maneuver;  // as used (typos corrected)
   int tr_v;
   int tr_c;
-  const char* note;                 // why the used values differ, or "" if they do not
+  const char* note;  // why the used values differ, or "" if they do not
 };
 
 // The 18 rows in the paper's order.
@@ -132,8 +132,8 @@ struct SituationInput {
 
 struct Situation {
   bool classified = false;
-  int g = 0;                       // 1..18; 0 when unclassified
-  int q_v = 0;                     // the sides evaluated (copied from the input)
+  int g = 0;    // 1..18; 0 when unclassified
+  int q_v = 0;  // the sides evaluated (copied from the input)
   int q_c = 0;
   std::string reason;              // unclassified: why no row applies ("" when classified)
   PairedManeuver maneuver;         // M_{i,j} (0, 0 when unclassified)
@@ -158,8 +158,7 @@ int side_from_offset(double cross_track_offset_m);
 
 // The input for own ship and a target from their states and sides; γ from the positions
 // (NaN when the ships are at the same point).
-SituationInput make_situation_input(const ShipState& own, int q_v, const ShipState& target,
-                                    int q_c);
+SituationInput make_situation_input(const ShipState& own, int q_v, const ShipState& target, int q_c);
 
 // The target the situation is classified for: the nearest by CPA on the present courses,
 // i.e. the smallest future closest distance (DCPA if TCPA ≥ 0, else the present range; the

@@ -26,8 +26,7 @@ double sign_of(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 
 // Composite Simpson of V·sin K, V·cos K over [t0, t1] with K(t) = heading(t).
 template <typename Heading>
-void simpson_increments(const Heading& heading, double t0, double t1, double speed, double& dx,
-                        double& dy) {
+void simpson_increments(const Heading& heading, double t0, double t1, double speed, double& dx, double& dy) {
   const double len = t1 - t0;
   if (!(len > 0.0)) return;
   int n = static_cast<int>(std::ceil(len / kSimpsonStepS));
@@ -47,12 +46,9 @@ void simpson_increments(const Heading& heading, double t0, double t1, double spe
 }
 
 // ΔX, ΔY over the two rudder phases (seed 001, the ΔX_V, ΔY_V integrals, K_V0 = 0).
-void turn_increments(const YawDynamics& dyn, double side, double tau1, double tau2, double speed,
-                     TurnSolution& out) {
+void turn_increments(const YawDynamics& dyn, double side, double tau1, double tau2, double speed, TurnSolution& out) {
   const double a = dyn.a_omega() * side;
-  auto heading = [&](double t) {
-    return a * (dyn.step_heading(t) - 2.0 * dyn.step_heading(t - tau1));
-  };
+  auto heading = [&](double t) { return a * (dyn.step_heading(t) - 2.0 * dyn.step_heading(t - tau1)); };
   out.dx_m = 0.0;
   out.dy_m = 0.0;
   simpson_increments(heading, 0.0, tau1, speed, out.dx_m, out.dy_m);
@@ -78,8 +74,7 @@ struct EndConditions {
 };
 EndConditions end_conditions(const YawDynamics& dyn, double tau1, double tau2, double d) {
   const double t = tau1 + tau2;
-  return {dyn.step_heading(t) - 2.0 * dyn.step_heading(tau2) - d,
-          dyn.step_rate(t) - 2.0 * dyn.step_rate(tau2)};
+  return {dyn.step_heading(t) - 2.0 * dyn.step_heading(tau2) - d, dyn.step_rate(t) - 2.0 * dyn.step_rate(tau2)};
 }
 
 bool converged(const YawDynamics& dyn, double tau1, double tau2, double d) {
@@ -138,8 +133,8 @@ bool newton_turn(const YawDynamics& dyn, double d, double& tau1, double& tau2, i
       if (n1 > 0.0 && n2 >= 0.0 && norm(n1, n2) < n0) break;
       lambda *= 0.5;
     }
-    const bool small_step = std::fabs(n1 - tau1) <= kTauTolerance * (1.0 + tau1) &&
-                            std::fabs(n2 - tau2) <= kTauTolerance * (1.0 + tau2);
+    const bool small_step =
+        std::fabs(n1 - tau1) <= kTauTolerance * (1.0 + tau1) && std::fabs(n2 - tau2) <= kTauTolerance * (1.0 + tau2);
     if (n1 > 0.0 && n2 >= 0.0) {
       tau1 = n1;
       tau2 = n2;
@@ -175,8 +170,13 @@ std::string validate_turn_params(const TurnParams& p) {
 // YawDynamics
 
 YawDynamics::YawDynamics(const TurnParams& params)
-    : t1_(0.0), t2_(0.0), critical_(false), a_omega_(params.k_omega_per_s * params.rudder_rad),
-      inv_t1_(0.0), inv_t2_(0.0), inv_sep_(0.0) {
+    : t1_(0.0),
+      t2_(0.0),
+      critical_(false),
+      a_omega_(params.k_omega_per_s * params.rudder_rad),
+      inv_t1_(0.0),
+      inv_t2_(0.0),
+      inv_sep_(0.0) {
   ordered_constants(params, t1_, t2_, critical_);
   inv_t1_ = 1.0 / t1_;
   inv_t2_ = 1.0 / t2_;
@@ -238,8 +238,7 @@ YawState YawDynamics::propagate(const YawState& s, double u, const Step& st) con
     const double poly = c1 + c2 * h;
     out.yaw_rate_radps = target + poly * st.e1;
     out.yaw_accel_radps2 = (c2 - poly * inv_t1_) * st.e1;
-    out.heading_rad = s.heading_rad + target * h + c1 * tc * st.m1 +
-                      c2 * (tc * tc * st.m1 - tc * h * st.e1);
+    out.heading_rad = s.heading_rad + target * h + c1 * tc * st.m1 + c2 * (tc * tc * st.m1 - tc * h * st.e1);
     return out;
   }
   const double a = t1_ * (t2_ * a0 + r0) * inv_sep_;
@@ -300,14 +299,13 @@ TurnSolution solve_turn(const TurnParams& params, double dk_rad, double speed_mp
     for (int it = 0; it < kMaxSimpleIterations; ++it) {
       ++out.iterations;
       const double e2 = std::exp(-tau2 / t2);
-      const double e1 = ((t1 - t2) / t1 + (t2 / t1) * e2 * (2.0 - std::exp(-tau1 / t2))) /
-                        (2.0 - std::exp(-tau1 / t1));
+      const double e1 = ((t1 - t2) / t1 + (t2 / t1) * e2 * (2.0 - std::exp(-tau1 / t2))) / (2.0 - std::exp(-tau1 / t1));
       if (!(e1 > 0.0) || !std::isfinite(e1)) break;
       const double n2 = std::max(0.0, -t1 * std::log(e1));
       const double n1 = n2 + c(tau1 + n2) - 2.0 * c(n2) + d;
       if (!std::isfinite(n1) || !(n1 > 0.0)) break;
-      const bool small = std::fabs(n1 - tau1) <= kTauTolerance * (1.0 + tau1) &&
-                         std::fabs(n2 - tau2) <= kTauTolerance * (1.0 + tau2);
+      const bool small =
+          std::fabs(n1 - tau1) <= kTauTolerance * (1.0 + tau1) && std::fabs(n2 - tau2) <= kTauTolerance * (1.0 + tau2);
       tau1 = n1;
       tau2 = n2;
       if (small) {
@@ -330,8 +328,7 @@ TurnSolution solve_turn(const TurnParams& params, double dk_rad, double speed_mp
   return out;
 }
 
-TurnSolution solve_settled_turn(const TurnParams& params, double dk_rad, double speed_mps,
-                                bool with_increments) {
+TurnSolution solve_settled_turn(const TurnParams& params, double dk_rad, double speed_mps, bool with_increments) {
   TurnSolution out;
   out.reason = check_turn_input(params, dk_rad, speed_mps);
   if (!out.reason.empty()) return out;
@@ -344,9 +341,7 @@ TurnSolution solve_settled_turn(const TurnParams& params, double dk_rad, double 
   // aω(τ1 − τ2) = |dk| → τ1 = τ2 + d; K'(τ1+τ2) = 0 → F(τ2) = g(2τ2 + d) − 2g(τ2) = 0,
   // F(0) = g(d) > 0, F → −1: bracket and safeguarded Newton.
   auto f = [&](double x) { return dyn.step_rate(2.0 * x + d) - 2.0 * dyn.step_rate(x); };
-  auto fp = [&](double x) {
-    return 2.0 * dyn.step_accel(2.0 * x + d) - 2.0 * dyn.step_accel(x);
-  };
+  auto fp = [&](double x) { return 2.0 * dyn.step_accel(2.0 * x + d) - 2.0 * dyn.step_accel(x); };
   double lo = 0.0;
   double hi = std::max(1.0, dyn.slow_time_constant_s());
   for (int i = 0; i < 200 && f(hi) > 0.0; ++i) hi *= 2.0;
@@ -359,8 +354,7 @@ TurnSolution solve_settled_turn(const TurnParams& params, double dk_rad, double 
     const double dfx = fp(x);
     double nx = (dfx != 0.0) ? x - fx / dfx : 0.5 * (lo + hi);
     if (!(nx > lo && nx < hi)) nx = 0.5 * (lo + hi);
-    const bool small = std::fabs(nx - x) <= kTauTolerance * (1.0 + x) ||
-                       hi - lo <= kTauTolerance * (1.0 + hi);
+    const bool small = std::fabs(nx - x) <= kTauTolerance * (1.0 + x) || hi - lo <= kTauTolerance * (1.0 + hi);
     x = nx;
     if (small) break;
   }
@@ -378,12 +372,10 @@ TurnSolution solve_settled_turn(const TurnParams& params, double dk_rad, double 
   return out;
 }
 
-HeadingState turn_heading(const TurnParams& params, double tau1_s, double tau2_s, double side,
-                          double t_s) {
+HeadingState turn_heading(const TurnParams& params, double tau1_s, double tau2_s, double side, double t_s) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  if (!validate_turn_params(params).empty() || !std::isfinite(tau1_s) ||
-      !std::isfinite(tau2_s) || !std::isfinite(side) || !std::isfinite(t_s) || tau1_s < 0.0 ||
-      tau2_s < 0.0) {
+  if (!validate_turn_params(params).empty() || !std::isfinite(tau1_s) || !std::isfinite(tau2_s) ||
+      !std::isfinite(side) || !std::isfinite(t_s) || tau1_s < 0.0 || tau2_s < 0.0) {
     return {nan, nan, nan};
   }
   const YawDynamics dyn(params);
@@ -392,11 +384,9 @@ HeadingState turn_heading(const TurnParams& params, double tau1_s, double tau2_s
   const double tb = t_s - tau1_s - tau2_s;
   HeadingState out;
   // Superposition of rudder steps +1 at 0, −2 at τ1, +1 at τ1+τ2.
-  out.heading_rad =
-      a * (dyn.step_heading(t_s) - 2.0 * dyn.step_heading(ta) + dyn.step_heading(tb));
+  out.heading_rad = a * (dyn.step_heading(t_s) - 2.0 * dyn.step_heading(ta) + dyn.step_heading(tb));
   out.yaw_rate_radps = a * (dyn.step_rate(t_s) - 2.0 * dyn.step_rate(ta) + dyn.step_rate(tb));
-  out.yaw_accel_radps2 =
-      a * (dyn.step_accel(t_s) - 2.0 * dyn.step_accel(ta) + dyn.step_accel(tb));
+  out.yaw_accel_radps2 = a * (dyn.step_accel(t_s) - 2.0 * dyn.step_accel(ta) + dyn.step_accel(tb));
   return out;
 }
 

@@ -33,9 +33,9 @@
 namespace shipauto::planner {
 
 struct TurnParams {
-  double t1_s = 20.0;            // T1 [s] > 0
-  double t2_s = 2.0;             // T2 [s] > 0
-  double k_omega_per_s = 0.05;   // kω [1/s] > 0: settled yaw rate per radian of rudder
+  double t1_s = 20.0;                      // T1 [s] > 0
+  double t2_s = 2.0;                       // T2 [s] > 0
+  double k_omega_per_s = 0.05;             // kω [1/s] > 0: settled yaw rate per radian of rudder
   double rudder_rad = 0.3490658503988659;  // β [rad], 0 < β ≤ π/2 (default 20°)
 };
 
@@ -44,12 +44,12 @@ std::string validate_turn_params(const TurnParams& params);
 
 struct TurnSolution {
   bool ok = false;
-  std::string reason;     // why ok == false; empty when ok
-  double tau1_s = 0.0;    // first rudder phase (+β to the turn side)
-  double tau2_s = 0.0;    // second rudder phase (−β), ends with K' = 0
-  double dx_m = 0.0;      // east increment over [0, τ1+τ2], start course 0
-  double dy_m = 0.0;      // north increment over [0, τ1+τ2]
-  int iterations = 0;     // simple iterations (6)-(7) plus Newton iterations, if any
+  std::string reason;   // why ok == false; empty when ok
+  double tau1_s = 0.0;  // first rudder phase (+β to the turn side)
+  double tau2_s = 0.0;  // second rudder phase (−β), ends with K' = 0
+  double dx_m = 0.0;    // east increment over [0, τ1+τ2], start course 0
+  double dy_m = 0.0;    // north increment over [0, τ1+τ2]
+  int iterations = 0;   // simple iterations (6)-(7) plus Newton iterations, if any
   bool used_newton = false;
 };
 
@@ -66,8 +66,7 @@ TurnSolution solve_turn(const TurnParams& params, double dk_rad, double speed_mp
 // relaxes back onto dk, so a straight leg after it really runs on the wanted course.
 // dx_m, dy_m are the increments over [0, τ1+τ2], as in solve_turn; with
 // with_increments = false they are left 0 (the planner simulates the turn itself).
-TurnSolution solve_settled_turn(const TurnParams& params, double dk_rad, double speed_mps,
-                                bool with_increments = true);
+TurnSolution solve_settled_turn(const TurnParams& params, double dk_rad, double speed_mps, bool with_increments = true);
 
 struct HeadingState {
   double heading_rad = 0.0;       // K − K0
@@ -80,8 +79,7 @@ struct HeadingState {
 // after). side: the sign is used (+ starboard, − port, 0 no turn). Exact superposed
 // solution of T1T2K''' + (T1+T2)K'' + K' = kω·β. Zero for t_s ≤ 0; NaN fields for invalid
 // params or non-finite arguments.
-HeadingState turn_heading(const TurnParams& params, double tau1_s, double tau2_s, double side,
-                          double t_s);
+HeadingState turn_heading(const TurnParams& params, double tau1_s, double tau2_s, double side, double t_s);
 
 // State of the yaw dynamics for step-by-step simulation.
 struct YawState {
@@ -103,9 +101,9 @@ class YawDynamics {
   double slow_time_constant_s() const { return t1_; }
 
   // Unit-step responses (aω = 1, rudder stepped at t = 0); 0 for t ≤ 0.
-  double step_heading(double t_s) const;     // h(t) [s]
-  double step_rate(double t_s) const;        // g(t) = h'(t), 0 → 1
-  double step_accel(double t_s) const;       // g'(t) [1/s]
+  double step_heading(double t_s) const;  // h(t) [s]
+  double step_rate(double t_s) const;     // g(t) = h'(t), 0 → 1
+  double step_accel(double t_s) const;    // g'(t) [1/s]
 
   // Coefficients for propagating over a fixed step (cache them for a fixed dt).
   struct Step {
@@ -120,17 +118,15 @@ class YawDynamics {
   // State after h_s with a constant normalised rudder u (−1..1, fraction of β to
   // starboard).
   YawState propagate(const YawState& s, double u, const Step& st) const;
-  YawState propagate(const YawState& s, double u, double h_s) const {
-    return propagate(s, u, step(h_s));
-  }
+  YawState propagate(const YawState& s, double u, double h_s) const { return propagate(s, u, step(h_s)); }
 
   // The heading the free motion (rudder amidships, u = 0) from s comes to rest at:
   // K + ∫₀^∞ K' dt, exact. Constant along the free motion.
   double rest_heading(const YawState& s) const;
 
  private:
-  double t1_;  // larger time constant
-  double t2_;  // smaller time constant
+  double t1_;      // larger time constant
+  double t2_;      // smaller time constant
   bool critical_;  // |T1 − T2| tiny: double root t1_ used
   double a_omega_;
   double inv_t1_;   // 1/t1_

@@ -39,8 +39,7 @@ EarthPoint hull_point_to_earth(const Pose& pose, const HullPoint& point) {
           pose.north_m + point.forward_m * c - point.starboard_m * s};
 }
 
-double elevation_at_hull_point(const RegularWave& wave, const Pose& pose, const HullPoint& point,
-                               double t_s) {
+double elevation_at_hull_point(const RegularWave& wave, const Pose& pose, const HullPoint& point, double t_s) {
   const EarthPoint p = hull_point_to_earth(pose, point);
   return wave_elevation(wave, p.east_m, p.north_m, t_s);
 }

@@ -56,8 +56,7 @@ struct EarthPoint {
 EarthPoint hull_point_to_earth(const Pose& pose, const HullPoint& point);
 
 // Elevation at a hull point of a ship at `pose` (the pose at time t_s).
-double elevation_at_hull_point(const RegularWave& wave, const Pose& pose, const HullPoint& point,
-                               double t_s);
+double elevation_at_hull_point(const RegularWave& wave, const Pose& pose, const HullPoint& point, double t_s);
 
 // Encounter frequency omega_e = omega + k V cos(q) [rad/s] for a ship moving straight at
 // speed_mps on heading_rad (q = chi - psi). Negative when the ship overtakes the waves.

@@ -53,14 +53,10 @@ struct Judged {
 
 double threshold_of(Level level, const AssessmentSettings& s) {
   switch (level) {
-    case Level::kCaution:
-      return s.caution_reduction_pct;
-    case Level::kWarning:
-      return s.warning_reduction_pct;
-    case Level::kAlarm:
-      return s.alarm_reduction_pct;
-    case Level::kNormal:
-      break;
+    case Level::kCaution: return s.caution_reduction_pct;
+    case Level::kWarning: return s.warning_reduction_pct;
+    case Level::kAlarm: return s.alarm_reduction_pct;
+    case Level::kNormal: break;
   }
   return kNaN;
 }
@@ -68,16 +64,15 @@ double threshold_of(Level level, const AssessmentSettings& s) {
 // "at reference heel 20.0 deg: min 1.2e+07 N*m over one encounter period is 35.2 % below
 // calm water 1.9e+07 N*m (alarm threshold 30.0 %)".
 std::string explain(const Judged& j, const AssessmentSettings& s) {
-  std::string r = "at " + std::string(j.label) + " " + deg(j.heel_rad) + ": minimum over one " +
-                  "encounter period " + nm(j.min_Nm) + " vs calm water " + nm(j.calm_Nm);
+  std::string r = "at " + std::string(j.label) + " " + deg(j.heel_rad) + ": minimum over one " + "encounter period " +
+                  nm(j.min_Nm) + " vs calm water " + nm(j.calm_Nm);
   if (std::isfinite(j.reduction_pct)) r += ", reduction " + pct(j.reduction_pct);
   if (j.level == Level::kNormal) {
     r += " (below the caution threshold " + pct(s.caution_reduction_pct) + ")";
   } else if (j.min_Nm <= s.alarm_min_moment_Nm && !(j.reduction_pct >= s.alarm_reduction_pct)) {
     r += " (minimum at or below the alarm limit " + nm(s.alarm_min_moment_Nm) + ")";
   } else {
-    r += " (" + prose(j.level) + " threshold " +
-         pct(threshold_of(j.level, s)) + ")";
+    r += " (" + prose(j.level) + " threshold " + pct(threshold_of(j.level, s)) + ")";
   }
   return r;
 }
@@ -111,18 +106,14 @@ std::optional<std::string> validate(const AssessmentSettings& s) {
   for (std::size_t i = 0; i < s.reference_heels_rad.size(); ++i) {
     const double h = s.reference_heels_rad[i];
     if (!(std::isfinite(h) && h > 0.0 && h < 0.5 * shipauto::kPi))
-      return describe(("settings.reference_heels_rad[" + std::to_string(i) + "]").c_str(), h,
-                      "(0, pi/2)");
+      return describe(("settings.reference_heels_rad[" + std::to_string(i) + "]").c_str(), h, "(0, pi/2)");
   }
   if (!(std::isfinite(s.caution_reduction_pct) && s.caution_reduction_pct >= 0.0))
     return describe("settings.caution_reduction_pct", s.caution_reduction_pct, "[0, inf)");
-  if (!(std::isfinite(s.warning_reduction_pct) &&
-        s.warning_reduction_pct >= s.caution_reduction_pct))
-    return describe("settings.warning_reduction_pct", s.warning_reduction_pct,
-                    "[caution_reduction_pct, inf)");
+  if (!(std::isfinite(s.warning_reduction_pct) && s.warning_reduction_pct >= s.caution_reduction_pct))
+    return describe("settings.warning_reduction_pct", s.warning_reduction_pct, "[caution_reduction_pct, inf)");
   if (!(std::isfinite(s.alarm_reduction_pct) && s.alarm_reduction_pct >= s.warning_reduction_pct))
-    return describe("settings.alarm_reduction_pct", s.alarm_reduction_pct,
-                    "[warning_reduction_pct, inf)");
+    return describe("settings.alarm_reduction_pct", s.alarm_reduction_pct, "[warning_reduction_pct, inf)");
   if (!std::isfinite(s.alarm_min_moment_Nm))
     return describe("settings.alarm_min_moment_Nm", s.alarm_min_moment_Nm, "finite");
   if (!(s.min_abs_cos_heading > 0.0 && s.min_abs_cos_heading <= 1.0))
@@ -141,9 +132,9 @@ Level level_for(double reduction_pct, double moment_min_Nm, const AssessmentSett
   return Level::kNormal;
 }
 
-double AssessmentCache::minimum_over_phase(const Hull& hull, double heel_rad, double amplitude_m,
-                                           double wavelength_m, const Water& water) {
-  const std::array<double, 9> key{hull.length_m, hull.beam_m,   hull.depth_m,        hull.draft_m,       heel_rad,
+double AssessmentCache::minimum_over_phase(const Hull& hull, double heel_rad, double amplitude_m, double wavelength_m,
+                                           const Water& water) {
+  const std::array<double, 9> key{hull.length_m, hull.beam_m,  hull.depth_m,        hull.draft_m,      heel_rad,
                                   amplitude_m,   wavelength_m, water.density_kgpm3, water.gravity_mps2};
   for (const Entry& e : entries_) {
     if (e.used && e.key == key) {
@@ -160,22 +151,19 @@ double AssessmentCache::minimum_over_phase(const Hull& hull, double heel_rad, do
   return slot.moment_Nm;
 }
 
-Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
-                  double seconds_since_wave_stamp, const AssessmentSettings& settings,
-                  const Water& water, AssessmentCache* cache) {
+Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave, double seconds_since_wave_stamp,
+                  const AssessmentSettings& settings, const Water& water, AssessmentCache* cache) {
   if (auto e = validate(hull)) return invalid_assessment(*e);
   if (auto e = validate_heel(heel_rad)) return invalid_assessment(*e);
   if (auto e = validate(wave)) return invalid_assessment(*e);
   if (auto e = validate(settings)) return invalid_assessment(*e);
   if (auto e = validate(water)) return invalid_assessment(*e);
   if (!std::isfinite(seconds_since_wave_stamp))
-    return invalid_assessment(
-        describe("seconds_since_wave_stamp", seconds_since_wave_stamp, "finite"));
+    return invalid_assessment(describe("seconds_since_wave_stamp", seconds_since_wave_stamp, "finite"));
 
   Assessment out{};
   // 1. Phase now (seed 000, eqs. 3–4).
-  out.phase_now_rad = shipauto::wrap_two_pi(wave.phase_rad + wave.encounter_frequency_radps *
-                                                                 seconds_since_wave_stamp);
+  out.phase_now_rad = shipauto::wrap_two_pi(wave.phase_rad + wave.encounter_frequency_radps * seconds_since_wave_stamp);
 
   // 2. Profile along the hull: length λ/|cos q| (capped), mirrored in following seas.
   const double cos_q = std::cos(wave.relative_heading_rad);
@@ -185,9 +173,8 @@ Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
   out.effective_wavelength_m = wave.wavelength_m / std::fmax(abs_cos, settings.min_abs_cos_heading);
   const double k_eff = shipauto::kTwoPi / out.effective_wavelength_m;
   // sin(−k_eff x + Δ) with x = L − x' is sin(k_eff x' + Δ − k_eff L).
-  out.effective_phase_rad = out.following_seas
-                                ? shipauto::wrap_two_pi(out.phase_now_rad - k_eff * hull.length_m)
-                                : out.phase_now_rad;
+  out.effective_phase_rad =
+      out.following_seas ? shipauto::wrap_two_pi(out.phase_now_rad - k_eff * hull.length_m) : out.phase_now_rad;
 
   // 3. Moments, restoring sense, at |θ| (M_x(−θ) = −M_x(θ)).
   const double abs_heel = std::fabs(heel_rad);
@@ -201,14 +188,12 @@ Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
   };
   out.moment_min_Nm = min_over_phase(abs_heel);
   out.current_heel_judged = abs_heel >= settings.min_current_heel_rad && out.moment_calm_Nm > 0.0;
-  out.reduction_pct =
-      out.current_heel_judged ? reduction(out.moment_calm_Nm, out.moment_min_Nm) : kNaN;
+  out.reduction_pct = out.current_heel_judged ? reduction(out.moment_calm_Nm, out.moment_min_Nm) : kNaN;
 
   std::vector<Judged> judged;
   judged.reserve(settings.reference_heels_rad.size() + 1);
   if (out.current_heel_judged) {
-    judged.push_back({"current heel", abs_heel, out.moment_min_Nm, out.moment_calm_Nm,
-                      out.reduction_pct,
+    judged.push_back({"current heel", abs_heel, out.moment_min_Nm, out.moment_calm_Nm, out.reduction_pct,
                       level_for(out.reduction_pct, out.moment_min_Nm, settings)});
   }
   out.reference.reserve(settings.reference_heels_rad.size());
@@ -220,8 +205,7 @@ Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
     h.reduction_pct = reduction(h.moment_calm_Nm, h.moment_min_Nm);
     h.level = level_for(h.reduction_pct, h.moment_min_Nm, settings);
     out.reference.push_back(h);
-    judged.push_back(
-        {"reference heel", ref, h.moment_min_Nm, h.moment_calm_Nm, h.reduction_pct, h.level});
+    judged.push_back({"reference heel", ref, h.moment_min_Nm, h.moment_calm_Nm, h.reduction_pct, h.level});
   }
 
   // 4. Worst level; among equal levels the largest reduction (then the smallest minimum)
@@ -231,9 +215,8 @@ Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
   for (const Judged& j : judged) {
     const bool better =
         driver == nullptr || j.level > driver->level ||
-        (j.level == driver->level &&
-         (j.reduction_pct > driver->reduction_pct ||
-          (!(j.reduction_pct <= driver->reduction_pct) && j.min_Nm < driver->min_Nm)));
+        (j.level == driver->level && (j.reduction_pct > driver->reduction_pct ||
+                                      (!(j.reduction_pct <= driver->reduction_pct) && j.min_Nm < driver->min_Nm)));
     if (better) driver = &j;
   }
   if (driver != nullptr) {
@@ -243,15 +226,14 @@ Assessment assess(const Hull& hull, double heel_rad, const WaveState& wave,
     out.reason = "normal: upright and no reference heels configured, nothing to judge";
   }
   if (!out.current_heel_judged && driver != nullptr) {
-    out.reason += "; current heel " + format("%.3g deg", shipauto::rad_to_deg(abs_heel)) +
-                  " is below " +
+    out.reason += "; current heel " + format("%.3g deg", shipauto::rad_to_deg(abs_heel)) + " is below " +
                   format("%.3g deg", shipauto::rad_to_deg(settings.min_current_heel_rad)) +
                   ": only the reference heels decide";
   }
   if (out.heading_capped) {
     out.reason += "; near beam seas (|cos q| = " + format("%.3f", abs_cos) + " < " +
-                  format("%.3f", settings.min_abs_cos_heading) +
-                  "): projected wavelength capped at " + format("%.1f m", lam);
+                  format("%.3f", settings.min_abs_cos_heading) + "): projected wavelength capped at " +
+                  format("%.1f m", lam);
   }
   if (out.following_seas) out.reason += "; following seas: wave profile mirrored fore-aft";
   return out;

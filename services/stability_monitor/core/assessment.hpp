@@ -106,9 +106,9 @@ struct Assessment {
   double phase_now_rad;           // Δ(now) at x = 0 in the wave's own frame, [0, 2π)
   double effective_wavelength_m;  // λ_eff = λ / max(|cos q|, min_abs_cos_heading)
   // Added detail:
-  double effective_phase_rad;   // Δ_eff fed to the model (mirrored in following seas), [0, 2π)
-  bool heading_capped = false;  // |cos q| < min_abs_cos_heading (near beam seas)
-  bool following_seas = false;  // cos q < 0: profile mirrored x → L − x
+  double effective_phase_rad;        // Δ_eff fed to the model (mirrored in following seas), [0, 2π)
+  bool heading_capped = false;       // |cos q| < min_abs_cos_heading (near beam seas)
+  bool following_seas = false;       // cos q < 0: profile mirrored x → L − x
   bool current_heel_judged = false;  // |θ| ≥ min_current_heel_rad
   bool valid = true;                 // false: inputs failed validation (see reason)
 };

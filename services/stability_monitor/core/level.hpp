@@ -10,8 +10,7 @@ namespace shipauto::stability {
 
 enum class Level { kNormal, kCaution, kWarning, kAlarm };  // ordered: worse is larger
 
-inline constexpr std::array<Level, 4> kAllLevels{Level::kNormal, Level::kCaution, Level::kWarning,
-                                                 Level::kAlarm};
+inline constexpr std::array<Level, 4> kAllLevels{Level::kNormal, Level::kCaution, Level::kWarning, Level::kAlarm};
 
 // "NORMAL", "CAUTION", "WARNING", "ALARM" ("UNKNOWN" for a value outside the enum).
 const char* to_string(Level level);

@@ -10,23 +10,20 @@ namespace {
 std::string why_stale(const InputState& in) {
   if (in.rejected_since_accepted > 0) {
     return " (" + std::to_string(in.rejected_since_accepted) + " sample(s) rejected" +
-           (in.ever_accepted ? " since the last accepted one" : ", none accepted") + "; last: " +
-           in.last_rejection + ")";
+           (in.ever_accepted ? " since the last accepted one" : ", none accepted") + "; last: " + in.last_rejection +
+           ")";
   }
   return in.ever_accepted ? "" : " (never received)";
 }
 
 std::string calm_water_note(const LevelInputs& in) {
   switch (in.wave) {
-    case WaveUse::kUsable:
-      return "";
+    case WaveUse::kUsable: return "";
     case WaveUse::kNotUsable:
       return "no usable wave estimate (" +
-             (in.wave_not_usable_reason.empty() ? std::string("estimator not tracking")
-                                                : in.wave_not_usable_reason) +
+             (in.wave_not_usable_reason.empty() ? std::string("estimator not tracking") : in.wave_not_usable_reason) +
              "): assessed in calm water";
-    case WaveUse::kNoneYet:
-      break;
+    case WaveUse::kNoneYet: break;
   }
   return "no wave estimate yet: assessed in calm water";
 }

@@ -57,10 +57,10 @@ struct LevelInputs {
 
 struct LevelDecision {
   Level level = Level::kNormal;
-  std::string reason;         // as published in StabilityStatus.reason
-  bool inputs_fresh = true;   // both inputs fresh
-  std::string stale;          // "" when fresh, else "<topic><why>[ and <topic><why>]" (logged)
-  std::string calm_water;     // "" with a usable estimate, else why calm water (rule 2)
+  std::string reason;        // as published in StabilityStatus.reason
+  bool inputs_fresh = true;  // both inputs fresh
+  std::string stale;         // "" when fresh, else "<topic><why>[ and <topic><why>]" (logged)
+  std::string calm_water;    // "" with a usable estimate, else why calm water (rule 2)
 };
 
 [[nodiscard]] LevelDecision decide_level(const LevelInputs& in);

@@ -83,8 +83,7 @@ constexpr SeriesTables make_series_tables() {
     }
     {  // K3: i = j + 3: (−1)^i (6·4^i − 9^i − 15) / (4 (2i+1)!)
       const int i = j + 3;
-      t.k3[j] = ((i % 2 == 0) ? 1.0 : -1.0) * (6.0 * ipow(4.0, i) - ipow(9.0, i) - 15.0) /
-                (4.0 * factorial(2 * i + 1));
+      t.k3[j] = ((i % 2 == 0) ? 1.0 : -1.0) * (6.0 * ipow(4.0, i) - ipow(9.0, i) - 15.0) / (4.0 * factorial(2 * i + 1));
     }
     {  // 1 − cos h: i = j + 1: (−1)^(i+1) h^(2i) / (2i)!
       const int i = j + 1;
@@ -143,8 +142,7 @@ inline Moments moments(double sa, double ca, double h) {
   Moments m;
   m.j1 = ca * ch - sa * k1;
   m.j2 = ca * ca * int_s2 - ca * sa * ch2 + sa * sa * k2;
-  m.j3 =
-      ca * ca * ca * int_s3 - 3.0 * ca * ca * sa * int_s2c + ca * sa * sa * ch3 - sa * sa * sa * k3;
+  m.j3 = ca * ca * ca * int_s3 - 3.0 * ca * ca * sa * int_s2c + ca * sa * sa * ch3 - sa * sa * sa * k3;
   return m;
 }
 
@@ -248,8 +246,7 @@ Breakpoints make_breakpoints(const Model& md) {
 // ∫ m/(ρ g t) dφ from start to end. Precondition: start.phase ∈ [0, 2π] and
 // start.phase ≤ end.phase ≤ start.phase + 2π (so two copies of the period's breakpoints
 // cover the range).
-double integrate_phase(const Model& md, const Breakpoints& bp, const Point& start,
-                       const Point& end) {
+double integrate_phase(const Model& md, const Breakpoints& bp, const Point& start, const Point& end) {
   double sum = 0.0;
   Point cur = start;
   for (int period = 0; period < 2; ++period) {
@@ -273,12 +270,9 @@ bool hull_ok(const Hull& h) {
          finite_positive(h.draft_m) && h.draft_m < h.depth_m;
 }
 bool wave_ok(const WaveProfile& w) {
-  return std::isfinite(w.amplitude_m) && std::isfinite(w.phase_rad) &&
-         finite_positive(w.wavelength_m);
+  return std::isfinite(w.amplitude_m) && std::isfinite(w.phase_rad) && finite_positive(w.wavelength_m);
 }
-bool water_ok(const Water& w) {
-  return finite_positive(w.density_kgpm3) && finite_positive(w.gravity_mps2);
-}
+bool water_ok(const Water& w) { return finite_positive(w.density_kgpm3) && finite_positive(w.gravity_mps2); }
 bool heel_ok(double heel_rad) { return std::isfinite(heel_rad) && std::fabs(heel_rad) < kHalfPi; }
 
 std::string describe(const char* field, double value, const char* range) {
@@ -372,19 +366,15 @@ std::optional<std::string> validate(const Hull& hull) {
 }
 
 std::optional<std::string> validate(const WaveProfile& wave) {
-  if (!std::isfinite(wave.amplitude_m))
-    return describe("wave.amplitude_m", wave.amplitude_m, "finite");
-  if (!finite_positive(wave.wavelength_m))
-    return describe("wave.wavelength_m", wave.wavelength_m, "(0, inf)");
+  if (!std::isfinite(wave.amplitude_m)) return describe("wave.amplitude_m", wave.amplitude_m, "finite");
+  if (!finite_positive(wave.wavelength_m)) return describe("wave.wavelength_m", wave.wavelength_m, "(0, inf)");
   if (!std::isfinite(wave.phase_rad)) return describe("wave.phase_rad", wave.phase_rad, "finite");
   return std::nullopt;
 }
 
 std::optional<std::string> validate(const Water& water) {
-  if (!finite_positive(water.density_kgpm3))
-    return describe("water.density_kgpm3", water.density_kgpm3, "(0, inf)");
-  if (!finite_positive(water.gravity_mps2))
-    return describe("water.gravity_mps2", water.gravity_mps2, "(0, inf)");
+  if (!finite_positive(water.density_kgpm3)) return describe("water.density_kgpm3", water.density_kgpm3, "(0, inf)");
+  if (!finite_positive(water.gravity_mps2)) return describe("water.gravity_mps2", water.gravity_mps2, "(0, inf)");
   return std::nullopt;
 }
 
@@ -394,13 +384,11 @@ std::optional<std::string> validate_heel(double heel_rad) {
 }
 
 double calm_water_moment(const Hull& hull, double heel_rad, const Water& water) {
-  if (!hull_ok(hull) || !heel_ok(heel_rad) || !water_ok(water))
-    return std::numeric_limits<double>::quiet_NaN();
+  if (!hull_ok(hull) || !heel_ok(heel_rad) || !water_ok(water)) return std::numeric_limits<double>::quiet_NaN();
   const double abs_heel = std::fabs(heel_rad);
   if (abs_heel < kUprightHeelRad) return 0.0;
   const double t = std::tan(abs_heel);
-  const double m =
-      water.density_kgpm3 * water.gravity_mps2 * t * hull.length_m * calm_section_over_t(hull, t);
+  const double m = water.density_kgpm3 * water.gravity_mps2 * t * hull.length_m * calm_section_over_t(hull, t);
   return heel_rad < 0.0 ? -m : m;
 }
 
@@ -409,8 +397,8 @@ namespace {
 // M_x over the hull segment x ∈ [x0, x1] (aft-end frame), inputs already validated and
 // 0 ≤ x0 ≤ x1. restoring_moment() is the case [0, L]; the arithmetic is the same, so the
 // two agree bit for bit there.
-double segment_moment(const Hull& hull, double heel_rad, const WaveProfile& wave,
-                      const Water& water, double x0, double x1) {
+double segment_moment(const Hull& hull, double heel_rad, const WaveProfile& wave, const Water& water, double x0,
+                      double x1) {
   const double abs_heel = std::fabs(heel_rad);
   if (abs_heel < kUprightHeelRad) return 0.0;  // the θ → 0 limit
   // The wave does not depend on y, so mirroring y gives M_x(−θ) = −M_x(θ).
@@ -424,8 +412,7 @@ double segment_moment(const Hull& hull, double heel_rad, const WaveProfile& wave
   const double t = std::tan(abs_heel);
   const double seg_len = x1 - x0;
   if (amp == 0.0) {  // every section alike
-    return sign * water.density_kgpm3 * water.gravity_mps2 * t * seg_len *
-           calm_section_over_t(hull, t);
+    return sign * water.density_kgpm3 * water.gravity_mps2 * t * seg_len * calm_section_over_t(hull, t);
   }
 
   const double b = hull.beam_m;
@@ -458,33 +445,30 @@ double segment_moment(const Hull& hull, double heel_rad, const WaveProfile& wave
   if (rem_len > 0.0) {
     const double p0 = shipauto::wrap_two_pi(x0 == 0.0 ? delta : delta + k * x0);
     const double p1 = p0 + k * rem_len;
-    sum +=
-        integrate_phase(md, bp, {p0, std::sin(p0), std::cos(p0)}, {p1, std::sin(p1), std::cos(p1)});
+    sum += integrate_phase(md, bp, {p0, std::sin(p0), std::cos(p0)}, {p1, std::sin(p1), std::cos(p1)});
   }
   return sign * water.density_kgpm3 * water.gravity_mps2 * t / k * sum;
 }
 
 }  // namespace
 
-double restoring_moment(const Hull& hull, double heel_rad, const WaveProfile& wave,
-                        const Water& water) {
+double restoring_moment(const Hull& hull, double heel_rad, const WaveProfile& wave, const Water& water) {
   if (!hull_ok(hull) || !heel_ok(heel_rad) || !wave_ok(wave) || !water_ok(water))
     return std::numeric_limits<double>::quiet_NaN();
   if (wave.amplitude_m == 0.0) return calm_water_moment(hull, heel_rad, water);
   return segment_moment(hull, heel_rad, wave, water, 0.0, hull.length_m);
 }
 
-double restoring_moment_segment(const Hull& hull, double heel_rad, const WaveProfile& wave,
-                                double x0_m, double x1_m, const Water& water) {
+double restoring_moment_segment(const Hull& hull, double heel_rad, const WaveProfile& wave, double x0_m, double x1_m,
+                                const Water& water) {
   if (!hull_ok(hull) || !heel_ok(heel_rad) || !wave_ok(wave) || !water_ok(water) ||
-      !(std::isfinite(x0_m) && std::isfinite(x1_m) && 0.0 <= x0_m && x0_m <= x1_m &&
-        x1_m <= hull.length_m))
+      !(std::isfinite(x0_m) && std::isfinite(x1_m) && 0.0 <= x0_m && x0_m <= x1_m && x1_m <= hull.length_m))
     return std::numeric_limits<double>::quiet_NaN();
   return segment_moment(hull, heel_rad, wave, water, x0_m, x1_m);
 }
 
-PhaseMinimum minimum_over_phase(const Hull& hull, double heel_rad, double amplitude_m,
-                                double wavelength_m, const Water& water) {
+PhaseMinimum minimum_over_phase(const Hull& hull, double heel_rad, double amplitude_m, double wavelength_m,
+                                const Water& water) {
   const WaveProfile probe{amplitude_m, wavelength_m, 0.0};
   if (!hull_ok(hull) || !heel_ok(heel_rad) || !wave_ok(probe) || !water_ok(water))
     return {std::numeric_limits<double>::quiet_NaN(), 0.0};

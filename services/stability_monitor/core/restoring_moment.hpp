@@ -64,16 +64,15 @@ inline constexpr double kUprightHeelRad = 1e-9;
 // submerged sections, integrated in closed form piece by piece between the points where
 // the section case changes. Cost does not grow with L/λ (whole periods are integrated
 // once). Antisymmetric in θ: M_x(−θ) = −M_x(θ). Returns NaN if any input fails validation.
-double restoring_moment(const Hull& hull, double heel_rad, const WaveProfile& wave,
-                        const Water& water = {});
+double restoring_moment(const Hull& hull, double heel_rad, const WaveProfile& wave, const Water& water = {});
 
 // The part of M_x [N·m] contributed by the hull segment x ∈ [x0_m, x1_m] (x from the aft
 // end, same wave profile and phase reference as restoring_moment), i.e. ∫_{x0}^{x1} m dx,
 // by the same closed form. restoring_moment_segment(h, θ, w, 0, L) == restoring_moment(h,
 // θ, w); with x0 = 0 it is the moment accumulated along the length (seed 000, Fig. 5).
 // NaN on invalid input or unless 0 ≤ x0_m ≤ x1_m ≤ L.
-double restoring_moment_segment(const Hull& hull, double heel_rad, const WaveProfile& wave,
-                                double x0_m, double x1_m, const Water& water = {});
+double restoring_moment_segment(const Hull& hull, double heel_rad, const WaveProfile& wave, double x0_m, double x1_m,
+                                const Water& water = {});
 
 // Still-water M_x [N·m] (A = 0; seed 000, eq. 6 when both sides are wet, and the
 // deck-edge / bilge cases otherwise). NaN on invalid input.
@@ -89,7 +88,7 @@ struct PhaseMinimum {
 // the sweep (M_x is smooth in Δ). When M_x does not depend on Δ (A = 0, λ = L/n, θ ≈ 0)
 // the result is {M_x(Δ = 0), 0}. Cost: about 150 evaluations of restoring_moment.
 // NaN moment (and phase 0) on invalid input (amplitude may be negative: |A| is used).
-PhaseMinimum minimum_over_phase(const Hull& hull, double heel_rad, double amplitude_m,
-                                double wavelength_m, const Water& water = {});
+PhaseMinimum minimum_over_phase(const Hull& hull, double heel_rad, double amplitude_m, double wavelength_m,
+                                const Water& water = {});
 
 }  // namespace shipauto::stability

@@ -38,9 +38,8 @@ std::vector<DispersionRoot> solve_dispersion(double measured_encounter_radps, do
     }
     add((sg + std::sqrt(g + 4.0 * a * w)) / (2.0 * a), -w);
   }
-  std::sort(roots.begin(), roots.end(), [](const DispersionRoot& x, const DispersionRoot& y) {
-    return x.wave_number_radpm < y.wave_number_radpm;
-  });
+  std::sort(roots.begin(), roots.end(),
+            [](const DispersionRoot& x, const DispersionRoot& y) { return x.wave_number_radpm < y.wave_number_radpm; });
   return roots;
 }
 

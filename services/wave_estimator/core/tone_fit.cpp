@@ -1,7 +1,6 @@
 #include "services/wave_estimator/core/tone_fit.hpp"
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -230,8 +229,7 @@ ToneFit fit_common_tone(const std::vector<SensorSeries>& series, const ToneFitSe
     // var(theta) ~ 2 sigma^2 / (A^2 N) for a tone referred to the centre of its data.
     const double sigma2 = sol.rss / std::max<double>(1.0, static_cast<double>(st.samples) - 3.0);
     st.phase_sigma_rad =
-        st.amplitude_m > 0 ? std::sqrt(2.0 * sigma2 / static_cast<double>(st.samples)) / st.amplitude_m
-                           : kTwoPi;
+        st.amplitude_m > 0 ? std::sqrt(2.0 * sigma2 / static_cast<double>(st.samples)) / st.amplitude_m : kTwoPi;
   }
   fit.omega_sigma_radps = curvature > 0 ? std::sqrt(cost / dof / curvature) : 0.0;
   fit.ok = true;

@@ -26,27 +26,27 @@ struct SensorSeries {
 struct ToneFitSettings {
   double min_omega_radps;  // search band [min, max], 0 < min < max
   double max_omega_radps;
-  double t_ref_s;          // phase reference time; the centre of the data decorrelates w and theta
+  double t_ref_s;           // phase reference time; the centre of the data decorrelates w and theta
   double oversampling = 6;  // coarse grid step = 2 pi / (span * oversampling)
   int max_iterations = 30;
 };
 
 struct SensorTone {
-  double amplitude_m = 0;      // A_i
-  double phase_rad = 0;        // theta_i at t_ref, in (-pi, pi]
-  double offset_m = 0;         // c_i
-  double residual_ss = 0;      // sum of squared residuals [m^2]
-  double total_ss = 0;         // sum of squared deviations from the sensor's mean [m^2]
+  double amplitude_m = 0;  // A_i
+  double phase_rad = 0;    // theta_i at t_ref, in (-pi, pi]
+  double offset_m = 0;     // c_i
+  double residual_ss = 0;  // sum of squared residuals [m^2]
+  double total_ss = 0;     // sum of squared deviations from the sensor's mean [m^2]
   std::size_t samples = 0;
   double phase_sigma_rad = 0;  // approximate 1-sigma of theta_i (from the residual)
 };
 
 struct ToneFit {
   bool ok = false;
-  std::string reason;           // why not ok
-  double omega_radps = 0;       // common frequency (always > 0)
-  double omega_sigma_radps = 0; // approximate 1-sigma
-  bool at_band_edge = false;    // optimum pinned at a band limit (the tone may be outside)
+  std::string reason;               // why not ok
+  double omega_radps = 0;           // common frequency (always > 0)
+  double omega_sigma_radps = 0;     // approximate 1-sigma
+  bool at_band_edge = false;        // optimum pinned at a band limit (the tone may be outside)
   std::vector<SensorTone> sensors;  // same order as the input
 };
 

@@ -37,9 +37,9 @@ void append(std::string& reason, const std::string& text) {
 
 // Wave quantities of one interpretation: true-convention wave vector and signed omega_e.
 struct Interpretation {
-  double kx, ky;          // (k cos q, k sin q) of the real wave
-  double omega_e;         // signed
-  double omega;           // intrinsic, >= 0
+  double kx, ky;   // (k cos q, k sin q) of the real wave
+  double omega_e;  // signed
+  double omega;    // intrinsic, >= 0
   double k() const { return std::hypot(kx, ky); }
   double dispersion_ratio(double g) const { return omega * omega / (g * k()); }
 };
@@ -68,8 +68,7 @@ const char* to_string(Status status) {
   return "UNKNOWN";
 }
 
-std::optional<std::string> check_configuration(const EstimatorSettings& s,
-                                               const std::vector<SensorGeometry>& sensors) {
+std::optional<std::string> check_configuration(const EstimatorSettings& s, const std::vector<SensorGeometry>& sensors) {
   const auto finite_pos = [](double v) { return std::isfinite(v) && v > 0; };
   if (sensors.empty()) return std::string("no sensors configured");
   for (const auto& g : sensors)
@@ -82,10 +81,8 @@ std::optional<std::string> check_configuration(const EstimatorSettings& s,
   if (!finite_pos(s.stale_after_s)) return std::string("stale_after_s must be > 0");
   if (!finite_pos(s.gravity_mps2)) return std::string("gravity_mps2 must be > 0");
   if (!std::isfinite(s.aft_end_forward_m)) return std::string("aft_end_forward_m must be finite");
-  if (!std::isfinite(s.assumed_relative_heading_rad))
-    return std::string("assumed_relative_heading_rad must be finite");
-  if (!finite_pos(s.min_wavelength_m) || !finite_pos(s.max_wavelength_m) ||
-      !(s.max_wavelength_m > s.min_wavelength_m))
+  if (!std::isfinite(s.assumed_relative_heading_rad)) return std::string("assumed_relative_heading_rad must be finite");
+  if (!finite_pos(s.min_wavelength_m) || !finite_pos(s.max_wavelength_m) || !(s.max_wavelength_m > s.min_wavelength_m))
     return std::string("need 0 < min_wavelength_m < max_wavelength_m");
   if (!finite_pos(s.dispersion_tolerance)) return std::string("dispersion_tolerance must be > 0");
   if (!(s.alias_dispersion_margin >= 0) || !std::isfinite(s.alias_dispersion_margin))
@@ -178,8 +175,8 @@ Estimate WaveEstimator::estimate(double t_now_s, double speed_mps) const {
   const double span = t_max - t_min;
   if (span < cfg.min_cycles * cfg.min_period_s || span <= 0) {
     e.status = Status::kInitializing;
-    e.reason = format("window holds %.1f s of data, fewer than %.1f cycles of the shortest period",
-                      span, cfg.min_cycles);
+    e.reason =
+        format("window holds %.1f s of data, fewer than %.1f cycles of the shortest period", span, cfg.min_cycles);
     append(e.reason, notes);
     return e;
   }
@@ -209,8 +206,8 @@ Estimate WaveEstimator::estimate(double t_now_s, double speed_mps) const {
   double quality = tss > 0 ? std::clamp(1.0 - rss / tss, 0.0, 1.0) : 0.0;
   if (tone.at_band_edge) {
     quality *= kBandEdgePenalty;
-    append(notes, format("encounter period %.2f s at the edge of the band [%.1f, %.1f] s",
-                         e.encounter_period_s, cfg.min_period_s, cfg.max_period_s));
+    append(notes, format("encounter period %.2f s at the edge of the band [%.1f, %.1f] s", e.encounter_period_s,
+                         cfg.min_period_s, cfg.max_period_s));
   }
   const double cycles = span * omega_m / kTwoPi;
   const double g = cfg.gravity_mps2;
@@ -258,38 +255,36 @@ Estimate WaveEstimator::estimate(double t_now_s, double speed_mps) const {
     std::sort(opts.begin(), opts.end(), [](const Option& a, const Option& b) {
       return std::abs(std::log(a.ratio)) < std::abs(std::log(b.ratio));
     });
-    const auto plausible = [&](const Option& o) {
-      return std::abs(o.ratio - 1.0) <= cfg.dispersion_tolerance;
-    };
+    const auto plausible = [&](const Option& o) { return std::abs(o.ratio - 1.0) <= cfg.dispersion_tolerance; };
     std::size_t passing = 0;
     for (const auto& o : opts)
       if (plausible(o)) ++passing;
     // An alias is resolved only if the best interpretation passes the check and the next
     // one is clearly worse (by alias_dispersion_margin in |ln(omega^2/(g k))|).
-    const bool resolved =
-        opts.size() == 1 ||
-        (plausible(opts[0]) && std::abs(std::log(opts[1].ratio)) - std::abs(std::log(opts[0].ratio)) >=
-                                   cfg.alias_dispersion_margin);
+    const bool resolved = opts.size() == 1 || (plausible(opts[0]) &&
+                                               std::abs(std::log(opts[1].ratio)) - std::abs(std::log(opts[0].ratio)) >=
+                                                   cfg.alias_dispersion_margin);
     std::string why;
     if (!resolved) {
       e.status = Status::kAmbiguous;
       for (const auto& o : opts)
         if (passing == 0 || plausible(o)) e.candidate_wavelengths_m.push_back(kTwoPi / o.w.k());
       std::sort(e.candidate_wavelengths_m.begin(), e.candidate_wavelengths_m.end());
-      why = format("%zu wave vectors fit the sensor phases (spatial aliasing: spacing >= lambda/2); "
-                   "%zu pass the dispersion check, which cannot tell them apart",
-                   opts.size(), passing);
+      why = format(
+          "%zu wave vectors fit the sensor phases (spatial aliasing: spacing >= lambda/2); "
+          "%zu pass the dispersion check, which cannot tell them apart",
+          opts.size(), passing);
     } else {
       const Option& best = opts.front();
       e.status = Status::kTracking;
-      const double phase_c =
-          true_phase(best.c.phase0_rad + omega_m * dt_now, best.w.omega_e);
+      const double phase_c = true_phase(best.c.phase0_rad + omega_m * dt_now, best.w.omega_e);
       fill(best.w, phase_c, wv.centroid_forward_m, wv.centroid_starboard_m);
       quality *= best.c.coherence;
       if (opts.size() > 1)
-        why = format("%zu wave vectors fit the sensor phases (spatial aliasing); the dispersion check "
-                     "selects lambda=%.1f m",
-                     opts.size(), e.wavelength_m);
+        why = format(
+            "%zu wave vectors fit the sensor phases (spatial aliasing); the dispersion check "
+            "selects lambda=%.1f m",
+            opts.size(), e.wavelength_m);
       else
         why = "wave vector from the sensor phases";
       if (best.w.omega_e < 0) append(why, "the ship overtakes the waves (omega_e < 0)");
@@ -313,8 +308,7 @@ Estimate WaveEstimator::estimate(double t_now_s, double speed_mps) const {
       e.status = Status::kTracking;
       const DispersionRoot& r = roots.front();
       const double k = r.wave_number_radpm;
-      const Interpretation w{k * std::cos(q), k * std::sin(q), r.encounter_frequency_radps,
-                             std::sqrt(g * k)};
+      const Interpretation w{k * std::cos(q), k * std::sin(q), r.encounter_frequency_radps, std::sqrt(g * k)};
       // Delta from every sensor, combined by a weighted circular mean; its coherence tells
       // whether the sensors agree with the assumed heading.
       std::complex<double> sum = 0;
@@ -328,9 +322,10 @@ Estimate WaveEstimator::estimate(double t_now_s, double speed_mps) const {
       }
       fill(w, std::arg(sum), cfg.aft_end_forward_m, 0.0);
       if (obs.size() > 1) quality *= std::abs(sum) / wsum;
-      e.reason = format("%s: wavelength from the dispersion relation with the assumed relative "
-                        "heading %.1f deg",
-                        src.c_str(), rad_to_deg(wrap_two_pi(q)));
+      e.reason = format(
+          "%s: wavelength from the dispersion relation with the assumed relative "
+          "heading %.1f deg",
+          src.c_str(), rad_to_deg(wrap_two_pi(q)));
       if (w.omega_e < 0) append(e.reason, "the ship overtakes the waves (omega_e < 0)");
     } else {
       e.status = Status::kAmbiguous;
@@ -338,13 +333,14 @@ Estimate WaveEstimator::estimate(double t_now_s, double speed_mps) const {
       for (const auto& r : roots) e.candidate_wavelengths_m.push_back(kTwoPi / r.wave_number_radpm);
       std::sort(e.candidate_wavelengths_m.begin(), e.candidate_wavelengths_m.end());
       e.reason = roots.empty()
-                     ? format("%s: no wavelength in [%.0f, %.0f] m satisfies the dispersion relation "
-                              "at the assumed relative heading %.1f deg",
-                              src.c_str(), cfg.min_wavelength_m, cfg.max_wavelength_m,
-                              rad_to_deg(wrap_two_pi(q)))
-                     : format("%s: %zu wavelengths satisfy the dispersion relation at the assumed "
-                              "relative heading %.1f deg (following seas)",
-                              src.c_str(), roots.size(), rad_to_deg(wrap_two_pi(q)));
+                     ? format(
+                           "%s: no wavelength in [%.0f, %.0f] m satisfies the dispersion relation "
+                           "at the assumed relative heading %.1f deg",
+                           src.c_str(), cfg.min_wavelength_m, cfg.max_wavelength_m, rad_to_deg(wrap_two_pi(q)))
+                     : format(
+                           "%s: %zu wavelengths satisfy the dispersion relation at the assumed "
+                           "relative heading %.1f deg (following seas)",
+                           src.c_str(), roots.size(), rad_to_deg(wrap_two_pi(q)));
     }
   }
   if (cycles < cfg.min_cycles) {

@@ -54,12 +54,12 @@ const char* to_string(Status status);
 
 struct EstimatorSettings {
   double window_s = 60;
-  double min_cycles = 3;           // INITIALIZING until the window holds this many encounter cycles
-  double min_period_s = 2;         // search band of the encounter period [s]
+  double min_cycles = 3;    // INITIALIZING until the window holds this many encounter cycles
+  double min_period_s = 2;  // search band of the encounter period [s]
   double max_period_s = 30;
-  double stale_after_s = 3;        // a sensor whose newest sample is older is ignored; LOST if all are
+  double stale_after_s = 3;  // a sensor whose newest sample is older is ignored; LOST if all are
   double gravity_mps2 = 9.81;
-  double aft_end_forward_m = -50;  // xi_aft: forward coordinate of the hull's aft end
+  double aft_end_forward_m = -50;           // xi_aft: forward coordinate of the hull's aft end
   double assumed_relative_heading_rad = 0;  // q used with one sensor / a collinear array
   // Plausible wavelengths: the wave-vector search region and the accepted dispersion roots.
   double min_wavelength_m = 20;
@@ -74,7 +74,7 @@ struct EstimatorSettings {
 // Empty if the settings and geometry are usable, otherwise why not (the estimator then
 // reports LOST with this reason).
 [[nodiscard]] std::optional<std::string> check_configuration(const EstimatorSettings& settings,
-                                               const std::vector<SensorGeometry>& sensors);
+                                                             const std::vector<SensorGeometry>& sensors);
 
 struct Estimate {
   static constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
@@ -82,17 +82,17 @@ struct Estimate {
   // NaN (kUnknown) where unknown, e.g. the wavelength-dependent values when AMBIGUOUS.
   double amplitude_m = kUnknown;
   double wavelength_m = kUnknown;
-  double wave_period_s = kUnknown;          // intrinsic (Earth-frame) period 2 pi / omega
-  double encounter_period_s = kUnknown;     // 2 pi / |omega_e|, > 0
-  double celerity_mps = kUnknown;           // omega / k
-  double relative_heading_rad = kUnknown;   // q in [0, 2 pi) (measured, or the assumed one)
-  double phase_rad = kUnknown;              // Delta at t_now at the aft end, centreline, [0, 2 pi)
-  double quality = 0;  // [0, 1]: explained variance x phase coherence, lowered by failed checks
-  std::string reason;  // why the status/quality is what it is
+  double wave_period_s = kUnknown;         // intrinsic (Earth-frame) period 2 pi / omega
+  double encounter_period_s = kUnknown;    // 2 pi / |omega_e|, > 0
+  double celerity_mps = kUnknown;          // omega / k
+  double relative_heading_rad = kUnknown;  // q in [0, 2 pi) (measured, or the assumed one)
+  double phase_rad = kUnknown;             // Delta at t_now at the aft end, centreline, [0, 2 pi)
+  double quality = 0;                      // [0, 1]: explained variance x phase coherence, lowered by failed checks
+  std::string reason;                      // why the status/quality is what it is
   std::vector<double> candidate_wavelengths_m;  // AMBIGUOUS: all roots / aliases, ascending
   // Additions to the interface of the brief:
   double encounter_frequency_radps = kUnknown;  // signed omega_e; Delta advances at this rate
-  bool heading_measured = false;  // true: q from the array; false: q assumed from settings
+  bool heading_measured = false;                // true: q from the array; false: q assumed from settings
   std::size_t sensors_used = 0;
 };
 

@@ -1,7 +1,6 @@
 #include "services/wave_estimator/core/wave_vector.hpp"
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -91,11 +90,9 @@ bool is_collinear(const std::vector<PhaseObservation>& sensors) {
   return small < 1e-3 || small < 0.01 * large;
 }
 
-WaveVectorFit fit_wave_vector(const std::vector<PhaseObservation>& sensors, double k_min_radpm,
-                              double k_max_radpm) {
+WaveVectorFit fit_wave_vector(const std::vector<PhaseObservation>& sensors, double k_min_radpm, double k_max_radpm) {
   WaveVectorFit fit;
-  if (sensors.size() < 3 || is_collinear(sensors) || !(k_min_radpm > 0) ||
-      !(k_max_radpm > k_min_radpm)) {
+  if (sensors.size() < 3 || is_collinear(sensors) || !(k_min_radpm > 0) || !(k_max_radpm > k_min_radpm)) {
     return fit;
   }
   // Weights 1/sigma^2 and the weighted centroid (decorrelates theta0 from k).
@@ -125,8 +122,7 @@ WaveVectorFit fit_wave_vector(const std::vector<PhaseObservation>& sensors, doub
   // ---- Beamformer scan over the square |kx|, |ky| <= k_max (points outside the annulus
   // skipped). exp(-i (kx x + ky y)) = ex[m] * ey[l], so the scan is complex products only.
   const double lobe = kTwoPi / baseline;
-  const int half = std::clamp(static_cast<int>(std::ceil(k_max_radpm / (lobe / kCellsPerLobe))), 4,
-                              kMaxHalfCells);
+  const int half = std::clamp(static_cast<int>(std::ceil(k_max_radpm / (lobe / kCellsPerLobe))), 4, kMaxHalfCells);
   const double h = k_max_radpm / half;
   const int side = 2 * half + 1;
   std::vector<std::complex<double>> ex(s.size() * side), ey(s.size() * side);

@@ -26,11 +26,11 @@ struct PhaseObservation {
 };
 
 struct WaveVectorCandidate {
-  double kx_radpm;       // k cos q (forward component)
-  double ky_radpm;       // k sin q (starboard component)
-  double phase0_rad;     // theta_0 at the centroid
-  double chi2;           // sum of ((residual)/sigma)^2
-  double coherence;      // |sum w exp(i residual)| / sum w, in [0, 1]
+  double kx_radpm;    // k cos q (forward component)
+  double ky_radpm;    // k sin q (starboard component)
+  double phase0_rad;  // theta_0 at the centroid
+  double chi2;        // sum of ((residual)/sigma)^2
+  double coherence;   // |sum w exp(i residual)| / sum w, in [0, 1]
 };
 
 struct WaveVectorFit {
@@ -46,7 +46,6 @@ struct WaveVectorFit {
 bool is_collinear(const std::vector<PhaseObservation>& sensors);
 
 // Preconditions: >= 3 non-collinear sensors, 0 < k_min < k_max.
-WaveVectorFit fit_wave_vector(const std::vector<PhaseObservation>& sensors, double k_min_radpm,
-                              double k_max_radpm);
+WaveVectorFit fit_wave_vector(const std::vector<PhaseObservation>& sensors, double k_min_radpm, double k_max_radpm);
 
 }  // namespace shipauto::wave

@@ -6,15 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/support/csv_table.hpp"
-
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <string>
@@ -22,6 +19,7 @@
 
 #include "common/runtime/exit_codes.hpp"
 #include "services/stability_monitor/core/restoring_moment.hpp"
+#include "tests/support/csv_table.hpp"
 #include "tests/support/moment_oracle.hpp"
 
 #ifndef SHIPAUTO_TEST_DATA_DIR
@@ -113,8 +111,7 @@ TEST(CalcMoment, TableOneShipAtThirtyDegrees) {
 }
 
 TEST(CalcMoment, PaperQuotedTotalsAreTheCosHeelReading) {
-  const std::array<double, 3> heel{10, 30, 60}, mx{3.020e7, 9.005e7, 1.834e8},
-      paper{3.0e7, 7.8e7, 9.2e7};
+  const std::array<double, 3> heel{10, 30, 60}, mx{3.020e7, 9.005e7, 1.834e8}, paper{3.0e7, 7.8e7, 9.2e7};
   for (int i = 0; i < 3; ++i) {
     const nlohmann::json j = run_json(table1(heel[i]));
     EXPECT_NEAR(j.at("restoring_moment_Nm").get<double>(), mx[i], 5e-4 * mx[i]);
@@ -218,8 +215,7 @@ TEST(CalcMoment, CommandLineParsing) {
     return v;
   }());
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NEAR(nlohmann::json::parse(r.out).at("restoring_moment_Nm").get<double>(), 90053062.9,
-              1e-9 * 90053062.9);
+  EXPECT_NEAR(nlohmann::json::parse(r.out).at("restoring_moment_Nm").get<double>(), 90053062.9, 1e-9 * 90053062.9);
   // A negative heel is a value, not an option; the moment is antisymmetric.
   r = run_cli([] {
     auto v = table1_argv(0);
@@ -232,11 +228,10 @@ TEST(CalcMoment, CommandLineParsing) {
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("inputs").at("density_kgpm3").get<double>(), 1000.0);
-  EXPECT_NEAR(j.at("restoring_moment_Nm").get<double>(), -90053062.9 * 1000 / 1025,
-              1e-9 * 90053062.9);
+  EXPECT_NEAR(j.at("restoring_moment_Nm").get<double>(), -90053062.9 * 1000 / 1025, 1e-9 * 90053062.9);
   // Missing and unparsable options: CLI11's ParseError names the option (main: exit 2).
-  r = run_cli({"--length", "100", "--beam", "13", "--depth", "10", "--draft", "4", "--heel-deg",
-               "30", "--amplitude", "4", "--phase-deg", "0"});
+  r = run_cli({"--length", "100", "--beam", "13", "--depth", "10", "--draft", "4", "--heel-deg", "30", "--amplitude",
+               "4", "--phase-deg", "0"});
   EXPECT_EQ(r.code, runtime::kExitBadConfig);
   EXPECT_NE(r.err.find("--wavelength"), std::string::npos) << r.err;
   r = run_cli([] {
@@ -253,8 +248,7 @@ TEST(CalcMoment, CommandLineParsing) {
     return v;
   }());
   EXPECT_EQ(r.code, runtime::kExitBadConfig);
-  EXPECT_NE(r.err.find("--draft: must be less than --depth (10), got 12"), std::string::npos)
-      << r.err;
+  EXPECT_NE(r.err.find("--draft: must be less than --depth (10), got 12"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());
 }
 
@@ -271,17 +265,14 @@ TEST(CalcMoment, SectionCasesOfThePaperExperiment) {
   EXPECT_EQ(section_cases(calm), (V{"both_sides_wet"}));
   MomentArgs big = table1(10);
   big.amplitude_m = 12;
-  EXPECT_EQ(section_cases(big),
-            (V{"both_sides_wet", "side_deck", "side_bottom", "dry", "submerged"}));
+  EXPECT_EQ(section_cases(big), (V{"both_sides_wet", "side_deck", "side_bottom", "dry", "submerged"}));
   const nlohmann::json j = run_json(table1(60));
   EXPECT_EQ(j.at("section_cases"), nlohmann::json(V{"deck_bottom"}));
 }
 
 TEST(CalcMoment, SectionCasesContainWhatTheOracleSees) {
   std::mt19937_64 gen(7);
-  const auto u = [&](double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(gen() >> 11) * 0x1.0p-53;
-  };
+  const auto u = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(gen() >> 11) * 0x1.0p-53; };
   const std::array<const char*, test::kNumCases> names{"dry",       "submerged",   "both_sides_wet",
                                                        "side_deck", "side_bottom", "deck_bottom"};
   int equal = 0;
@@ -297,9 +288,8 @@ TEST(CalcMoment, SectionCasesContainWhatTheOracleSees) {
     a.wavelength_m = a.length_m * std::pow(10.0, u(-1, 1));
     a.phase_deg = u(-360, 360);
     const std::vector<std::string> cases = section_cases(a);
-    const test::OracleResult o =
-        test::oracle({a.length_m, a.beam_m, a.depth_m, a.draft_m}, deg(a.heel_deg), a.amplitude_m,
-                     2 * kPiD / a.wavelength_m, deg(a.phase_deg));
+    const test::OracleResult o = test::oracle({a.length_m, a.beam_m, a.depth_m, a.draft_m}, deg(a.heel_deg),
+                                              a.amplitude_m, 2 * kPiD / a.wavelength_m, deg(a.phase_deg));
     std::vector<std::string> seen;
     for (int c = 0; c < test::kNumCases; ++c) {
       if (!o.seen[c]) continue;
@@ -317,9 +307,7 @@ TEST(CalcMoment, SectionCasesContainWhatTheOracleSees) {
 
 TEST(RestoringMomentSegment, WholeHullIsRestoringMoment) {
   std::mt19937_64 gen(11);
-  const auto u = [&](double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(gen() >> 11) * 0x1.0p-53;
-  };
+  const auto u = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(gen() >> 11) * 0x1.0p-53; };
   for (int i = 0; i < 300; ++i) {
     const double depth = u(3, 20);
     const stability::Hull hull{u(20, 250), u(4, 40), depth, depth * u(0.1, 0.9)};
@@ -334,23 +322,20 @@ TEST(RestoringMomentSegment, WholeHullIsRestoringMoment) {
 
 TEST(RestoringMomentSegment, MatchesOracleOnTheSegmentAndAdds) {
   std::mt19937_64 gen(13);
-  const auto u = [&](double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(gen() >> 11) * 0x1.0p-53;
-  };
+  const auto u = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(gen() >> 11) * 0x1.0p-53; };
   for (int i = 0; i < 150; ++i) {
     const double depth = u(3, 20);
     const stability::Hull hull{u(20, 250), u(4, 40), depth, depth * u(0.1, 0.9)};
     const double heel = deg(u(1, 85));
-    const stability::WaveProfile wave{u(0, 1.2) * depth, hull.length_m * std::pow(10.0, u(-1.3, 1)),
-                                      u(-7, 7)};
+    const stability::WaveProfile wave{u(0, 1.2) * depth, hull.length_m * std::pow(10.0, u(-1.3, 1)), u(-7, 7)};
     double x0 = u(0, hull.length_m), x1 = u(0, hull.length_m);
     if (x0 > x1) std::swap(x0, x1);
     const double seg = stability::restoring_moment_segment(hull, heel, wave, x0, x1);
     // The segment [x0, x1] is a hull of length x1 − x0 whose aft end meets phase Δ + k x0.
     const double k = 2 * kPiD / wave.wavelength_m;
     const stability::Hull part{x1 - x0, hull.beam_m, hull.depth_m, hull.draft_m};
-    const double expected = static_cast<double>(
-        test::oracle(part, heel, wave.amplitude_m, k, wave.phase_rad + k * x0).moment);
+    const double expected =
+        static_cast<double>(test::oracle(part, heel, wave.amplitude_m, k, wave.phase_rad + k * x0).moment);
     EXPECT_NEAR(seg, expected, tolerance(expected)) << "case " << i;
     // Additive: [0, x0] + [x0, x1] + [x1, L] = M_x.
     const double total = stability::restoring_moment(hull, heel, wave);
@@ -367,8 +352,7 @@ TEST(RestoringMomentSegment, EdgesAndInvalid) {
   EXPECT_EQ(stability::restoring_moment_segment(hull, 0.0, wave, 0, 50), 0.0);
   // Calm water: proportional to the segment length.
   const double calm = stability::calm_water_moment(hull, deg(20));
-  EXPECT_NEAR(stability::restoring_moment_segment(hull, deg(20), {0, 100, 0}, 10, 35), calm * 0.25,
-              1e-14 * calm);
+  EXPECT_NEAR(stability::restoring_moment_segment(hull, deg(20), {0, 100, 0}, 10, 35), calm * 0.25, 1e-14 * calm);
   EXPECT_TRUE(std::isnan(stability::restoring_moment_segment(hull, deg(30), wave, 60, 40)));
   EXPECT_TRUE(std::isnan(stability::restoring_moment_segment(hull, deg(30), wave, -1, 40)));
   EXPECT_TRUE(std::isnan(stability::restoring_moment_segment(hull, deg(30), wave, 0, 100.5)));

@@ -2,10 +2,9 @@
 // calc_plan.hpp): every row of the shared reference tables, the scenario files in
 // tests/data/scenarios, and every chosen plan re-simulated here independently (RK4 on the
 // turn ODE and on both ships' positions, 0.05 s steps) from the JSON's rudder schedule.
-#include <gtest/gtest.h>
+#include "services/cli/calc_plan.hpp"
 
-#include "tests/support/csv_table.hpp"
-#include <nlohmann/json.hpp>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,13 +13,14 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "common/config/document.hpp"
-#include "services/cli/calc_plan.hpp"
 #include "services/cli/plan_figure.hpp"
+#include "tests/support/csv_table.hpp"
 
 namespace shipauto::cli {
 namespace {
@@ -64,8 +64,8 @@ TEST(CalcTurn, EveryReferenceRow) {
   const auto rows = read_csv(kData + "/reference/turn.csv");
   ASSERT_GE(rows.size(), 40u);
   for (const auto& r : rows) {
-    SCOPED_TRACE(r.at("T1") + "," + r.at("T2") + "," + r.at("k_omega") + "," + r.at("beta_deg") + "," +
-                 r.at("dK_deg") + "," + r.at("V"));
+    SCOPED_TRACE(r.at("T1") + "," + r.at("T2") + "," + r.at("k_omega") + "," + r.at("beta_deg") + "," + r.at("dK_deg") +
+                 "," + r.at("V"));
     TurnArgs a;
     a.t1_s = num(r.at("T1"));
     a.t2_s = num(r.at("T2"));
@@ -241,13 +241,15 @@ Resim resimulate(const Scenario& sc, const std::vector<TurnCmd>& turns, double h
   };
   auto rk4 = [&](const S5& s, auto&& d, double step) {
     const S5 k1 = d(s), k2 = d(add(s, k1, step / 2)), k3 = d(add(s, k2, step / 2)), k4 = d(add(s, k3, step));
-    return S5{s.k + step / 6 * (k1.k + 2 * k2.k + 2 * k3.k + k4.k), s.r + step / 6 * (k1.r + 2 * k2.r + 2 * k3.r + k4.r),
-              s.a + step / 6 * (k1.a + 2 * k2.a + 2 * k3.a + k4.a), s.x + step / 6 * (k1.x + 2 * k2.x + 2 * k3.x + k4.x),
-              s.y + step / 6 * (k1.y + 2 * k2.y + 2 * k3.y + k4.y)};
+    return S5{
+        s.k + step / 6 * (k1.k + 2 * k2.k + 2 * k3.k + k4.k), s.r + step / 6 * (k1.r + 2 * k2.r + 2 * k3.r + k4.r),
+        s.a + step / 6 * (k1.a + 2 * k2.a + 2 * k3.a + k4.a), s.x + step / 6 * (k1.x + 2 * k2.x + 2 * k3.x + k4.x),
+        s.y + step / 6 * (k1.y + 2 * k2.y + 2 * k3.y + k4.y)};
   };
   S5 o{sc.own.course_rad, 0, 0, sc.own.x_m, sc.own.y_m};
   std::vector<S5> tg;
-  for (const auto& t : sc.targets) tg.push_back({t.state.course_rad, t.state.rate_of_turn_radps, 0, t.state.x_m, t.state.y_m});
+  for (const auto& t : sc.targets)
+    tg.push_back({t.state.course_rad, t.state.rate_of_turn_radps, 0, t.state.x_m, t.state.y_m});
   Resim out;
   auto measure = [&](double t) {
     if (t > horizon + 1e-9) return;
@@ -261,10 +263,16 @@ Resim resimulate(const Scenario& sc, const std::vector<TurnCmd>& turns, double h
     while (ns < stops.size() && stops[ns] <= t + 1e-12) ++ns;
     double step = std::min(h, t_end - t);
     if (ns < stops.size()) step = std::min(step, stops[ns] - t);
-    o = rk4(o, [&](const S5& s) { return own_d(s, u); }, step);
+    o = rk4(
+        o, [&](const S5& s) { return own_d(s, u); }, step);
     for (std::size_t i = 0; i < tg.size(); ++i) {
       const double vt = sc.targets[i].state.speed_mps;
-      tg[i] = rk4(tg[i], [&](const S5& s) { return S5{s.r, 0, 0, vt * std::sin(s.k), vt * std::cos(s.k)}; }, step);
+      tg[i] = rk4(
+          tg[i],
+          [&](const S5& s) {
+            return S5{s.r, 0, 0, vt * std::sin(s.k), vt * std::cos(s.k)};
+          },
+          step);
     }
     t += step;
     measure(t);
@@ -306,7 +314,8 @@ json check_chosen_plan(const std::string& name) {
   const double k_b = j.at("return_course_deg").get<double>();
   EXPECT_GE(k_b, 0.0);
   EXPECT_LT(k_b, 360.0);
-  for (const char* k : {"situation", "paired_maneuver", "iterations", "min_distance_m"}) EXPECT_TRUE(j.contains(k)) << k;
+  for (const char* k : {"situation", "paired_maneuver", "iterations", "min_distance_m"})
+    EXPECT_TRUE(j.contains(k)) << k;
   const std::vector<TurnCmd> turns{turn_cmd(j.at("first_turn")), turn_cmd(j.at("final_turn"))};
   EXPECT_DOUBLE_EQ(turns[0].start, t_bn);
   EXPECT_DOUBLE_EQ(turns[1].start, t_kn);
@@ -319,7 +328,7 @@ json check_chosen_plan(const std::string& name) {
   }
   EXPECT_NEAR(r.final_offset, 0.0, 0.05);  // ends on the programmed track ...
   const double dk = std::remainder(r.final_course - sc.track.course_rad, 2 * kPi);
-  EXPECT_NEAR(dk, 0.0, 1e-7);              // ... on its course
+  EXPECT_NEAR(dk, 0.0, 1e-7);  // ... on its course
   return j;
 }
 
@@ -439,8 +448,8 @@ TEST(CalcPlan, BadScenarioListsEveryProblemAndExits2) {
   EXPECT_NE(run.err.find("8 configuration problem(s)"), std::string::npos) << run.err;
   for (const char* s : {"bad_several_errors.yaml:2:25: own_ship.y_m", "own_ship.speed_mps",
                         "programmed_track.y_m: required number missing", "targets[0].colour: unknown key",
-                        "targets[1].id: duplicate target id 'T1'", "targets[1].speed_mps",
-                        "planner.time_step_s", "turn_model.t2_s: must differ"}) {
+                        "targets[1].id: duplicate target id 'T1'", "targets[1].speed_mps", "planner.time_step_s",
+                        "turn_model.t2_s: must differ"}) {
     EXPECT_NE(run.err.find(s), std::string::npos) << s;
   }
   const CmdRun missing = plan("does_not_exist");

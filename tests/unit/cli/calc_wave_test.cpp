@@ -7,10 +7,8 @@
 
 #include "services/cli/calc_wave.hpp"
 
-#include <unistd.h>
-
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <string>
@@ -88,9 +87,9 @@ std::string wave_csv_text(const Wave& w, const std::vector<Sensor>& sensors) {
   for (int j = 0; j < n; ++j) {
     const double t = j / w.rate_hz;
     for (const auto& s : sensors) {
-      const double z = w.amplitude_m * std::sin(omega_e * t + k * std::cos(q) * s.x_m + k * std::sin(q) * s.y_m +
-                                                w.phase_rad) +
-                       noise(rng);
+      const double z =
+          w.amplitude_m * std::sin(omega_e * t + k * std::cos(q) * s.x_m + k * std::sin(q) * s.y_m + w.phase_rad) +
+          noise(rng);
       std::snprintf(buf, sizeof buf, "%.3f,%s,%.3f,%.3f,%.6f\n", t, s.id.c_str(), s.x_m, s.y_m, z);
       out << buf;
     }
@@ -355,7 +354,7 @@ TEST(CalcWave, RegistersUnderCalcAndSetsTheAction) {
   EXPECT_EQ(nlohmann::json::parse(out)["status"], "TRACKING");
 
   Action none;
-  EXPECT_EQ(parse_and_run({"shipauto", "calc", "wave", "--input", path}, none), 2);  // --speed-mps required
+  EXPECT_EQ(parse_and_run({"shipauto", "calc", "wave", "--input", path}, none), 2);     // --speed-mps required
   EXPECT_EQ(parse_and_run({"shipauto", "calc", "wave", "--speed-mps", "1"}, none), 2);  // --input required
   EXPECT_EQ(parse_and_run({"shipauto", "calc", "wave", "--input", path, "--speed-mps", "fast"}, none), 2);
   EXPECT_FALSE(static_cast<bool>(none));
@@ -398,11 +397,13 @@ TEST(WaveCsv, NeverThrowsOnArbitraryBytes) {
   // byte mutations, must give rows or an error with a line inside the text.
   std::mt19937 rng(1234);
   std::uniform_int_distribution<int> byte(0, 255);
-  const std::string valid = wave_csv_text([] {
-    Wave w;
-    w.duration_s = 1;
-    return w;
-  }(), kArray);
+  const std::string valid = wave_csv_text(
+      [] {
+        Wave w;
+        w.duration_s = 1;
+        return w;
+      }(),
+      kArray);
   const std::string alphabet = "0123456789.,-+eE\"\r\n \tnaif";
   for (int trial = 0; trial < 3000; ++trial) {
     std::string text;

@@ -2,14 +2,13 @@
 // recording first, as record-info/export/replay take it), --from FILE stays the older form;
 // each wrong combination fails with a message naming the problem. Against a recording built
 // here with the recorder's Storage.
-#include <gtest/gtest.h>
-
 #include <fastdds/rtps/common/SerializedPayload.h>
-#include <nlohmann/json.hpp>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "services/cli/echo.hpp"
@@ -27,8 +26,8 @@ struct Files {
 
 Files make_files(const std::string& name) {
   Files f;
-  const auto dir = std::filesystem::path(SHIPAUTO_BINARY_DIR) / "testing" / "echo_args" /
-                   (name + "-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::path(SHIPAUTO_BINARY_DIR) / "testing" / "echo_args" / (name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   f.dir = dir.string();
@@ -45,7 +44,8 @@ Files make_files(const std::string& name) {
   EXPECT_TRUE(type.serialize(&own, &payload));
 
   recorder::Storage storage(recorder::StorageSettings{f.recording});
-  const auto id = storage.add_topic("OwnShipState", "shipauto::OwnShipState", true, "RELIABLE, VOLATILE, KEEP_LAST 5", "");
+  const auto id =
+      storage.add_topic("OwnShipState", "shipauto::OwnShipState", true, "RELIABLE, VOLATILE, KEEP_LAST 5", "");
   recorder::RecordedSample s;
   s.topic_id = id;
   s.writer_guid = "01.0f.00.00.00.00.00.01.00.00.00.00|0.0.1.3";
@@ -130,8 +130,7 @@ TEST(EchoArguments, CommandLineForms) {
   Action unused;
   EXPECT_NE(parse({}, unused).find("file_or_topic is required"), std::string::npos);
   EXPECT_NE(parse({"a", "b", "c"}, unused).find("not expected: c"), std::string::npos);
-  EXPECT_NE(parse({f.recording, "OwnShipState", "--from", f.recording}, unused).find("given twice"),
-            std::string::npos);
+  EXPECT_NE(parse({f.recording, "OwnShipState", "--from", f.recording}, unused).find("given twice"), std::string::npos);
   EXPECT_NE(parse({"OwnShipState", "--domain", "233"}, unused), "");
 }
 

@@ -2,17 +2,14 @@
 // and stderr in a file), with small shell scripts as the children.
 
 #include "services/cli/launch.hpp"
-#include "services/cli/child_output.hpp"
-#include "services/cli/supervisor.hpp"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -28,6 +25,9 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "services/cli/child_output.hpp"
+#include "services/cli/supervisor.hpp"
 
 namespace shipauto::cli {
 namespace {
@@ -116,7 +116,7 @@ struct LaunchRun {
 // Runs run_launch in a forked process, its stdout and stderr in `dir/launcher.out`.
 // `during` (optional) is called with the launcher's pid and the output file while it runs.
 LaunchRun run_launcher(const TempDir& dir, const LaunchOptions& options,
-                 const std::function<void(pid_t, const std::string&)>& during = {}) {
+                       const std::function<void(pid_t, const std::string&)>& during = {}) {
   const std::string out_file = dir / "launcher.out";
   std::fflush(stdout);
   std::fflush(stderr);
@@ -237,8 +237,8 @@ TEST(Launch, DurationStopsEverythingInReverseOrderWithExitZero) {
   EXPECT_EQ(run.rc, 0) << run.output;
   EXPECT_TRUE(fs::is_directory(dir / "out/deep"));
   EXPECT_TRUE(contains(run.output, "launch: started first (pid ")) << run.output;
-  EXPECT_TRUE(contains(run.output, "): " + (dir / "bin/first.sh") + " --config " + (dir / "cfg/first.yaml") +
-                                       " --flag 'two words'"))
+  EXPECT_TRUE(contains(
+      run.output, "): " + (dir / "bin/first.sh") + " --config " + (dir / "cfg/first.yaml") + " --flag 'two words'"))
       << run.output;
   EXPECT_EQ(count_lines(run.output, "[first] up: --config " + (dir / "cfg/first.yaml") + " --flag two words"), 1u)
       << run.output;
@@ -305,24 +305,25 @@ TEST(Launch, ChildKilledFromOutsideIsReportedAndTheOthersKeepRunning) {
              "    - {name: ticker, executable: ./ticker.sh}\n"
              "    - {name: victim, executable: ./victim.sh}\n");
   pid_t victim = -1;
-  const LaunchRun run = run_launcher(dir, {dir / "launch.yaml", 0, {}, false}, [&](pid_t launcher, const std::string& out) {
-    ASSERT_TRUE(wait_until([&] {
-      const std::string text = read_file(dir / "victim.pid");
-      return !text.empty() && text.back() == '\n';
-    }));
-    victim = static_cast<pid_t>(std::stol(read_file(dir / "victim.pid")));
-    ASSERT_EQ(::kill(victim, SIGKILL), 0);
-    // Wait until the launcher has reported it and the ticker printed more lines after that.
-    const bool more_ticks = wait_until([&] {
-      const std::string text = read_file(out);
-      const int reported = line_index(text, "killed by signal 9 (SIGKILL)");
-      if (reported < 0) return false;
-      const int tick = line_index(text, "[ticker] tick", reported);
-      return tick >= 0 && line_index(text, "[ticker] tick", tick + 1) >= 0;
-    });
-    EXPECT_TRUE(more_ticks) << read_file(out);
-    ::kill(launcher, SIGINT);  // as Ctrl-C would
-  });
+  const LaunchRun run =
+      run_launcher(dir, {dir / "launch.yaml", 0, {}, false}, [&](pid_t launcher, const std::string& out) {
+        ASSERT_TRUE(wait_until([&] {
+          const std::string text = read_file(dir / "victim.pid");
+          return !text.empty() && text.back() == '\n';
+        }));
+        victim = static_cast<pid_t>(std::stol(read_file(dir / "victim.pid")));
+        ASSERT_EQ(::kill(victim, SIGKILL), 0);
+        // Wait until the launcher has reported it and the ticker printed more lines after that.
+        const bool more_ticks = wait_until([&] {
+          const std::string text = read_file(out);
+          const int reported = line_index(text, "killed by signal 9 (SIGKILL)");
+          if (reported < 0) return false;
+          const int tick = line_index(text, "[ticker] tick", reported);
+          return tick >= 0 && line_index(text, "[ticker] tick", tick + 1) >= 0;
+        });
+        EXPECT_TRUE(more_ticks) << read_file(out);
+        ::kill(launcher, SIGINT);  // as Ctrl-C would
+      });
   EXPECT_EQ(run.rc, 1) << run.output;
   EXPECT_TRUE(contains(run.output, "launch: victim (pid " + std::to_string(victim) +
                                        ") killed by signal 9 (SIGKILL); 1 other process(es) keep running"))
@@ -458,8 +459,8 @@ TEST(Launch, BadLaunchFilesAreReportedWithFileLineAndKey) {
     for (const auto& p : problems) all += p + "\n";
     EXPECT_EQ(problems.size(), c.expected.size()) << all;
     for (const auto& e : c.expected) {
-      const bool found = std::any_of(problems.begin(), problems.end(),
-                                     [&](const std::string& p) { return p.rfind(e, 0) == 0; });
+      const bool found =
+          std::any_of(problems.begin(), problems.end(), [&](const std::string& p) { return p.rfind(e, 0) == 0; });
       EXPECT_TRUE(found) << "expected a problem starting with\n  " << e << "\ngot\n" << all;
     }
     for (bool validate_only : {false, true}) {
@@ -520,10 +521,11 @@ TEST(Launch, SigtermToTheLauncherStopsTheChildren) {
              "    - {name: one, executable: ./polite.sh}\n"
              "    - {name: two, executable: ./polite.sh}\n"
              "    - {name: later, executable: ./polite.sh, start_delay_s: 30}\n");
-  const LaunchRun run = run_launcher(dir, {dir / "launch.yaml", 0, {}, false}, [&](pid_t launcher, const std::string& out) {
-    EXPECT_TRUE(wait_until([&] { return count_lines(read_file(out), "[two] up: ") == 1; })) << read_file(out);
-    ::kill(launcher, SIGTERM);
-  });
+  const LaunchRun run =
+      run_launcher(dir, {dir / "launch.yaml", 0, {}, false}, [&](pid_t launcher, const std::string& out) {
+        EXPECT_TRUE(wait_until([&] { return count_lines(read_file(out), "[two] up: ") == 1; })) << read_file(out);
+        ::kill(launcher, SIGTERM);
+      });
   EXPECT_EQ(run.rc, 0) << run.output;
   EXPECT_TRUE(contains(run.output, "SIGTERM received")) << run.output;
   EXPECT_TRUE(contains(run.output, "launch: later not started")) << run.output;

@@ -1,13 +1,12 @@
 // echo --from, export --csv and the replay's argument checks against a recording built
 // here with the recorder's Storage from payloads serialized by the generated types.
-#include <gtest/gtest.h>
-
 #include <fastdds/rtps/common/SerializedPayload.h>
-#include <nlohmann/json.hpp>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "services/cli/echo.hpp"
@@ -119,14 +118,14 @@ Recording make_recording(const std::string& name) {
   r.file = r.dir + "/recording.db";
   recorder::Storage storage(recorder::StorageSettings{r.file});
   storage.set_meta("domain_id", "77");
-  const auto own_id = storage.add_topic("OwnShipState", "shipauto::OwnShipState", true,
-                                        "RELIABLE, VOLATILE, KEEP_LAST 1000", "");
+  const auto own_id =
+      storage.add_topic("OwnShipState", "shipauto::OwnShipState", true, "RELIABLE, VOLATILE, KEEP_LAST 1000", "");
   const auto status_id = storage.add_topic("StabilityStatus", "shipauto::StabilityStatus", true,
                                            "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1000", "");
   const auto wave_id = storage.add_topic("WaveEstimate", "shipauto::WaveEstimate", true,
                                          "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1000", "");
-  const auto plan_id = storage.add_topic("ReturnPlan", "shipauto::ReturnPlan", true,
-                                         "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1000", "");
+  const auto plan_id =
+      storage.add_topic("ReturnPlan", "shipauto::ReturnPlan", true, "RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1000", "");
   const auto foo_id = storage.add_topic("Foo", "other::Foo", false, "BEST_EFFORT, VOLATILE, KEEP_LAST 10", "");
   auto push = [&](std::int64_t topic, std::int64_t seq, std::int64_t t_ns, std::vector<std::uint8_t> payload) {
     recorder::RecordedSample s;

@@ -2,9 +2,8 @@
 // `topic list` (the DDS side is tests/integration/topic_test.cpp).
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "services/cli/topic_graph.hpp"
 #include "services/cli/topic_hz.hpp"
@@ -62,8 +61,7 @@ TEST(RateWindow, FormatsLikeRos2AndAsJson) {
 }
 
 TEST(TopicListFormat, AlignedLinesAndJson) {
-  const std::vector<TopicSummary> topics{{"OwnShipState", "shipauto::OwnShipState", 1, 4},
-                                         {"Foo", "other::Foo", 0, 1}};
+  const std::vector<TopicSummary> topics{{"OwnShipState", "shipauto::OwnShipState", 1, 4}, {"Foo", "other::Foo", 0, 1}};
   EXPECT_EQ(format_topic_list(topics),
             "OwnShipState  shipauto::OwnShipState  writers 1  readers 4\n"
             "Foo           other::Foo              writers 0  readers 1\n");

@@ -1,5 +1,7 @@
 // Configuration errors: one fixture per failure mode; each message names file:line:col and
 // the dotted key, and every problem of a file is reported in one run.
+#include "services/return_planner/config.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,7 +10,6 @@
 
 #include "common/config/common_sections.hpp"
 #include "common/config/document.hpp"
-#include "services/return_planner/config.hpp"
 #include "services/stability_monitor/config.hpp"
 #include "services/wave_estimator/config.hpp"
 
@@ -226,7 +227,9 @@ std::string error_of(Load load, const std::string& file) {
   return "";
 }
 
-const auto load_estimator = [](const std::string& f) { return shipauto::wave_estimator::load_wave_estimator_config(f); };
+const auto load_estimator = [](const std::string& f) {
+  return shipauto::wave_estimator::load_wave_estimator_config(f);
+};
 const auto load_planner = [](const std::string& f) { return shipauto::return_planner::load_return_planner_config(f); };
 const auto load_monitor = [](const std::string& f) {
   return shipauto::stability_monitor::load_stability_monitor_config(f);
@@ -254,12 +257,12 @@ TEST(InputDrivenConfig, OffByDefaultAndInTheShippedFiles) {
 TEST(InputDrivenConfig, ReadWhenSet) {
   EXPECT_TRUE(load_estimator(write_config("est_on.yaml", "estimator:\n  publish_on_sample: true\nsensors: [{id: a}]\n"))
                   .publish_on_sample);
-  const auto m = load_monitor(
-      write_config("mon_on.yaml", "monitor:\n  publish_on_input: true\n  min_input_interval_ms: 25\n"));
+  const auto m =
+      load_monitor(write_config("mon_on.yaml", "monitor:\n  publish_on_input: true\n  min_input_interval_ms: 25\n"));
   EXPECT_TRUE(m.publish_on_input);
   EXPECT_DOUBLE_EQ(m.min_input_interval_ms, 25);
-  const auto p = load_planner(
-      write_config("plan_on.yaml", "planner:\n  replan_on_input: true\n  min_input_interval_ms: 10000\n"));
+  const auto p =
+      load_planner(write_config("plan_on.yaml", "planner:\n  replan_on_input: true\n  min_input_interval_ms: 10000\n"));
   EXPECT_TRUE(p.replan_on_input);
   EXPECT_DOUBLE_EQ(p.min_input_interval_ms, 10000);
   // The interval alone (mode off) is accepted and changes nothing else.
@@ -269,7 +272,8 @@ TEST(InputDrivenConfig, ReadWhenSet) {
 }
 
 TEST(InputDrivenConfig, WrongTypeNamesFileLineColumnAndKey) {
-  const std::string fe = write_config("est_bad_type.yaml", "estimator:\n  publish_on_sample: sometimes\nsensors: [{id: a}]\n");
+  const std::string fe =
+      write_config("est_bad_type.yaml", "estimator:\n  publish_on_sample: sometimes\nsensors: [{id: a}]\n");
   const std::string ee = error_of(load_estimator, fe);
   EXPECT_NE(ee.find(fe + ":2:22: estimator.publish_on_sample: expected true or false, got 'sometimes'"),
             std::string::npos)
@@ -285,8 +289,7 @@ TEST(InputDrivenConfig, WrongTypeNamesFileLineColumnAndKey) {
   EXPECT_NE(em.find("2 configuration problem(s)"), std::string::npos) << em;
   const std::string fp = write_config("plan_bad_type.yaml", "planner:\n  replan_on_input: 1.5\n");
   const std::string ep = error_of(load_planner, fp);
-  EXPECT_NE(ep.find(fp + ":2:20: planner.replan_on_input: expected true or false, got '1.5'"), std::string::npos)
-      << ep;
+  EXPECT_NE(ep.find(fp + ":2:20: planner.replan_on_input: expected true or false, got '1.5'"), std::string::npos) << ep;
 }
 
 TEST(InputDrivenConfig, IntervalOutOfRangeNamesTheRangeAndUnit) {

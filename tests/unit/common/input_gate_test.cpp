@@ -19,11 +19,11 @@ TEST(InputGate, ZeroIntervalPassesEveryInput) {
 TEST(InputGate, AtMostOnePerIntervalFromTheLastPass) {
   InputGate gate(300);
   const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_TRUE(gate.pass(t0));            // the first one always
+  EXPECT_TRUE(gate.pass(t0));  // the first one always
   EXPECT_FALSE(gate.pass(t0 + 100ms));
   EXPECT_FALSE(gate.pass(t0 + 299ms));
-  EXPECT_TRUE(gate.pass(t0 + 300ms));    // exactly the interval after the last pass
-  EXPECT_FALSE(gate.pass(t0 + 500ms));   // measured from the last pass, not the last input
+  EXPECT_TRUE(gate.pass(t0 + 300ms));   // exactly the interval after the last pass
+  EXPECT_FALSE(gate.pass(t0 + 500ms));  // measured from the last pass, not the last input
   EXPECT_TRUE(gate.pass(t0 + 650ms));
   EXPECT_EQ(gate.passed(), 3u);
   EXPECT_EQ(gate.skipped(), 3u);

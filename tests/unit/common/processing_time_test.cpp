@@ -45,7 +45,7 @@ TEST(ProcessingTime, EdgeCases) {
   EXPECT_EQ(t.quantile_us(0.5), 0.0);
   t.record(-5000);  // the system clock stepped back: counted as 0
   t.record(0);
-  t.record(400);    // 0.4 us: the first bucket
+  t.record(400);  // 0.4 us: the first bucket
   EXPECT_EQ(t.count(), 3u);
   EXPECT_LE(t.quantile_us(0.99), 1.0);
   t.record(std::int64_t{10} * 3600 * 1000000000);  // 10 h: the last bucket, max exact

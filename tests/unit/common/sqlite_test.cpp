@@ -2,9 +2,8 @@
 // Error that names the file, the SQL and SQLite's message.
 #include "common/sqlite/sqlite.hpp"
 
-#include <unistd.h>
-
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <string>

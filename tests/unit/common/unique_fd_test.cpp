@@ -2,9 +2,8 @@
 #include "common/runtime/unique_fd.hpp"
 
 #include <fcntl.h>
-#include <unistd.h>
-
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <utility>

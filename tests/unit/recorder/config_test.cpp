@@ -1,14 +1,14 @@
 // The recorder's configuration: allow/block patterns, the explicit topics list, rotation
 // keys, and errors with file:line:col for bad or unknown keys.
-#include <gtest/gtest.h>
+#include "services/recorder/config.hpp"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "common/config/document.hpp"
-#include "services/recorder/config.hpp"
 
 namespace shipauto::recorder {
 namespace {
@@ -33,12 +33,12 @@ std::string error_of(const std::string& file) {
 }
 
 TEST(RecorderConfig, AllowAndBlockPatterns) {
-  const auto c = load_recorder_config(write("rules.yaml", std::string(kHead) +
-                                                              "recorder:\n"
-                                                              "  rotate_mb: 100\n"
-                                                              "  rotate_s: 3600\n"
-                                                              "  allow: [{topic: \"*\", type: \"shipauto::*\"}, {topic: \"Ext?\"}]\n"
-                                                              "  block: [{topic: \"Debug*\"}]\n"));
+  const auto c = load_recorder_config(
+      write("rules.yaml", std::string(kHead) + "recorder:\n"
+                                               "  rotate_mb: 100\n"
+                                               "  rotate_s: 3600\n"
+                                               "  allow: [{topic: \"*\", type: \"shipauto::*\"}, {topic: \"Ext?\"}]\n"
+                                               "  block: [{topic: \"Debug*\"}]\n"));
   EXPECT_DOUBLE_EQ(c.rotate_mb, 100);
   EXPECT_DOUBLE_EQ(c.rotate_s, 3600);
   EXPECT_NE(c.rule_for("OwnShipState", "shipauto::OwnShipState"), nullptr);
@@ -49,14 +49,14 @@ TEST(RecorderConfig, AllowAndBlockPatterns) {
 }
 
 TEST(RecorderConfig, ExplicitTopicsStillWorkAndDefaultToOurTypes) {
-  const auto c = load_recorder_config(write("topics.yaml", std::string(kHead) +
-                                                               "recorder: {file: r.db}\n"
-                                                               "topics:\n"
-                                                               "  - {name: OwnShipState}\n"
-                                                               "  - {name: WaveEstimate, durability: transient_local}\n"
-                                                               "  - {name: Thing, type: \"thirdparty::Thing\", keyed: false, "
-                                                               "reliability: best_effort, depth: 10}\n"
-                                                               "  - {name: Any}\n"));
+  const auto c = load_recorder_config(
+      write("topics.yaml", std::string(kHead) + "recorder: {file: r.db}\n"
+                                                "topics:\n"
+                                                "  - {name: OwnShipState}\n"
+                                                "  - {name: WaveEstimate, durability: transient_local}\n"
+                                                "  - {name: Thing, type: \"thirdparty::Thing\", keyed: false, "
+                                                "reliability: best_effort, depth: 10}\n"
+                                                "  - {name: Any}\n"));
   ASSERT_EQ(c.allow.size(), 4u);
   EXPECT_NE(c.rule_for("OwnShipState", "shipauto::OwnShipState"), nullptr);
   EXPECT_EQ(c.rule_for("OwnShipState", "other::OwnShipState"), nullptr);

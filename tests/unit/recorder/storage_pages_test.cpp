@@ -1,7 +1,6 @@
 // The recorder's storage: 16 KiB pages in a new file (4 KiB rows byte-exact), an existing
 // file's page size kept when appending.
 #include <gtest/gtest.h>
-
 #include <sqlite3.h>
 #include <unistd.h>
 
@@ -66,8 +65,9 @@ TEST(RecorderStoragePages, NewFileHas16KiBPagesAndKeeps4KiBRowsByteExact) {
   }
   EXPECT_EQ(query_int(file, "PRAGMA page_size"), 16384);
   EXPECT_EQ(query_int(file, "SELECT COUNT(*) FROM samples WHERE length(payload) = 4096"), 100);
-  EXPECT_EQ(query_int(file, "SELECT COUNT(*) FROM samples WHERE sequence_number = 7 AND "
-                            "hex(substr(payload, 1, 6)) = '000107070707' AND hex(substr(payload, 4096, 1)) = '07'"),
+  EXPECT_EQ(query_int(file,
+                      "SELECT COUNT(*) FROM samples WHERE sequence_number = 7 AND "
+                      "hex(substr(payload, 1, 6)) = '000107070707' AND hex(substr(payload, 4096, 1)) = '07'"),
             1);
 }
 

@@ -1,7 +1,8 @@
 // The recorder's SQLite storage without DDS: samples stored byte-exact, batching, the
 // buffer limit, and record-info reading the file back.
-#include <gtest/gtest.h>
+#include "services/recorder/storage.hpp"
 
+#include <gtest/gtest.h>
 #include <sqlite3.h>
 #include <unistd.h>
 
@@ -12,7 +13,6 @@
 #include <vector>
 
 #include "services/cli/record_info.hpp"
-#include "services/recorder/storage.hpp"
 
 namespace shipauto::recorder {
 namespace {
@@ -137,7 +137,9 @@ TEST(Storage, RotatesBySizeAndEachFileIsACompleteRecording) {
   auto st = settings(file, 10, 100, 64 << 20);
   st.rotate_bytes = 200 * 1024;
   std::vector<std::string> rotations;
-  st.on_rotate = [&](const std::string& closed, const std::string& opened) { rotations.push_back(closed + ">" + opened); };
+  st.on_rotate = [&](const std::string& closed, const std::string& opened) {
+    rotations.push_back(closed + ">" + opened);
+  };
   const int total = 3000;
   {
     Storage storage(st);
@@ -165,7 +167,8 @@ TEST(Storage, RotatesBySizeAndEachFileIsACompleteRecording) {
     EXPECT_GT(n_samples, 0) << f;
     if (n < rotations.size()) {
       EXPECT_LE(count(f, "SELECT page_count * page_size FROM pragma_page_count(), pragma_page_size()"),
-                200 * 1024 + 2 * 100 * 400) << f;  // at most one batch beyond the limit
+                200 * 1024 + 2 * 100 * 400)
+          << f;  // at most one batch beyond the limit
     }
     sum += n_samples;
     auto info = cli::read_recording_info(f);

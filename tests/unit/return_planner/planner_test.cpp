@@ -1,6 +1,8 @@
 // Unit tests of the collision-return planner (seed 001 operational method; docs/MODELS.md
 // section 2). Every chosen plan is re-simulated here independently (RK4 on the turn ODE and
 // on the positions of own ship and targets, 0.05 s steps).
+#include "services/return_planner/core/planner.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,7 +14,6 @@
 #include "common/core/angles.hpp"
 #include "services/return_planner/core/exposure.hpp"
 #include "services/return_planner/core/own_ship_sim.hpp"
-#include "services/return_planner/core/planner.hpp"
 #include "services/return_planner/core/root_finder.hpp"
 #include "services/return_planner/core/rudder_schedule.hpp"
 
@@ -24,8 +25,8 @@ double deg(double d) { return d * kPi / 180.0; }
 
 struct Resim {
   double min_distance = std::numeric_limits<double>::infinity();
-  double final_offset = 0;      // after everything has settled
-  double final_course = 0;      // settled heading (unwrapped)
+  double final_offset = 0;  // after everything has settled
+  double final_course = 0;  // settled heading (unwrapped)
   double heading_at_tbk = 0;
   double heading_at_tkk = 0;
   double offset_at_tkk = 0;
@@ -59,8 +60,8 @@ Resim resimulate(const ShipState& own, const Track& track, const std::vector<Shi
     double k, r, a, x, y;
   };
   auto own_d = [&](const S5& s, double u) {
-    return S5{s.r, s.a, (aw * u - s.r - (p.t1_s + p.t2_s) * s.a) / (p.t1_s * p.t2_s),
-              own.speed_mps * std::sin(s.k), own.speed_mps * std::cos(s.k)};
+    return S5{s.r, s.a, (aw * u - s.r - (p.t1_s + p.t2_s) * s.a) / (p.t1_s * p.t2_s), own.speed_mps * std::sin(s.k),
+              own.speed_mps * std::cos(s.k)};
   };
   auto add = [](const S5& s, const S5& d, double f) {
     return S5{s.k + f * d.k, s.r + f * d.r, s.a + f * d.a, s.x + f * d.x, s.y + f * d.y};
@@ -129,8 +130,8 @@ void check_plan(const ShipState& own, const Track& track, const std::vector<Ship
   for (std::size_t i = 0; i + 1 < plan.trials.size(); ++i) EXPECT_FALSE(plan.trials[i].admissible);
   // q = −sign(offset), K_b = K0 + q·α.
   EXPECT_NEAR(plan.cross_track_m, cross_track_offset(track, own.x_m, own.y_m), 1e-9);
-  EXPECT_NEAR(wrap_pi(plan.return_course_rad - (track.course_rad + plan.turn_side * st.intercept_angle_rad)),
-              0.0, 1e-12);
+  EXPECT_NEAR(wrap_pi(plan.return_course_rad - (track.course_rad + plan.turn_side * st.intercept_angle_rad)), 0.0,
+              1e-12);
   // Times in order.
   EXPECT_LE(plan.t_bn_s, plan.t_bk_s);
   EXPECT_LE(plan.t_bk_s, plan.t_kn_s);
@@ -263,7 +264,9 @@ TEST(Planner, TargetsRuledOutBySpeedBoundDoNotChangeAnyTrial) {
   const ShipState second{150, 9000, deg(180), 7.5};
   const Plan two = plan_return(own, kTrackNorth, {second, head_on}, st);
   for (std::size_t i = 0; i < std::min(two.trials.size(), alone.trials.size()); ++i) {
-    if (two.trials[i].trajectory_type != alone.trials[i].trajectory_type || two.trials[i].hold_s != alone.trials[i].hold_s) break;
+    if (two.trials[i].trajectory_type != alone.trials[i].trajectory_type ||
+        two.trials[i].hold_s != alone.trials[i].hold_s)
+      break;
     EXPECT_LE(two.trials[i].min_distance_m, alone.trials[i].min_distance_m) << i;
   }
   check_plan(own, kTrackNorth, {second, head_on}, st, two);
@@ -337,9 +340,8 @@ TEST(Planner, BeingOvertakenAlongTheTrack) {
 
 TEST(Planner, SeveralTargetsIncludingATurningOne) {
   const ShipState own{2500, -500, deg(15), 7.5};
-  const std::vector<ShipState> targets{{12000, 6000, deg(260), 6},
-                                       {0, -6000, 0, 5},
-                                       {-9000, 2000, deg(30), 4, deg(0.3)}};
+  const std::vector<ShipState> targets{
+      {12000, 6000, deg(260), 6}, {0, -6000, 0, 5}, {-9000, 2000, deg(30), 4, deg(0.3)}};
   const PlannerSettings st;
   const Plan plan = plan_return(own, kTrackNorth, targets, st);
   check_plan(own, kTrackNorth, targets, st, plan);
@@ -471,13 +473,11 @@ TEST(Planner, TraceFollowsThePlan) {
   EXPECT_NEAR(wrap_pi(tr.back().course_rad), 0.0, 1e-7);
 }
 
-
 // ------------------------------------------------------------------ the pieces of the planner
 
 TEST(PlanOutcomeNames, OneNamePerOutcome) {
   EXPECT_STREQ(to_string(PlanOutcome::kPlanned), "planned");
-  EXPECT_STREQ(to_string(PlanOutcome::kAlreadyOnTrack),
-               "own ship is already on the programmed track and course");
+  EXPECT_STREQ(to_string(PlanOutcome::kAlreadyOnTrack), "own ship is already on the programmed track and course");
   EXPECT_STREQ(to_string(PlanOutcome::kNoAdmissibleReturn), "no admissible return within the horizon");
   EXPECT_STREQ(to_string(PlanOutcome::kInvalidInput), "invalid input");
 }
@@ -488,7 +488,7 @@ TEST(RootFinder, FirstCrossingAtTheResolutionOfT) {
   const double b = detail::first_root(f, 0.0, 5.0, 1.0);
   EXPECT_GE(f(b), 0.0);  // the target has been reached
   EXPECT_NEAR(b, root, 1e-14);
-  EXPECT_EQ(detail::first_root(f, 2.0, 5.0, 1.0), 2.0);      // reached at the start
+  EXPECT_EQ(detail::first_root(f, 2.0, 5.0, 1.0), 2.0);            // reached at the start
   EXPECT_TRUE(std::isnan(detail::first_root(f, 0.0, 1.0, 0.25)));  // never within the interval
   // The first of several crossings, found by the scan, not any root.
   auto g = [](double t) { return -std::sin(t); };  // ≥ 0 on [π, 2π], [3π, 4π], ...
@@ -537,13 +537,11 @@ TEST(Exposure, OneLoopWithAndWithoutTheSinkGivesTheSameMinimumAsTheUnprunedOne) 
   const TurnSolution s1 = solve_settled_turn(st.turn, deg(-40), own.speed_mps, false);
   const TurnSolution s2 = solve_settled_turn(st.turn, deg(30), own.speed_mps, false);
   ASSERT_TRUE(s1.ok && s2.ok);
-  const detail::Schedule sch =
-      detail::two_turn_schedule(own.course_rad, TurnCommand{0, deg(-40), s1.tau1_s, s1.tau2_s},
-                                TurnCommand{300, deg(30), s2.tau1_s, s2.tau2_s});
+  const detail::Schedule sch = detail::two_turn_schedule(own.course_rad, TurnCommand{0, deg(-40), s1.tau1_s, s1.tau2_s},
+                                                         TurnCommand{300, deg(30), s2.tau1_s, s2.tau2_s});
   detail::TargetPositions tp(targets, st.horizon_s, st.dt_s);
   std::vector<double> own_xy;
-  const detail::Exposure plain =
-      detail::min_distance_over_horizon(dyn, sch, own, st.horizon_s, st.dt_s, tp, own_xy);
+  const detail::Exposure plain = detail::min_distance_over_horizon(dyn, sch, own, st.horizon_s, st.dt_s, tp, own_xy);
   OwnSamples seen;
   std::vector<double> own_xy2;
   const detail::Exposure traced =

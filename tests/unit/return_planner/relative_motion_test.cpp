@@ -1,7 +1,7 @@
 // Unit tests of relative motion, its derivatives (seed 001, eqs. 2, 4, 5) and CPA/TCPA.
-#include <gtest/gtest.h>
+#include "services/return_planner/core/relative_motion.hpp"
 
-#include "tests/support/csv_table.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "common/core/angles.hpp"
-#include "services/return_planner/core/relative_motion.hpp"
+#include "tests/support/csv_table.hpp"
 
 namespace shipauto::planner {
 namespace {
@@ -23,15 +23,12 @@ using test::num;
 using test::read_csv;
 
 TEST(RelativeMotion, EveryReferenceRow) {
-  const auto rows =
-      read_csv(std::string(SHIPAUTO_TEST_DATA_DIR) + "/reference/relative_motion.csv");
+  const auto rows = read_csv(std::string(SHIPAUTO_TEST_DATA_DIR) + "/reference/relative_motion.csv");
   ASSERT_GE(rows.size(), 6u);
   for (const auto& r : rows) {
     SCOPED_TRACE(r.at("Xv_m") + " " + r.at("Kv_deg") + " / " + r.at("Xc_m") + " " + r.at("Kc_deg"));
-    const ShipState own{num(r.at("Xv_m")), num(r.at("Yv_m")), deg(num(r.at("Kv_deg"))),
-                        num(r.at("Vv_mps"))};
-    const ShipState tgt{num(r.at("Xc_m")), num(r.at("Yc_m")), deg(num(r.at("Kc_deg"))),
-                        num(r.at("Vc_mps"))};
+    const ShipState own{num(r.at("Xv_m")), num(r.at("Yv_m")), deg(num(r.at("Kv_deg"))), num(r.at("Vv_mps"))};
+    const ShipState tgt{num(r.at("Xc_m")), num(r.at("Yc_m")), deg(num(r.at("Kc_deg"))), num(r.at("Vc_mps"))};
     const RelativeMotion m = relative_motion(own, tgt);
     const double tcpa = num(r.at("TCPA_s"));
     if (std::isnan(tcpa)) {
@@ -70,9 +67,8 @@ TEST(RelativeMotion, DerivativesMatchPaperFormsAndFiniteDifferences) {
           const double rho = vc / vv;
           const double dk = o.course_rad - t.course_rad;
           const double dd = 1 + rho * rho - 2 * rho * std::cos(dk);
-          EXPECT_NEAR(m.dkot_dkv, (1 - rho * std::cos(dk)) / dd, 1e-12);   // eq. 2
-          const double eq4 = rho * std::sin(dk) *
-                             (2 * (1 - rho * std::cos(dk)) - dd) / (dd * dd);  // eq. 4 as printed
+          EXPECT_NEAR(m.dkot_dkv, (1 - rho * std::cos(dk)) / dd, 1e-12);                            // eq. 2
+          const double eq4 = rho * std::sin(dk) * (2 * (1 - rho * std::cos(dk)) - dd) / (dd * dd);  // eq. 4 as printed
           EXPECT_NEAR(m.d2kot_dkv_dkc, eq4, 1e-12);
           EXPECT_NEAR(m.dkot_dkc, rho * (rho - std::cos(dk)) / dd, 1e-12);
           auto with = [](ShipState s, double dkr) {
@@ -81,10 +77,9 @@ TEST(RelativeMotion, DerivativesMatchPaperFormsAndFiniteDifferences) {
           };
           const double fd_v = diff(kot(with(o, h), t), kot(with(o, -h), t)) / (2 * h);
           const double fd_c = diff(kot(o, with(t, h)), kot(o, with(t, -h))) / (2 * h);
-          const double fd_vc =
-              (diff(kot(with(o, h), with(t, h)), kot(with(o, -h), with(t, h))) -
-               diff(kot(with(o, h), with(t, -h)), kot(with(o, -h), with(t, -h)))) /
-              (4 * h * h);
+          const double fd_vc = (diff(kot(with(o, h), with(t, h)), kot(with(o, -h), with(t, h))) -
+                                diff(kot(with(o, h), with(t, -h)), kot(with(o, -h), with(t, -h)))) /
+                               (4 * h * h);
           EXPECT_NEAR(m.dkot_dkv, fd_v, 1e-6);
           EXPECT_NEAR(m.dkot_dkc, fd_c, 1e-6);
           EXPECT_NEAR(m.d2kot_dkv_dkc, fd_vc, 1e-4 * (1 + std::fabs(fd_vc)));
@@ -121,15 +116,12 @@ TEST(RelativeMotion, RelativeAngularVelocityEq5) {
       ++checked;
       const double vot2 = vx * vx + vy * vy;
       const double dw = o.rate_of_turn_radps - t.rate_of_turn_radps;
-      const double eq5 =
-          (vv * std::cos(kv) * o.rate_of_turn_radps - vc * std::cos(kc) * t.rate_of_turn_radps) /
-              vy -
-          vx * vv * vc * std::sin(kv - kc) * dw / (vy * vot2);
+      const double eq5 = (vv * std::cos(kv) * o.rate_of_turn_radps - vc * std::cos(kc) * t.rate_of_turn_radps) / vy -
+                         vx * vv * vc * std::sin(kv - kc) * dw / (vy * vot2);
       EXPECT_NEAR(w, eq5, 1e-12);
       // And it is ∂Kot/∂Kv·ωv + ∂Kot/∂Kc·ωc.
       const RelativeMotion m = relative_motion(o, t);
-      EXPECT_NEAR(w, m.dkot_dkv * o.rate_of_turn_radps + m.dkot_dkc * t.rate_of_turn_radps,
-                  1e-14);
+      EXPECT_NEAR(w, m.dkot_dkv * o.rate_of_turn_radps + m.dkot_dkc * t.rate_of_turn_radps, 1e-14);
     }
   }
   EXPECT_GT(checked, 5);

@@ -1,4 +1,6 @@
 // Unit tests of the Table 1 classification (seed 001, Table 1; situation.hpp).
+#include "services/return_planner/core/situation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 
 #include "common/core/angles.hpp"
 #include "services/return_planner/core/planner.hpp"
-#include "services/return_planner/core/situation.hpp"
 
 namespace shipauto::planner {
 namespace {
@@ -37,22 +38,22 @@ struct Case {
 // arccos ρ = 60°; Vv = 5, Vc = 10 for the Vc > Vv rows).
 std::vector<Case> row_cases() {
   return {
-      {1, in(1, -1, 0, -45, 8, 6, 135), {2}},     // ΔK = 45 in [0, 90]
-      {2, in(1, -1, 0, 180, 8, 6, 135), {}},      // ΔK = 180: only the "–" row
-      {3, in(-1, 1, 0, 45, 8, 6, 225), {4}},      // ΔK = 315 in [270, 360]
+      {1, in(1, -1, 0, -45, 8, 6, 135), {2}},  // ΔK = 45 in [0, 90]
+      {2, in(1, -1, 0, 180, 8, 6, 135), {}},   // ΔK = 180: only the "–" row
+      {3, in(-1, 1, 0, 45, 8, 6, 225), {4}},   // ΔK = 315 in [270, 360]
       {4, in(-1, 1, 0, 180, 8, 6, 225), {}},
-      {5, in(1, 1, 30, 200, 8, 6, 180), {6}},     // G6: identical conditions
-      {7, in(-1, -1, 30, 200, 8, 6, 200), {8}},   // G8: identical conditions
-      {9, in(0, 1, 0, 180, 10, 5, 135), {}},      // Kc = 180 in [Kcmin, Kcmax] = [60, 300]
+      {5, in(1, 1, 30, 200, 8, 6, 180), {6}},    // G6: identical conditions
+      {7, in(-1, -1, 30, 200, 8, 6, 200), {8}},  // G8: identical conditions
+      {9, in(0, 1, 0, 180, 10, 5, 135), {}},     // Kc = 180 in [Kcmin, Kcmax] = [60, 300]
       {10, in(0, 1, 0, 180, 5, 10, 135), {}},
-      {11, in(0, 1, 0, 10, 10, 5, 225), {}},      // Kc = 10 in [Kcmax, Kcmin] = [300, 60]
+      {11, in(0, 1, 0, 10, 10, 5, 225), {}},  // Kc = 10 in [Kcmax, Kcmin] = [300, 60]
       {12, in(0, -1, 0, 180, 10, 5, 225), {}},
-      {13, in(0, -1, 0, 180, 5, 5, 225), {}},     // Vv = Vc: Vv ≤ Vc
-      {14, in(1, 0, 180, 0, 5, 10, 135), {}},     // Kv = 180 in [Kvmin, Kvmax] = [60, 300]
+      {13, in(0, -1, 0, 180, 5, 5, 225), {}},  // Vv = Vc: Vv ≤ Vc
+      {14, in(1, 0, 180, 0, 5, 10, 135), {}},  // Kv = 180 in [Kvmin, Kvmax] = [60, 300]
       {15, in(1, 0, 180, 0, 10, 5, 135), {}},
-      {16, in(1, 0, 10, 0, 5, 10, 225), {}},      // Kv = 10 in [Kvmax, Kvmin] = [300, 60]
+      {16, in(1, 0, 10, 0, 5, 10, 225), {}},  // Kv = 10 in [Kvmax, Kvmin] = [300, 60]
       {17, in(-1, 0, 180, 0, 5, 10, 225), {}},
-      {18, in(-1, 0, 180, 0, 10, 10, 225), {}},   // Vc = Vv: Vc ≤ Vv
+      {18, in(-1, 0, 180, 0, 10, 10, 225), {}},  // Vc = Vv: Vc ≤ Vv
   };
 }
 
@@ -305,7 +306,7 @@ TEST(Situation, TotalAndDeterministic) {
 }
 
 TEST(Situation, SideFromOffsetAndGammaFromPositions) {
-  EXPECT_EQ(side_from_offset(250), -1);   // to starboard of the track: turn to port
+  EXPECT_EQ(side_from_offset(250), -1);  // to starboard of the track: turn to port
   EXPECT_EQ(side_from_offset(-250), 1);
   EXPECT_EQ(side_from_offset(0.0005), 0);  // within 1 mm: on the track
   EXPECT_EQ(side_from_offset(-0.001), 0);

@@ -1,7 +1,7 @@
 // Unit tests of the third-order turn model (seed 001; docs/MODELS.md section 2).
-#include <gtest/gtest.h>
+#include "services/return_planner/core/turn_model.hpp"
 
-#include "tests/support/csv_table.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "services/return_planner/core/turn_model.hpp"
+#include "tests/support/csv_table.hpp"
 
 namespace shipauto::planner {
 namespace {
@@ -27,8 +27,8 @@ struct Rk4State {
   double k = 0, r = 0, a = 0, x = 0, y = 0;
 };
 
-Rk4State rk4_turn(const TurnParams& p, double tau1, double tau2, double side, double speed,
-                  double t_end, double h_max = 0.002) {
+Rk4State rk4_turn(const TurnParams& p, double tau1, double tau2, double side, double speed, double t_end,
+                  double h_max = 0.002) {
   const double aw = p.k_omega_per_s * p.rudder_rad;
   auto deriv = [&](const Rk4State& s, double u) {
     Rk4State d;
@@ -68,8 +68,8 @@ Rk4State rk4_turn(const TurnParams& p, double tau1, double tau2, double side, do
 }
 
 TurnParams params_of(const std::map<std::string, std::string>& row) {
-  return TurnParams{std::stod(row.at("T1")), std::stod(row.at("T2")),
-                    std::stod(row.at("k_omega")), deg(std::stod(row.at("beta_deg")))};
+  return TurnParams{std::stod(row.at("T1")), std::stod(row.at("T2")), std::stod(row.at("k_omega")),
+                    deg(std::stod(row.at("beta_deg")))};
 }
 
 TEST(TurnModel, EveryReferenceRow) {
@@ -77,8 +77,8 @@ TEST(TurnModel, EveryReferenceRow) {
   ASSERT_EQ(rows.size(), 48u);
   double max_dxy = 0.0;
   for (const auto& row : rows) {
-    SCOPED_TRACE(row.at("T1") + "," + row.at("T2") + "," + row.at("k_omega") + "," +
-                 row.at("beta_deg") + "," + row.at("dK_deg"));
+    SCOPED_TRACE(row.at("T1") + "," + row.at("T2") + "," + row.at("k_omega") + "," + row.at("beta_deg") + "," +
+                 row.at("dK_deg"));
     ASSERT_EQ(row.at("status"), "ok");
     const TurnParams p = params_of(row);
     const double dk = deg(std::stod(row.at("dK_deg")));
@@ -93,8 +93,8 @@ TEST(TurnModel, EveryReferenceRow) {
     EXPECT_NEAR(s.tau2_s, std::stod(row.at("tau2_s")), 1e-6);
     EXPECT_NEAR(s.dx_m, std::stod(row.at("dX_m")), 1e-3);
     EXPECT_NEAR(s.dy_m, std::stod(row.at("dY_m")), 1e-3);
-    max_dxy = std::max({max_dxy, std::fabs(s.dx_m - std::stod(row.at("dX_m"))),
-                        std::fabs(s.dy_m - std::stod(row.at("dY_m")))});
+    max_dxy = std::max(
+        {max_dxy, std::fabs(s.dx_m - std::stod(row.at("dX_m"))), std::fabs(s.dy_m - std::stod(row.at("dY_m")))});
     // K'' at the end and the drift once the rudder is amidships.
     const double t_end = s.tau1_s + s.tau2_s;
     const HeadingState end = turn_heading(p, s.tau1_s, s.tau2_s, 1.0, t_end);
@@ -102,8 +102,7 @@ TEST(TurnModel, EveryReferenceRow) {
     EXPECT_NEAR(end.yaw_rate_radps, 0.0, 1e-11);
     EXPECT_NEAR(end.yaw_accel_radps2, std::stod(row.at("Kdd_end_rad_s2")), 1e-12);
     const HeadingState settled = turn_heading(p, s.tau1_s, s.tau2_s, 1.0, t_end + 2000.0);
-    EXPECT_NEAR((settled.heading_rad - dk) * 180.0 / kPi,
-                std::stod(row.at("dK_drift_after_rudder_zero_deg")), 1e-7);
+    EXPECT_NEAR((settled.heading_rad - dk) * 180.0 / kPi, std::stod(row.at("dK_drift_after_rudder_zero_deg")), 1e-7);
     // Port turn: mirror image.
     const TurnSolution m = solve_turn(p, -dk, v);
     ASSERT_TRUE(m.ok);
@@ -117,13 +116,14 @@ TEST(TurnModel, EveryReferenceRow) {
 }
 
 TEST(TurnModel, Rk4OracleMatchesClosedForms) {
-  const TurnParams params[] = {{20, 2, 0.05, deg(10)}, {20, 5, 0.1, deg(35)},
-                               {60, 10, 0.03, deg(20)}, {5, 20, 0.1, deg(15)},
+  const TurnParams params[] = {{20, 2, 0.05, deg(10)},
+                               {20, 5, 0.1, deg(35)},
+                               {60, 10, 0.03, deg(20)},
+                               {5, 20, 0.1, deg(15)},
                                {20, 20, 0.05, deg(20)}};  // T1 = T2: critically damped
   for (const TurnParams& p : params) {
     for (double dk_deg : {3.0, 45.0, 170.0, -90.0}) {
-      SCOPED_TRACE(std::to_string(p.t1_s) + " " + std::to_string(p.t2_s) + " dk " +
-                   std::to_string(dk_deg));
+      SCOPED_TRACE(std::to_string(p.t1_s) + " " + std::to_string(p.t2_s) + " dk " + std::to_string(dk_deg));
       const double v = 6.0;
       const TurnSolution s = solve_turn(p, deg(dk_deg), v);
       ASSERT_TRUE(s.ok) << s.reason;
@@ -165,7 +165,9 @@ TEST(TurnModel, Rk4OracleMatchesClosedForms) {
 // YawDynamics::rest_heading (used by the planner's simulation to take the sines of the
 // free motion about the heading it settles on) against the RK4 oracle run out to rest.
 TEST(TurnModel, RestHeadingIsWhereTheFreeMotionSettles) {
-  const TurnParams params[] = {{20, 2, 0.05, deg(10)}, {60, 10, 0.03, deg(20)}, {5, 20, 0.1, deg(15)},
+  const TurnParams params[] = {{20, 2, 0.05, deg(10)},
+                               {60, 10, 0.03, deg(20)},
+                               {5, 20, 0.1, deg(15)},
                                {20, 20, 0.05, deg(20)}};  // T1 = T2: critically damped
   for (const TurnParams& p : params) {
     for (double dk_deg : {3.0, 45.0, -90.0}) {
@@ -199,8 +201,8 @@ TEST(TurnModel, ConvergesOverWideRangeWithNewtonFallback) {
           for (double dk : {0.001, 0.1, 1.0, 10.0, 90.0, 180.0, 359.0, 720.0}) {
             const TurnParams p{t1, t2, k, deg(b)};
             const TurnSolution s = solve_turn(p, deg(dk), 5.0);
-            SCOPED_TRACE(std::to_string(t1) + " " + std::to_string(t2) + " " +
-                         std::to_string(k) + " " + std::to_string(b) + " " + std::to_string(dk));
+            SCOPED_TRACE(std::to_string(t1) + " " + std::to_string(t2) + " " + std::to_string(k) + " " +
+                         std::to_string(b) + " " + std::to_string(dk));
             ASSERT_TRUE(s.ok) << s.reason;
             ++total;
             newton_used += s.used_newton ? 1 : 0;
@@ -238,15 +240,13 @@ TEST(TurnModel, SimpleIterationAndNewtonAgree) {
 
 TEST(TurnModel, SettledTurnEndsOnTheWantedCourse) {
   for (const TurnParams& p :
-       {TurnParams{20, 2, 0.05, deg(10)}, TurnParams{20, 5, 0.1, deg(35)},
-        TurnParams{20, 20, 0.05, deg(20)}}) {
+       {TurnParams{20, 2, 0.05, deg(10)}, TurnParams{20, 5, 0.1, deg(35)}, TurnParams{20, 20, 0.05, deg(20)}}) {
     for (double dk_deg : {0.5, 30.0, -60.0, 330.0}) {
       const TurnSolution s = solve_settled_turn(p, deg(dk_deg), 7.5);
       ASSERT_TRUE(s.ok) << s.reason;
       const double side = dk_deg > 0 ? 1.0 : -1.0;
       const double t_end = s.tau1_s + s.tau2_s;
-      EXPECT_NEAR(p.k_omega_per_s * p.rudder_rad * (s.tau1_s - s.tau2_s), deg(std::fabs(dk_deg)),
-                  1e-12);
+      EXPECT_NEAR(p.k_omega_per_s * p.rudder_rad * (s.tau1_s - s.tau2_s), deg(std::fabs(dk_deg)), 1e-12);
       const Rk4State at_end = rk4_turn(p, s.tau1_s, s.tau2_s, side, 7.5, t_end);
       EXPECT_NEAR(at_end.r, 0.0, 1e-11);
       EXPECT_NEAR(at_end.x, s.dx_m, 1e-6);
@@ -266,8 +266,12 @@ TEST(TurnModel, ZeroTurnAndInvalidInput) {
   EXPECT_EQ(z.tau1_s, 0.0);
   EXPECT_EQ(z.dx_m, 0.0);
   const double nan = std::nan("");
-  const TurnParams bad[] = {{0, 2, 0.05, 0.1}, {20, -1, 0.05, 0.1}, {20, 2, 0, 0.1},
-                            {20, 2, 0.05, 0}, {20, 2, 0.05, 2.0}, {nan, 2, 0.05, 0.1},
+  const TurnParams bad[] = {{0, 2, 0.05, 0.1},
+                            {20, -1, 0.05, 0.1},
+                            {20, 2, 0, 0.1},
+                            {20, 2, 0.05, 0},
+                            {20, 2, 0.05, 2.0},
+                            {nan, 2, 0.05, 0.1},
                             {20, 2, std::numeric_limits<double>::infinity(), 0.1}};
   for (const TurnParams& b : bad) {
     const TurnSolution s = solve_turn(b, 0.5, 7.5);

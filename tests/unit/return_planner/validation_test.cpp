@@ -61,13 +61,14 @@ TEST(PlannerValidation, AcceptsGoodSamplesAndTheLimits) {
   EXPECT_EQ(reason(validate(own(), kNow)), "");
   EXPECT_EQ(reason(validate(target(), kNow)), "");
   EXPECT_EQ(reason(validate(track(), kNow)), "");
-  EXPECT_EQ(reason_of<OwnShipState>(own(), [](OwnShipState& s) {
-              s.x_m(-kMaxPlaneM);
-              s.course_deg(-180);
-              s.speed_mps(0);
-              s.rate_of_turn_dps(-kMaxRateOfTurnDps);
-              s.heel_deg(kNaN);  // not used by the planner
-            }),
+  EXPECT_EQ(reason_of<OwnShipState>(own(),
+                                    [](OwnShipState& s) {
+                                      s.x_m(-kMaxPlaneM);
+                                      s.course_deg(-180);
+                                      s.speed_mps(0);
+                                      s.rate_of_turn_dps(-kMaxRateOfTurnDps);
+                                      s.heel_deg(kNaN);  // not used by the planner
+                                    }),
             "");
   EXPECT_EQ(reason_of<TargetTrack>(target(), [](TargetTrack& t) { t.course_deg(360); }), "");
 }
@@ -125,8 +126,10 @@ TEST(PlannerValidation, IdsRequiredShortAndPrintable) {
 }
 
 TEST(PlannerValidation, StampsPositiveAndNotInTheFuture) {
-  EXPECT_EQ(reason_of<OwnShipState>(own(), [](OwnShipState& s) { s.stamp_ns(0); }), "OwnShipState.stamp_ns not positive");
-  EXPECT_EQ(reason_of<TargetTrack>(target(), [](TargetTrack& t) { t.stamp_ns(-1); }), "TargetTrack.stamp_ns not positive");
+  EXPECT_EQ(reason_of<OwnShipState>(own(), [](OwnShipState& s) { s.stamp_ns(0); }),
+            "OwnShipState.stamp_ns not positive");
+  EXPECT_EQ(reason_of<TargetTrack>(target(), [](TargetTrack& t) { t.stamp_ns(-1); }),
+            "TargetTrack.stamp_ns not positive");
   EXPECT_EQ(reason_of<ProgrammedTrack>(track(), [](ProgrammedTrack& t) { t.stamp_ns(kNow + 86400 * kNsPerSecond); }),
             "ProgrammedTrack.stamp_ns in the future");
   EXPECT_EQ(reason_of<TargetTrack>(target(), [](TargetTrack& t) { t.stamp_ns(1); }), "");  // old (a replay): fine

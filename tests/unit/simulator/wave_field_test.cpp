@@ -61,9 +61,8 @@ TEST(WaveField, ElevationAtHullPointMatchesHullFrameFormula) {
       for (double t : {0.0, 3.3, 47.0}) {
         const ShipMotion at = advance(m, t);
         for (const HullPoint hp : {HullPoint{0, 0}, HullPoint{-50, 0}, HullPoint{40, -6}, HullPoint{-12, 9}}) {
-          const double expected =
-              w.amplitude_m * std::sin(omega_e * t + k * std::cos(q) * hp.forward_m +
-                                       k * std::sin(q) * hp.starboard_m + phi);
+          const double expected = w.amplitude_m * std::sin(omega_e * t + k * std::cos(q) * hp.forward_m +
+                                                           k * std::sin(q) * hp.starboard_m + phi);
           EXPECT_NEAR(elevation_at_hull_point(w, pose_of(at), hp, t), expected, 1e-9)
               << "q=" << q_deg << " lambda=" << lambda << " t=" << t;
         }

@@ -17,16 +17,13 @@ constexpr double kPiD = 3.14159265358979323846;
 
 double deg(double d) { return d * kPiD / 180.0; }
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 // Independent physical check of the profile along the hull: the section integral of
 // clip(z_w, 0, H)·y done directly, z_w = T + A sin(kx·x + Δ) + y tanθ with a signed kx
 // (negative in following seas, no mirroring), integrated by composite 5-point
 // Gauss–Legendre over many panels (m is C¹, so kinks cost ~panel³).
-double brute_force_moment(const Hull& hull, double heel, double amp, double kx, double phase,
-                          const Water& water = {}) {
+double brute_force_moment(const Hull& hull, double heel, double amp, double kx, double phase, const Water& water = {}) {
   const double t = std::tan(heel), b = hull.beam_m, h = hull.depth_m;
   const auto section = [&](double x) {
     const double w = hull.draft_m + amp * std::sin(kx * x + phase);
@@ -35,10 +32,9 @@ double brute_force_moment(const Hull& hull, double heel, double amp, double kx, 
     const auto wet = [&](double y) { return w * y * y / 2 + t * y * y * y / 3; };
     return wet(yh) - wet(y0) + h * (hi * hi - yh * yh) / 2;
   };
-  static const double xg[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
-                               0.9061798459386640};
-  static const double wg[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
-                               0.4786286704993665, 0.2369268850561891};
+  static const double xg[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
+  static const double wg[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
+                               0.2369268850561891};
   constexpr int kPanels = 20000;
   const double dx = hull.length_m / kPanels;
   double sum = 0;
@@ -101,9 +97,8 @@ TEST(Assessment, LevelsFromReferenceHeelThresholds) {
     double caution, warning, alarm;
     Level expected;
   };
-  for (const Row row :
-       {Row{r + 1, r + 2, r + 3, Level::kNormal}, Row{r - 1, r + 1, r + 2, Level::kCaution},
-        Row{r - 2, r - 1, r + 1, Level::kWarning}, Row{r - 3, r - 2, r - 1, Level::kAlarm}}) {
+  for (const Row row : {Row{r + 1, r + 2, r + 3, Level::kNormal}, Row{r - 1, r + 1, r + 2, Level::kCaution},
+                        Row{r - 2, r - 1, r + 1, Level::kWarning}, Row{r - 3, r - 2, r - 1, Level::kAlarm}}) {
     AssessmentSettings s = only_reference(ref);
     s.caution_reduction_pct = row.caution;
     s.warning_reduction_pct = row.warning;
@@ -182,8 +177,8 @@ TEST(Assessment, FollowingSeasMirrorMatchesProfileRunningAft) {
       const double direct = brute_force_moment(kShip, heel, 4.5, kx, 0.8);
       EXPECT_NEAR(a.moment_now_Nm, direct, 1e-8 * std::fabs(direct)) << "q=" << q;
       const double k_eff = 2 * kPiD / a.effective_wavelength_m;
-      EXPECT_NEAR(restoring_moment(kShip, heel, {4.5, a.effective_wavelength_m, 0.8 - k_eff * 100}),
-                  a.moment_now_Nm, 1e-9 * std::fabs(direct));
+      EXPECT_NEAR(restoring_moment(kShip, heel, {4.5, a.effective_wavelength_m, 0.8 - k_eff * 100}), a.moment_now_Nm,
+                  1e-9 * std::fabs(direct));
       EXPECT_TRUE(contains(a.reason, "following seas")) << a.reason;
     }
   }
@@ -211,8 +206,7 @@ TEST(Assessment, BeamSeasCapTheProjectedWavelength) {
   EXPECT_TRUE(a.heading_capped);
   EXPECT_NEAR(a.effective_wavelength_m, 320, 1e-9);
   // Just outside the cap the projection is used as is.
-  const Assessment b =
-      assess(kShip, deg(10), {3, 80, deg(80), 0.0, 0.6}, 0.0, AssessmentSettings{});
+  const Assessment b = assess(kShip, deg(10), {3, 80, deg(80), 0.0, 0.6}, 0.0, AssessmentSettings{});
   EXPECT_FALSE(b.heading_capped);
   EXPECT_NEAR(b.effective_wavelength_m, 80 / std::cos(deg(80)), 1e-9);
   EXPECT_FALSE(contains(b.reason, "capped"));
@@ -293,10 +287,10 @@ TEST(EncounterFrequency, DeepWaterDispersionEquationsThreeAndFour) {
   // λ = 150 m: k = 0.041888 1/m, C = √(g/k) = 15.303 m/s.
   const double k = 2 * M_PI / 150.0, c = std::sqrt(9.81 / k);
   EXPECT_NEAR(encounter_frequency(150.0, 0.0, 0.0), k * c, 1e-12);
-  EXPECT_NEAR(encounter_frequency(150.0, 7.5, 0.0), k * (c + 7.5), 1e-12);                 // head seas
-  EXPECT_NEAR(encounter_frequency(150.0, 7.5, M_PI / 2), k * c, 1e-12);                    // beam seas
-  EXPECT_NEAR(encounter_frequency(150.0, 7.5, M_PI), k * (c - 7.5), 1e-12);                // following
-  EXPECT_LT(encounter_frequency(150.0, 20.0, M_PI), 0.0);                                  // overtaking the waves
+  EXPECT_NEAR(encounter_frequency(150.0, 7.5, 0.0), k * (c + 7.5), 1e-12);   // head seas
+  EXPECT_NEAR(encounter_frequency(150.0, 7.5, M_PI / 2), k * c, 1e-12);      // beam seas
+  EXPECT_NEAR(encounter_frequency(150.0, 7.5, M_PI), k * (c - 7.5), 1e-12);  // following
+  EXPECT_LT(encounter_frequency(150.0, 20.0, M_PI), 0.0);                    // overtaking the waves
 }
 
 // The cache must not change a single bit of the result; it only skips a sweep whose

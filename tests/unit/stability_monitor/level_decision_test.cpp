@@ -64,8 +64,7 @@ TEST(LevelDecision, UnusableEstimateNamesTheEstimatorsReason) {
 
   in.wave_not_usable_reason.clear();  // the estimator gave none
   d = decide_level(in);
-  EXPECT_EQ(d.reason,
-            "no usable wave estimate (estimator not tracking): assessed in calm water; " + kAssessed);
+  EXPECT_EQ(d.reason, "no usable wave estimate (estimator not tracking): assessed in calm water; " + kAssessed);
 
   // The reason of a usable estimate is not the monitor's business.
   in = all_well();
@@ -194,7 +193,7 @@ TEST(LevelDecision, AssessedLevelBoundariesPassThrough) {
   const struct {
     double reduction_pct;
     Level level;
-  } rows[] = {{s.caution_reduction_pct - 1e-9, Level::kNormal}, {s.caution_reduction_pct, Level::kCaution},
+  } rows[] = {{s.caution_reduction_pct - 1e-9, Level::kNormal},  {s.caution_reduction_pct, Level::kCaution},
               {s.warning_reduction_pct - 1e-9, Level::kCaution}, {s.warning_reduction_pct, Level::kWarning},
               {s.alarm_reduction_pct - 1e-9, Level::kWarning},   {s.alarm_reduction_pct, Level::kAlarm}};
   for (const auto& row : rows) {

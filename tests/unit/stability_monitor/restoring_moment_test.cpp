@@ -7,11 +7,8 @@
 // bisection, not by arcsin).
 
 #include "services/stability_monitor/core/restoring_moment.hpp"
-#include "tests/support/moment_oracle.hpp"
 
 #include <gtest/gtest.h>
-
-#include "tests/support/csv_table.hpp"
 
 #include <algorithm>
 #include <array>
@@ -24,6 +21,9 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "tests/support/csv_table.hpp"
+#include "tests/support/moment_oracle.hpp"
 
 #ifndef SHIPAUTO_TEST_DATA_DIR
 #error "SHIPAUTO_TEST_DATA_DIR must be defined (path to tests/data)"
@@ -45,9 +45,7 @@ using test::OracleResult;
 // Portable uniform [lo, hi) from mt19937_64 (whose output sequence is standardised).
 struct Rng {
   std::mt19937_64 gen{20240607};
-  double uniform(double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(gen() >> 11) * 0x1.0p-53;
-  }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(gen() >> 11) * 0x1.0p-53; }
 };
 
 double tolerance(double expected) { return std::max(1e-9 * std::fabs(expected), 1e-3); }
@@ -80,8 +78,7 @@ TEST(RestoringMoment, PaperTableOneReadsAsMomentTimesCosHeel) {
   // Seed 000's quoted totals are M_x cosθ; M_x itself is 3.020e7, 9.005e7, 1.834e8 N·m.
   const Hull hull{100, 13, 10, 4};
   const WaveProfile wave{4, 100, 0};
-  const std::array<double, 3> heel{10, 30, 60}, mx{3.020e7, 9.005e7, 1.834e8},
-      paper{3.0e7, 7.8e7, 9.2e7};
+  const std::array<double, 3> heel{10, 30, 60}, mx{3.020e7, 9.005e7, 1.834e8}, paper{3.0e7, 7.8e7, 9.2e7};
   for (int i = 0; i < 3; ++i) {
     const double m = restoring_moment(hull, deg(heel[i]), wave);
     EXPECT_NEAR(m, mx[i], 0.0005 * mx[i]);
@@ -100,8 +97,7 @@ TEST(RestoringMoment, RandomHullsAgainstOracle) {
     const double len = rng.uniform(10, 300);
     const double depth = rng.uniform(2, 30);
     const Hull hull{len, rng.uniform(3, 50), depth, depth * rng.uniform(0.03, 0.97)};
-    const double heel =
-        rng.uniform(0, 1) < 0.1 ? std::pow(10.0, rng.uniform(-4, -2)) : deg(rng.uniform(0.5, 88));
+    const double heel = rng.uniform(0, 1) < 0.1 ? std::pow(10.0, rng.uniform(-4, -2)) : deg(rng.uniform(0.5, 88));
     const double amp = rng.uniform(0, 1) < 0.05 ? 0.0 : rng.uniform(0, 1.3) * depth;
     const double lambda = len * std::pow(10.0, rng.uniform(-1.3, 1.3));
     const double phase = rng.uniform(-10, 10);
@@ -110,11 +106,9 @@ TEST(RestoringMoment, RandomHullsAgainstOracle) {
     const OracleResult o = oracle(hull, heel, amp, 2 * kPiD / lambda, phase, water);
     const double expected = static_cast<double>(o.moment);
     ASSERT_NEAR(m, expected, tolerance(expected))
-        << "case " << i << ": L=" << hull.length_m << " B=" << hull.beam_m << " H=" << depth
-        << " T=" << hull.draft_m << " heel=" << heel << " A=" << amp << " lambda=" << lambda
-        << " phase=" << phase;
-    if (std::fabs(expected) > 1.0)
-      worst = std::max(worst, std::fabs(m - expected) / std::fabs(expected));
+        << "case " << i << ": L=" << hull.length_m << " B=" << hull.beam_m << " H=" << depth << " T=" << hull.draft_m
+        << " heel=" << heel << " A=" << amp << " lambda=" << lambda << " phase=" << phase;
+    if (std::fabs(expected) > 1.0) worst = std::max(worst, std::fabs(m - expected) / std::fabs(expected));
     int distinct = 0;
     for (int c = 0; c < kNumCases; ++c) {
       cases_seen[c] += o.seen[c] ? 1 : 0;
@@ -159,8 +153,7 @@ TEST(RestoringMoment, SmallHeelsAgainstOracle) {
     for (const double amp : {1.0, 4.5, 7.0}) {
       const WaveProfile wave{amp, 140.0, 0.7};
       const double expected = oracle_moment(hull, heel, wave);
-      EXPECT_NEAR(restoring_moment(hull, heel, wave), expected,
-                  std::max(1e-9 * std::fabs(expected), 1e-6))
+      EXPECT_NEAR(restoring_moment(hull, heel, wave), expected, std::max(1e-9 * std::fabs(expected), 1e-6))
           << "heel=" << heel << " A=" << amp;
     }
   }
@@ -171,13 +164,12 @@ TEST(RestoringMoment, StillWaterBothSidesWetIsEquationSix) {
   for (int i = 0; i < 500; ++i) {
     const double depth = rng.uniform(3, 25);
     const Hull hull{rng.uniform(10, 300), rng.uniform(3, 40), depth, depth * rng.uniform(0.1, 0.9)};
-    const double limit = std::min(std::atan(2 * hull.draft_m / hull.beam_m),
-                                  std::atan(2 * (depth - hull.draft_m) / hull.beam_m));
+    const double limit =
+        std::min(std::atan(2 * hull.draft_m / hull.beam_m), std::atan(2 * (depth - hull.draft_m) / hull.beam_m));
     const double heel = limit * rng.uniform(0.001, 0.999);
     const Water water{rng.uniform(1000, 1030), 9.81};
     const double t = std::tan(heel);
-    const double eq6 = water.density_kgpm3 * water.gravity_mps2 * t * std::pow(hull.beam_m, 3) *
-                       hull.length_m / 12;
+    const double eq6 = water.density_kgpm3 * water.gravity_mps2 * t * std::pow(hull.beam_m, 3) * hull.length_m / 12;
     EXPECT_NEAR(calm_water_moment(hull, heel, water), eq6, 1e-13 * eq6);
     EXPECT_NEAR(restoring_moment(hull, heel, {0, 50, 1}, water), eq6, 1e-13 * eq6);
     // A wave small enough to keep both sides wet everywhere changes nothing.
@@ -193,8 +185,7 @@ TEST(RestoringMoment, CalmWaterMatchesOracleAtAllHeels) {
     for (double heel_deg = 0.25; heel_deg < 89.9; heel_deg += 0.5) {
       const double heel = deg(heel_deg);
       const double expected = oracle_moment(hull, heel, {0, 100, 0});
-      EXPECT_NEAR(calm_water_moment(hull, heel), expected, tolerance(expected))
-          << "heel " << heel_deg;
+      EXPECT_NEAR(calm_water_moment(hull, heel), expected, tolerance(expected)) << "heel " << heel_deg;
       EXPECT_EQ(calm_water_moment(hull, heel), restoring_moment(hull, heel, {0, 77, 3}));
     }
   }
@@ -231,8 +222,7 @@ TEST(RestoringMoment, IndependentOfPhaseForWholePeriods) {
       const double ref = restoring_moment(hull, heel, {amp, lambda, 0});
       for (int j = 0; j < 16; ++j) {
         const double phase = rng.uniform(0, 2 * kPiD);
-        EXPECT_NEAR(restoring_moment(hull, heel, {amp, lambda, phase}), ref,
-                    1e-11 * std::fabs(ref) + 1e-6)
+        EXPECT_NEAR(restoring_moment(hull, heel, {amp, lambda, phase}), ref, 1e-11 * std::fabs(ref) + 1e-6)
             << "n=" << n;
       }
       const PhaseMinimum pm = minimum_over_phase(hull, heel, amp, lambda);

@@ -172,8 +172,10 @@ TEST(WaveEstimateValidation, ReasonAtMost16KiB) {
 
 TEST(WaveEstimateValidation, VesselIdAndStamps) {
   EXPECT_EQ(wave_reason([](WaveEstimate& w) { w.vessel_id(""); }), "WaveEstimate.vessel_id empty");
-  EXPECT_EQ(wave_reason([](WaveEstimate& w) { w.vessel_id(std::string(1 << 20, 'v')); }), "WaveEstimate.vessel_id too long");
-  EXPECT_EQ(wave_reason([](WaveEstimate& w) { w.vessel_id("o\rwn"); }), "WaveEstimate.vessel_id has a control character");
+  EXPECT_EQ(wave_reason([](WaveEstimate& w) { w.vessel_id(std::string(1 << 20, 'v')); }),
+            "WaveEstimate.vessel_id too long");
+  EXPECT_EQ(wave_reason([](WaveEstimate& w) { w.vessel_id("o\rwn"); }),
+            "WaveEstimate.vessel_id has a control character");
   EXPECT_EQ(wave_reason([](WaveEstimate& w) { w.stamp_ns(0); }), "WaveEstimate.stamp_ns not positive");
   EXPECT_EQ(wave_reason([](WaveEstimate& w) { w.stamp_ns(kNow + 2 * check::kMaxFutureNs); }),
             "WaveEstimate.stamp_ns in the future");
@@ -212,7 +214,8 @@ TEST(OwnShipStateValidationForTheMonitor, VesselIdAndStamp) {
   EXPECT_EQ(own_reason([](OwnShipState& s) { s.vessel_id(""); }), "OwnShipState.vessel_id empty");
   EXPECT_EQ(own_reason([](OwnShipState& s) { s.vessel_id(std::string(257, 'x')); }), "OwnShipState.vessel_id too long");
   EXPECT_EQ(own_reason([](OwnShipState& s) { s.stamp_ns(-7); }), "OwnShipState.stamp_ns not positive");
-  EXPECT_EQ(own_reason([](OwnShipState& s) { s.stamp_ns(kNow + 61 * kNsPerSecond); }), "OwnShipState.stamp_ns in the future");
+  EXPECT_EQ(own_reason([](OwnShipState& s) { s.stamp_ns(kNow + 61 * kNsPerSecond); }),
+            "OwnShipState.stamp_ns in the future");
 }
 
 }  // namespace

@@ -35,8 +35,8 @@ struct Truth {
   double heading_rad = 30 * kDeg;     // psi
   double speed_mps = 5.0;
   double east0_m = 120.0, north0_m = -300.0;  // ship at t = 0
-  double omega_factor = 1.0;          // != 1: a wave that violates deep-water dispersion
-  double offset_m = 0.0;              // mean elevation offset seen by the sensors
+  double omega_factor = 1.0;                  // != 1: a wave that violates deep-water dispersion
+  double offset_m = 0.0;                      // mean elevation offset seen by the sensors
 
   double k() const { return 2 * kPi / wavelength_m; }
   double omega() const { return omega_factor * std::sqrt(kG * k()); }
@@ -62,9 +62,9 @@ struct Truth {
 
 struct Feed {
   double duration_s = 120, rate_hz = 10;
-  double snr_db = 20;          // eta = A^2 / (2 sigma^2)
-  double drop_fraction = 0;    // random missing samples
-  double jitter_fraction = 0;  // uneven sampling: +- this fraction of the interval
+  double snr_db = 20;                     // eta = A^2 / (2 sigma^2)
+  double drop_fraction = 0;               // random missing samples
+  double jitter_fraction = 0;             // uneven sampling: +- this fraction of the interval
   double gap_from_s = -1, gap_to_s = -1;  // a hole in all sensors
   unsigned seed = 12345;
 };
@@ -76,8 +76,7 @@ const std::vector<SensorGeometry> kArray = {
     {"bow", 40, 0}, {"forward", 30, 0}, {"aft_port", -40, -10}, {"aft_stbd", -40, 10}};
 // The brief's example: long baselines only, so lambda/2 is violated for much of the range
 // and the estimator must resolve or report the aliasing.
-const std::vector<SensorGeometry> kAliasedArray = {
-    {"bow", 40, 0}, {"stern", -40, 0}, {"stbd", 0, 6}, {"port", 0, -6}};
+const std::vector<SensorGeometry> kAliasedArray = {{"bow", 40, 0}, {"stern", -40, 0}, {"stbd", 0, 6}, {"port", 0, -6}};
 
 double feed(WaveEstimator& est, const Truth& w, const Feed& f) {
   std::mt19937 rng(f.seed);
@@ -118,15 +117,14 @@ Errors errors_of(const Estimate& e, const Truth& w, double t_now, double xi_aft)
   r.amplitude_rel = std::abs(e.amplitude_m / w.amplitude_m - 1);
   r.wavelength_rel = std::abs(e.wavelength_m / w.wavelength_m - 1);
   r.heading_deg = std::abs(angle_diff(e.relative_heading_rad, w.relative_heading_rad)) / kDeg;
-  r.encounter_period_rel =
-      std::abs(e.encounter_period_s / (2 * kPi / std::abs(w.encounter_omega())) - 1);
+  r.encounter_period_rel = std::abs(e.encounter_period_s / (2 * kPi / std::abs(w.encounter_omega())) - 1);
   r.phase_deg = std::abs(angle_diff(e.phase_rad, w.delta(t_now, xi_aft))) / kDeg;
   return r;
 }
 
 // The brief's acceptance limits at SNR >= 20 dB over 120 s at 10 Hz.
-void expect_accurate(const Estimate& e, const Truth& w, double t_now, double xi_aft,
-                     const std::string& label, bool heading_measured = true) {
+void expect_accurate(const Estimate& e, const Truth& w, double t_now, double xi_aft, const std::string& label,
+                     bool heading_measured = true) {
   ASSERT_EQ(e.status, Status::kTracking) << label << ": " << e.reason;
   const Errors r = errors_of(e, w, t_now, xi_aft);
   EXPECT_LT(r.amplitude_rel, 0.03) << label;
@@ -140,8 +138,7 @@ void expect_accurate(const Estimate& e, const Truth& w, double t_now, double xi_
   EXPECT_LT(e.relative_heading_rad, 2 * kPi);
   EXPECT_GE(e.phase_rad, 0.0);
   EXPECT_LT(e.phase_rad, 2 * kPi);
-  EXPECT_NEAR(e.celerity_mps, std::sqrt(kG / w.k()) * w.omega_factor, 0.03 * std::sqrt(kG / w.k()))
-      << label;
+  EXPECT_NEAR(e.celerity_mps, std::sqrt(kG / w.k()) * w.omega_factor, 0.03 * std::sqrt(kG / w.k())) << label;
 }
 
 TEST(WaveEstimatorTruth, DeltaMatchesEarthFrameElevationAtAftEnd) {
@@ -180,10 +177,11 @@ TEST(WaveEstimator, SweepHeadingsAndWavelengthsAt20dB) {
       worst.phase_deg = std::max(worst.phase_deg, r.phase_deg);
     }
   }
-  std::printf("[ worst    ] amplitude %.2f %%, wavelength %.2f %%, heading %.2f deg, "
-              "encounter period %.4f %%, phase %.2f deg\n",
-              100 * worst.amplitude_rel, 100 * worst.wavelength_rel, worst.heading_deg,
-              100 * worst.encounter_period_rel, worst.phase_deg);
+  std::printf(
+      "[ worst    ] amplitude %.2f %%, wavelength %.2f %%, heading %.2f deg, "
+      "encounter period %.4f %%, phase %.2f deg\n",
+      100 * worst.amplitude_rel, 100 * worst.wavelength_rel, worst.heading_deg, 100 * worst.encounter_period_rel,
+      worst.phase_deg);
 }
 
 // With only long baselines the wrapped phases fit several wave vectors. The estimator may
@@ -254,8 +252,7 @@ TEST(WaveEstimator, PhaseIsReferredToTheConfiguredAftEnd) {
   expect_accurate(e, w, t_now, -63.5, "aft end -63.5");
   // Delta propagated with the signed encounter frequency stays right 7 s later.
   const double later = t_now + 7.0;
-  EXPECT_LT(std::abs(angle_diff(e.phase_rad + e.encounter_frequency_radps * 7.0, w.delta(later, -63.5))),
-            3 * kDeg);
+  EXPECT_LT(std::abs(angle_diff(e.phase_rad + e.encounter_frequency_radps * 7.0, w.delta(later, -63.5))), 3 * kDeg);
 }
 
 // The ship (10 m/s) overtakes following waves of lambda = 40 m (C = 7.9 m/s): omega_e < 0,
@@ -478,8 +475,7 @@ TEST(ToneFit, NearCramerRaoBound) {
     const double crb_a = 2 * sigma * sigma / kN;
     const double ratio_w = std::sqrt(se_w / kTrials / crb_w);
     const double ratio_a = std::sqrt(se_a / kTrials / crb_a);
-    std::printf("[ CRB      ] %.0f dB: rmse(w)/sqrt(CRB) = %.2f, rmse(A)/sqrt(CRB) = %.2f\n", snr_db,
-                ratio_w, ratio_a);
+    std::printf("[ CRB      ] %.0f dB: rmse(w)/sqrt(CRB) = %.2f, rmse(A)/sqrt(CRB) = %.2f\n", snr_db, ratio_w, ratio_a);
     EXPECT_LT(ratio_w, 1.4);  // 60 trials: the sample RMSE itself scatters by ~10 %
     EXPECT_LT(ratio_a, 1.4);
   }
@@ -495,12 +491,12 @@ TEST(Dispersion, RootsSatisfyTheEncounterRelation) {
     }
     return roots.size();
   };
-  EXPECT_EQ(check(1.0, 5.0, 0.0), 1u);        // head seas: one root
-  EXPECT_EQ(check(1.0, 0.0, kPi), 1u);        // no speed: one root
-  EXPECT_EQ(check(0.8, 5.0, kPi / 2), 1u);    // beam seas: omega_e = omega
-  EXPECT_EQ(check(0.3, 5.0, kPi), 3u);        // following: two + one overtaking
-  EXPECT_EQ(check(0.6, 5.0, kPi), 1u);        // above g/(4|c|) = 0.49: overtaking only
-  EXPECT_EQ(check(0.5, 1e-12, kPi), 1u);      // tiny |c| treated as zero
+  EXPECT_EQ(check(1.0, 5.0, 0.0), 1u);      // head seas: one root
+  EXPECT_EQ(check(1.0, 0.0, kPi), 1u);      // no speed: one root
+  EXPECT_EQ(check(0.8, 5.0, kPi / 2), 1u);  // beam seas: omega_e = omega
+  EXPECT_EQ(check(0.3, 5.0, kPi), 3u);      // following: two + one overtaking
+  EXPECT_EQ(check(0.6, 5.0, kPi), 1u);      // above g/(4|c|) = 0.49: overtaking only
+  EXPECT_EQ(check(0.5, 1e-12, kPi), 1u);    // tiny |c| treated as zero
   EXPECT_TRUE(solve_dispersion(0.0, 5.0, 0.0, kG).empty());
   EXPECT_TRUE(solve_dispersion(-1.0, 5.0, 0.0, kG).empty());
 }

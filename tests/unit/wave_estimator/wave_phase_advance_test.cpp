@@ -5,8 +5,6 @@
 // the hull-frame form of wave_estimator.hpp, zeta = A sin(omega_e t + k cos q xi + k sin q eta
 // + phi), with fixed-seed Gaussian noise.
 
-#include "services/wave_estimator/core/phase_advance.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +12,8 @@
 #include <random>
 #include <string>
 #include <vector>
+
+#include "services/wave_estimator/core/phase_advance.hpp"
 
 namespace shipauto::wave {
 namespace {
@@ -137,9 +137,7 @@ struct HullWave {
   double phi_rad = 0.9;
 
   double k() const { return kTwoPi / wavelength_m; }
-  double omega_e() const {
-    return std::sqrt(kG * k()) + k() * speed_mps * std::cos(relative_heading_rad);
-  }
+  double omega_e() const { return std::sqrt(kG * k()) + k() * speed_mps * std::cos(relative_heading_rad); }
   double elevation(double xi, double eta, double t) const {
     return amplitude_m * std::sin(omega_e() * t + k() * std::cos(relative_heading_rad) * xi +
                                   k() * std::sin(relative_heading_rad) * eta + phi_rad);
