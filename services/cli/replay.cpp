@@ -255,6 +255,7 @@ int replay_command(const ReplayOptions& o, std::ostream& out, std::ostream& err)
     return runtime::kExitRuntimeFailure;
   }
   std::vector<std::int64_t> ids;
+  ids.reserve(writers.size());
   for (const auto& [id, w] : writers) ids.push_back(id);
 
   out << fmt::format("replay: {} sample(s) of {} topic(s) from {} on domain {}, rate {}{}", total, writers.size(),

@@ -92,7 +92,7 @@ std::optional<std::string> check_configuration(const EstimatorSettings& s, const
 }
 
 WaveEstimator::WaveEstimator(EstimatorSettings settings, std::vector<SensorGeometry> sensors)
-    : settings_(std::move(settings)),
+    : settings_(settings),
       sensors_(std::move(sensors)),
       config_error_(check_configuration(settings_, sensors_)),
       samples_(sensors_.size()) {}
