@@ -47,7 +47,7 @@ std::string parse_ship(const std::string& name, const std::string& text, planner
   std::string cell;
   std::stringstream ss(text);
   while (std::getline(ss, cell, ',')) fields.push_back(cell);
-  if (!text.empty() && text.back() == ',') fields.push_back("");
+  if (!text.empty() && text.back() == ',') fields.emplace_back();
   const std::string expect =
       name + ": expected X,Y,V,K (4 comma-separated numbers: m, m, m/s, deg), got '" + text + "'";
   if (fields.size() != 4) return expect + " (" + std::to_string(fields.size()) + " values)";

@@ -70,6 +70,7 @@ int echo_from_file(const EchoOptions& o, std::ostream& out, std::ostream& err) {
       return runtime::kExitBadConfig;
     }
     std::vector<std::int64_t> ids;
+    ids.reserve(topics.size());
     for (const auto& [id, t] : topics) ids.push_back(id);
     std::int64_t printed = 0, failed = 0;
     rec.for_each_sample(ids, [&](const StoredSample& s) {

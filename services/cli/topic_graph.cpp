@@ -118,6 +118,7 @@ std::vector<TopicSummary> TopicGraph::summary() const {
     }
   }
   std::vector<TopicSummary> out;
+  out.reserve(topics.size());
   for (auto& [key, t] : topics) out.push_back(std::move(t));
   return out;
 }

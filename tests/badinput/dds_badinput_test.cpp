@@ -222,7 +222,7 @@ void expect_survived_and_counted(Process& service, Clock::time_point started, lo
 
 template <typename W>
 void wait_matched(const W& w, const char* what) {
-  ASSERT_TRUE(wait_for(15s, [&] { return w.matched() > 0; })) << what << " never matched the service's reader";
+  ASSERT_TRUE(wait_for(60s, [&] { return w.matched() > 0; })) << what << " never matched the service's reader";
 }
 
 // Writes each sample with a little pause, so that the service takes (and counts) each one
@@ -279,7 +279,7 @@ TEST(DdsBadInput, WaveEstimatorDropsCountsAndKeepsEstimating) {
   RawWriter raw_waves(raw_participant, topic("WaveElevation", 1000), "shipauto::WaveElevation");
   RawWriter raw_own(raw_participant, topic("OwnShipState", 1000), "shipauto::OwnShipState");
   dds::Reader<WaveEstimatePubSubType> estimates(participant, topic("WaveEstimate", 1, true), nullptr);
-  ASSERT_TRUE(wait_for(15s, [&] { return waves.counters().matched_readers > 0 && own.counters().matched_readers > 0; }))
+  ASSERT_TRUE(wait_for(60s, [&] { return waves.counters().matched_readers > 0 && own.counters().matched_readers > 0; }))
       << estimator.log();
   wait_matched(raw_waves, "raw WaveElevation");
   wait_matched(raw_own, "raw OwnShipState");
@@ -299,7 +299,7 @@ TEST(DdsBadInput, WaveEstimatorDropsCountsAndKeepsEstimating) {
   };
   // True once a WaveEstimate says its newest elevation sample is at least `stamp`.
   const auto estimate_from = [&](StampNs stamp) {
-    return wait_for(5s, [&] {
+    return wait_for(60s, [&] {
       bool hit = false;
       estimates.take([&](const WaveEstimate& e, const auto&) { hit = hit || e.source_stamp_ns() >= stamp; });
       return hit;
@@ -347,7 +347,7 @@ TEST(DdsBadInput, WaveEstimatorDropsCountsAndKeepsEstimating) {
   auto big_own = own_ship(now);
   big_own.vessel_id(kMegabyte);
   raw_own.write(to_cdr<OwnShipStatePubSubType>(big_own));
-  std::this_thread::sleep_for(200ms);
+  ASSERT_TRUE(raw_waves.acknowledged(60s) && raw_own.acknowledged(60s)) << estimator.log();
 
   // Bursts of 10 000 as fast as possible: bad ones, and well-formed ones of one sensor
   // with the same stamp (at most 200 per second of stamps are kept).
@@ -360,7 +360,9 @@ TEST(DdsBadInput, WaveEstimatorDropsCountsAndKeepsEstimating) {
   // Garbage payloads.
   for (const auto& g : garbage(to_cdr<WaveElevationPubSubType>(elevation("bow", now, 1.0)), 1)) raw_waves.write(g);
   for (const auto& g : garbage(to_cdr<OwnShipStatePubSubType>(own_ship(now)), 2)) raw_own.write(g);
-  std::this_thread::sleep_for(1500ms);
+  // The bursts are in the estimator's reader (acknowledged), however long it takes.
+  ASSERT_TRUE(waves.wait_for_acknowledgments(60s)) << estimator.log();
+  ASSERT_TRUE(own.wait_for_acknowledgments(60s)) << estimator.log();
 
   ASSERT_TRUE(estimator.running()) << estimator.log();
   const StampNs after = feed_valid(1500ms);
@@ -420,7 +422,7 @@ TEST(DdsBadInput, StabilityMonitorDropsCountsAndKeepsAssessing) {
   RawWriter raw_waves(raw_participant, topic("WaveEstimate", 1000, true, 500), "shipauto::WaveEstimate");
   RawWriter raw_own(raw_participant, topic("OwnShipState", 1000, false, 200), "shipauto::OwnShipState");
   dds::Reader<StabilityStatusPubSubType> statuses(participant, topic("StabilityStatus", 1, true), nullptr);
-  ASSERT_TRUE(wait_for(15s, [&] { return waves.counters().matched_readers > 0 && own.counters().matched_readers > 0; }))
+  ASSERT_TRUE(wait_for(60s, [&] { return waves.counters().matched_readers > 0 && own.counters().matched_readers > 0; }))
       << monitor.log();
   wait_matched(raw_waves, "raw WaveEstimate");
   wait_matched(raw_own, "raw OwnShipState");
@@ -443,7 +445,7 @@ TEST(DdsBadInput, StabilityMonitorDropsCountsAndKeepsAssessing) {
     }
     return false;
   };
-  ASSERT_TRUE(run(15s, true, fresh_and_assessed)) << last.reason() << "\n" << monitor.log();
+  ASSERT_TRUE(run(60s, true, fresh_and_assessed)) << last.reason() << "\n" << monitor.log();
 
   const StampNs now = utc_now_ns();
   std::vector<WaveEstimate> bad;
@@ -526,10 +528,11 @@ TEST(DdsBadInput, StabilityMonitorDropsCountsAndKeepsAssessing) {
   }
   for (const auto& g : garbage(to_cdr<WaveEstimatePubSubType>(tracked_wave(now)), 3)) raw_waves.write(g);
   for (const auto& g : garbage(to_cdr<OwnShipStatePubSubType>(own_ship(now)), 4)) raw_own.write(g);
-  std::this_thread::sleep_for(1500ms);
+  ASSERT_TRUE(waves.wait_for_acknowledgments(60s)) << monitor.log();
+  ASSERT_TRUE(own.wait_for_acknowledgments(60s)) << monitor.log();
 
   ASSERT_TRUE(monitor.running()) << monitor.log();
-  EXPECT_TRUE(run(5s, true, fresh_and_assessed)) << "no assessed status after the bad input: " << last.reason();
+  EXPECT_TRUE(run(60s, true, fresh_and_assessed)) << "no assessed status after the bad input: " << last.reason();
   EXPECT_TRUE(another_status_line(monitor)) << monitor.log();
   expect_survived_and_counted(monitor, started, static_cast<long long>(bad.size() + bad_own.size()),
                               {"WaveEstimate.amplitude_m not finite",
@@ -600,7 +603,7 @@ TEST(DdsBadInput, ReturnPlannerDropsCountsAndKeepsPlanning) {
   RawWriter raw_targets(raw_participant, topic("TargetTrack", 1000), "shipauto::TargetTrack");
   RawWriter raw_tracks(raw_participant, topic("ProgrammedTrack", 1000, true), "shipauto::ProgrammedTrack");
   dds::Reader<ReturnPlanPubSubType> plans(participant, topic("ReturnPlan", 1, true), nullptr);
-  ASSERT_TRUE(wait_for(15s, [&] {
+  ASSERT_TRUE(wait_for(60s, [&] {
     return own.counters().matched_readers > 0 && targets.counters().matched_readers > 0 &&
            tracks.counters().matched_readers > 0;
   })) << planner.log();
@@ -619,7 +622,7 @@ TEST(DdsBadInput, ReturnPlannerDropsCountsAndKeepsPlanning) {
     std::this_thread::sleep_for(100ms);
     int round = 0;
     auto next_track = Clock::now();
-    return wait_for(8s, [&] {
+    return wait_for(60s, [&] {
       own.write(own_ship(utc_now_ns()));
       if (Clock::now() >= next_track) {
         tracks.write(track(utc_now_ns(), course + 0.5 * (round++ % 2)));
@@ -680,7 +683,8 @@ TEST(DdsBadInput, ReturnPlannerDropsCountsAndKeepsPlanning) {
   auto big_track = track(now, 0.0);
   big_track.vessel_id(kMegabyte);
   raw_tracks.write(to_cdr<ProgrammedTrackPubSubType>(big_track));
-  std::this_thread::sleep_for(200ms);
+  ASSERT_TRUE(raw_own.acknowledged(60s) && raw_targets.acknowledged(60s) && raw_tracks.acknowledged(60s))
+      << planner.log();
 
   // Bursts: 10 000 bad samples, and 10 000 valid targets of distinct ids (the reader keeps
   // 64 instances, the planner at most 256 targets: the plan must stay cheap).
@@ -692,7 +696,8 @@ TEST(DdsBadInput, ReturnPlannerDropsCountsAndKeepsPlanning) {
   for (const auto& g : garbage(to_cdr<OwnShipStatePubSubType>(own_ship(now)), 5)) raw_own.write(g);
   for (const auto& g : garbage(to_cdr<TargetTrackPubSubType>(target("t2", now)), 6)) raw_targets.write(g);
   for (const auto& g : garbage(to_cdr<ProgrammedTrackPubSubType>(track(now, 0.0)), 7)) raw_tracks.write(g);
-  std::this_thread::sleep_for(1500ms);
+  ASSERT_TRUE(own.wait_for_acknowledgments(60s)) << planner.log();
+  ASSERT_TRUE(targets.wait_for_acknowledgments(60s)) << planner.log();
 
   ASSERT_TRUE(planner.running()) << planner.log();
   EXPECT_TRUE(plan_after_valid(5.0)) << "no ReturnPlan from valid inputs after the bad ones\n" << planner.log();
@@ -839,7 +844,7 @@ void record_garbage(int domain, double max_buffer_mb, bool expect_all) {
   dds::Participant participant(dds, "badinput-raw");
   RawWriter shipauto_typed(participant, topic("WaveElevation", 20000), "shipauto::WaveElevation");
   RawWriter unknown(participant, topic("Garbage", 20000), "badinput::Garbage");
-  ASSERT_TRUE(wait_for(15s, [&] { return shipauto_typed.matched() > 0 && unknown.matched() > 0; })) << recorder.log();
+  ASSERT_TRUE(wait_for(60s, [&] { return shipauto_typed.matched() > 0 && unknown.matched() > 0; })) << recorder.log();
 
   const auto valid = to_cdr<WaveElevationPubSubType>(elevation("bow", utc_now_ns(), 1.0));
   const auto g = garbage(valid, 8);

@@ -286,6 +286,7 @@ TEST(Faults, KillEachServiceInTurn) {
   // The demo's order: the recorder first, the simulator last.
   const auto t_start = Clock::now();
   for (const char* name : {"recorder", "monitor", "estimator", "planner", "simulator"}) launch(name);
+  std::int64_t settled_after_ns = wall_ns();  // the last (re)start: settled once all is recorded after it
 
   // Flowing: every output arrives, the monitor's inputs are fresh, the recorder stores.
   bool flowing = false;
@@ -307,9 +308,20 @@ TEST(Faults, KillEachServiceInTurn) {
   for (const auto& s : kServices) {
     const std::string name = s.name;
     SCOPED_TRACE(name);
-    // Settle: every new writer matched with every reader (the recorder's are created on
-    // discovery), so that what follows is the kill's effect only.
-    std::this_thread::sleep_for(1500ms);
+    // Settle: every writer matched with every reader, the recorder's too (created on
+    // discovery): the recorder has stored a sample of every output written since the last
+    // (re)start, so that what follows is the kill's effect only.
+    ASSERT_TRUE(eventually([&] {
+      for (const auto& [svc, outs] : outputs) {
+        for (const auto& o : outs) {
+          if (sql_number(db, "SELECT COUNT(*) FROM samples s JOIN topics t ON t.id = s.topic_id WHERE t.name = '" +
+                                 o.topic + "' AND s.source_timestamp_ns > " + std::to_string(settled_after_ns)) <= 0) {
+            return false;
+          }
+        }
+      }
+      return true;
+    })) << "the recorder did not record every output after the last restart";
     // Count and highest id from one statement (one snapshot): the recorder commits meanwhile.
     const auto before = sql(db, "SELECT COUNT(*), MAX(id) FROM samples", true);
     ASSERT_TRUE(before && before->size() == 1u && before->front().size() == 2u);
@@ -420,6 +432,7 @@ TEST(Faults, KillEachServiceInTurn) {
     // ExecStartPre clean is what RestartStorm covers).
     const auto t_restart = Clock::now();
     const std::int64_t restart_wall_ns = wall_ns();
+    settled_after_ns = restart_wall_ns;
     launch(name);
     auto restored = [&]() -> std::optional<Clock::time_point> {
       std::optional<Clock::time_point> all = t_restart;
@@ -527,7 +540,11 @@ TEST(Faults, StoppedServiceStopsItsWatchdog) {
     ASSERT_GE(sockets[s.name]->wait_for("READY=1", kStuck, procs[s.name]->pid()), 0) << s.name << ": no READY=1\n"
                                                                                      << procs[s.name]->log();
   }
-  std::this_thread::sleep_for(1s);  // matched, pinging
+  // Each one pinging from its loop: a WATCHDOG=1 after its READY=1.
+  for (const auto& s : kServices) {
+    ASSERT_GE(sockets[s.name]->wait_for("WATCHDOG=1", kStuck, procs[s.name]->pid()), 0)
+        << s.name << ": no WATCHDOG=1\n" << procs[s.name]->log();
+  }
 
   std::ostringstream table;
   table
@@ -597,14 +614,13 @@ TEST(Faults, StoppedServiceStopsItsWatchdog) {
               << resumed_ms << " ms after SIGCONT; others' max gap " << others_max_gap << " ms (" << worst << ")\n";
     table << std::fixed << std::setprecision(0) << "FAULT watchdog | " << s.name << " | " << stopped_ms << " ms | "
           << while_stopped << " | " << gap_ms << " ms | " << resumed_ms << " ms | " << others_max_gap << " ms |\n";
-    std::this_thread::sleep_for(300ms);
   }
   std::cout << table.str();
 
   // After the pauses the pipeline still works: the monitor assesses fresh inputs.
   const auto after = Clock::now();
   std::optional<Clock::time_point> fresh_at;
-  while (!fresh_at && Clock::now() < after + 10s) {
+  while (!fresh_at && Clock::now() < after + kStuck) {
     fresh_at = status.first_sample_after(after, [](const StabilityStatus& st) { return st.inputs_fresh(); });
     std::this_thread::sleep_for(50ms);
   }
