@@ -118,7 +118,7 @@ Result<bool> emit(const FigureFiles& f, const Table& table, const std::string& s
                   std::vector<std::string>& files) {
   if (auto r = write_csv(f.csv, table); !r) return r;
   files.push_back(f.csv.string());
-  const Result<bool> plotted = run_gnuplot(f.gp.string(), script);
+  Result<bool> plotted = run_gnuplot(f.gp.string(), script);
   if (fs::exists(f.gp)) files.push_back(f.gp.string());
   if (!plotted) return plotted;
   if (!fs::exists(f.png)) return Error{"gnuplot did not write " + f.png.string()};
@@ -135,7 +135,7 @@ double mx(double heel_deg, double amp, double lambda, double phase_deg) {
 Result<bool> figure5(const std::string& out_dir, std::vector<std::string>& files) {
   const FigureFiles f = files_for(out_dir, "fig5_moment_along_length");
   Table t;
-  t.columns.push_back("x_m");
+  t.columns.emplace_back("x_m");
   for (const double h : kHeelsDeg) {
     const std::string tag = "theta" + num(h);
     t.columns.push_back("Mx_0_to_x_" + tag + "_Nm");
@@ -237,7 +237,7 @@ Result<bool> figure7(const std::string& out_dir, std::vector<std::string>& files
   const FigureFiles f = files_for(out_dir, "fig7_moment_vs_phase");
   constexpr std::array<double, 3> kLambdas{100.0, 150.0, 300.0};
   Table t;
-  t.columns.push_back("phase_deg");
+  t.columns.emplace_back("phase_deg");
   for (const double l : kLambdas)
     for (const double h : kHeelsDeg) {
       const std::string tag = "lambda" + num(l) + "_theta" + num(h);

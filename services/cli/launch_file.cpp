@@ -71,6 +71,7 @@ Lookup find_executable(const std::string& executable, const std::string& abs_fil
     return {path, ""};
   }
   std::vector<std::string> dirs;
+  dirs.reserve(search_dirs.size() + 1);
   for (const auto& d : search_dirs) dirs.push_back(absolute_normal(d));
   const std::string self = self_exe_dir();
   if (!self.empty()) dirs.push_back(self);
@@ -91,7 +92,7 @@ Lookup find_executable(const std::string& executable, const std::string& abs_fil
 std::vector<std::string> LaunchProcess::argv() const {
   std::vector<std::string> out{executable};
   if (!config.empty()) {
-    out.push_back("--config");
+    out.emplace_back("--config");
     out.push_back(config);
   }
   out.insert(out.end(), args.begin(), args.end());

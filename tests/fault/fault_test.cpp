@@ -542,8 +542,8 @@ TEST(Faults, StoppedServiceStopsItsWatchdog) {
   }
   // Each one pinging from its loop: a WATCHDOG=1 after its READY=1.
   for (const auto& s : kServices) {
-    ASSERT_GE(sockets[s.name]->wait_for("WATCHDOG=1", kStuck, procs[s.name]->pid()), 0)
-        << s.name << ": no WATCHDOG=1\n" << procs[s.name]->log();
+    ASSERT_GE(sockets[s.name]->wait_for("WATCHDOG=1", kStuck, procs[s.name]->pid()), 0) << s.name << ": no WATCHDOG=1\n"
+                                                                                        << procs[s.name]->log();
   }
 
   std::ostringstream table;
