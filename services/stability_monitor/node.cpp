@@ -17,10 +17,6 @@ namespace {
 
 bool usable(const shipauto::WaveEstimate& w) { return w.status() == shipauto::WAVE_TRACKING; }
 
-stability::InputState input_state(const std::string& topic, const InputFreshness& in, bool fresh) {
-  return {topic, fresh, in.received, in.rejected_since_accepted, in.last_rejection};
-}
-
 }  // namespace
 
 StabilityMonitorNode::StabilityMonitorNode(const StabilityMonitorConfig& config, runtime::RunLoop& loop)
@@ -49,7 +45,7 @@ std::chrono::nanoseconds StabilityMonitorNode::tick_period() const {
   return std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / config_.publish_rate_hz));
 }
 
-void StabilityMonitorNode::drop(InputFreshness& input, const check::Rejection& why) {
+void StabilityMonitorNode::drop(stability::InputFreshness& input, const check::Rejection& why) {
   input.reject(why.reason);
   if (dropped_.count(why.reason)) {
     spdlog::warn("dropped sample: {} ({} dropped in all, {} not logged since the last line)", why.text(),
@@ -81,7 +77,7 @@ void StabilityMonitorNode::on_wave(const shipauto::WaveEstimate& s, StampNs rece
   if (!check::id("WaveEstimate", "vessel_id", s.vessel_id(), true) && s.vessel_id() != config_.vessel_id) return;
   if (auto why = validate(s, utc_now_ns())) return drop(wave_fresh_, *why);
   wave_ = s;
-  wave_fresh_.accept(wave_reader_.counters().deadline_missed.load());
+  wave_fresh_.accept(wave_reader_.counters().deadline_missed.load(), std::chrono::steady_clock::now());
   if (config_.publish_on_input) on_input(received_ns);
 }
 
@@ -96,7 +92,7 @@ void StabilityMonitorNode::on_own_ship(const shipauto::OwnShipState& s) {
   if (!check::id("OwnShipState", "vessel_id", s.vessel_id(), true) && s.vessel_id() != config_.vessel_id) return;
   if (auto why = validate(s, utc_now_ns(), config_.hull.depth_m)) return drop(own_fresh_, *why);
   own_ = s;
-  own_fresh_.accept(own_reader_.counters().deadline_missed.load());
+  own_fresh_.accept(own_reader_.counters().deadline_missed.load(), std::chrono::steady_clock::now());
 }
 
 void StabilityMonitorNode::on_tick() { assess_and_publish(); }
@@ -107,10 +103,11 @@ void StabilityMonitorNode::assess_and_publish() {
   const auto max_age = [](const config::TopicSettings& t) {
     return std::chrono::nanoseconds(static_cast<std::int64_t>(t.deadline_ms * 1e6));
   };
-  const bool wave_fresh =
-      wave_fresh_.fresh(wave_reader_.counters().deadline_missed.load(), steady_now, max_age(config_.wave_topic));
-  const bool own_fresh =
-      own_fresh_.fresh(own_reader_.counters().deadline_missed.load(), steady_now, max_age(config_.own_ship_topic));
+  const stability::InputState wave_input = wave_fresh_.state(
+      config_.wave_topic.name, wave_reader_.counters().deadline_missed.load(), steady_now, max_age(config_.wave_topic));
+  const stability::InputState own_input =
+      own_fresh_.state(config_.own_ship_topic.name, own_reader_.counters().deadline_missed.load(), steady_now,
+                       max_age(config_.own_ship_topic));
 
   stability::Hull hull = config_.hull;
   double heel_rad = 0.0;
@@ -142,8 +139,8 @@ void StabilityMonitorNode::assess_and_publish() {
             : wave_usable ? stability::WaveUse::kUsable
                           : stability::WaveUse::kNotUsable;
   if (in.wave == stability::WaveUse::kNotUsable) in.wave_not_usable_reason = wave_->reason();
-  in.wave_input = input_state(config_.wave_topic.name, wave_fresh_, wave_fresh);
-  in.own_ship_input = input_state(config_.own_ship_topic.name, own_fresh_, own_fresh);
+  in.wave_input = wave_input;
+  in.own_ship_input = own_input;
   const stability::LevelDecision d = stability::decide_level(in);
 
   shipauto::StabilityStatus out;

@@ -16,40 +16,12 @@
 #include "common/runtime/run_loop.hpp"
 #include "common/runtime/service_node.hpp"
 #include "services/stability_monitor/config.hpp"
+#include "services/stability_monitor/core/level_decision.hpp"
 #include "shipauto_idl/OwnShipStatePubSubTypes.h"
 #include "shipauto_idl/StabilityStatusPubSubTypes.h"
 #include "shipauto_idl/WaveEstimatePubSubTypes.h"
 
 namespace shipauto::stability_monitor {
-
-// Freshness of one input: stale until the first sample, and again from a missed
-// requested DEADLINE until the next sample. The reader's DEADLINE counts every sample that
-// arrives, rejected ones too, so an input whose samples keep arriving but are all rejected
-// also goes stale once the last accepted one is older than the deadline (`max_age`).
-struct InputFreshness {
-  bool received = false;
-  std::uint64_t deadline_missed_seen = 0;  // the reader's count at the last sample
-  std::chrono::steady_clock::time_point accepted_at{};
-  std::uint64_t rejected_since_accepted = 0;
-  std::string last_rejection;  // reason of the last rejected sample
-  bool fresh(std::uint64_t deadline_missed_now) const {
-    return received && deadline_missed_now == deadline_missed_seen;
-  }
-  bool fresh(std::uint64_t deadline_missed_now, std::chrono::steady_clock::time_point now,
-             std::chrono::nanoseconds max_age) const {
-    return fresh(deadline_missed_now) && (max_age.count() <= 0 || now - accepted_at <= max_age);
-  }
-  void accept(std::uint64_t deadline_missed_now) {
-    received = true;
-    deadline_missed_seen = deadline_missed_now;
-    accepted_at = std::chrono::steady_clock::now();
-    rejected_since_accepted = 0;
-  }
-  void reject(const std::string& reason) {
-    ++rejected_since_accepted;
-    last_rejection = reason;
-  }
-};
 
 // Assesses the restoring moment on the estimated wave at the ship's heel and publishes
 // StabilityStatus at the configured rate; with monitor.publish_on_input also once per
@@ -67,7 +39,7 @@ class StabilityMonitorNode : public runtime::ServiceNode {
  private:
   void on_wave(const shipauto::WaveEstimate& s, StampNs received_ns);
   void on_own_ship(const shipauto::OwnShipState& s);
-  void drop(InputFreshness& input, const check::Rejection& why);
+  void drop(stability::InputFreshness& input, const check::Rejection& why);
   // One assessment of the latest inputs, published: the periodic and the input-driven path.
   void assess_and_publish();
   // Input-driven mode: an accepted WaveEstimate; assessed now unless within the interval.
@@ -81,7 +53,7 @@ class StabilityMonitorNode : public runtime::ServiceNode {
 
   std::optional<shipauto::WaveEstimate> wave_;
   std::optional<shipauto::OwnShipState> own_;
-  InputFreshness wave_fresh_, own_fresh_;
+  stability::InputFreshness wave_fresh_, own_fresh_;
   runtime::DropCounter dropped_;
   shipauto::StabilityStatus last_;
   bool last_fresh_ = true;

@@ -30,6 +30,11 @@ std::string calm_water_note(const LevelInputs& in) {
 
 }  // namespace
 
+InputState InputFreshness::state(const std::string& topic, std::uint64_t deadline_missed_now, Clock::time_point now,
+                                 std::chrono::nanoseconds max_age) const {
+  return {topic, fresh(deadline_missed_now, now, max_age), received_, rejected_since_accepted_, last_rejection_};
+}
+
 LevelDecision decide_level(const LevelInputs& in) {
   LevelDecision d;
   d.level = in.assessed_level;

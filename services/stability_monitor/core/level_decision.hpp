@@ -17,6 +17,7 @@
 //     rejected, and empty when it merely missed its deadline.
 // A raise never lowers the level: an ALARM stays ALARM when an input goes stale.
 
+#include <chrono>
 #include <cstdint>
 #include <string>
 
@@ -37,6 +38,45 @@ struct InputState {
   bool ever_accepted = false;  // a sample of it has been accepted since the start
   std::uint64_t rejected_since_accepted = 0;
   std::string last_rejection;  // why the last rejected sample was rejected
+};
+
+// Freshness of one input as the monitor tracks it: stale until the first accepted sample,
+// and again from a missed requested DEADLINE until the next one. The reader's DEADLINE
+// counts every sample that arrives, rejected ones too, so an input whose samples keep
+// arriving but are all rejected also goes stale once the last accepted one is older than the
+// deadline (`max_age`). Pure: the node passes the reader's deadline-missed count and the
+// time (its steady clock; tests their own).
+class InputFreshness {
+ public:
+  using Clock = std::chrono::steady_clock;
+  // A sample was accepted at `now`; `deadline_missed_now` is the reader's count then.
+  void accept(std::uint64_t deadline_missed_now, Clock::time_point now) {
+    received_ = true;
+    deadline_missed_seen_ = deadline_missed_now;
+    accepted_at_ = now;
+    rejected_since_accepted_ = 0;
+  }
+  void reject(const std::string& reason) {
+    ++rejected_since_accepted_;
+    last_rejection_ = reason;
+  }
+  // Fresh: a sample was accepted, no deadline was missed since, and (max_age > 0) the last
+  // accepted one is at most max_age old.
+  [[nodiscard]] bool fresh(std::uint64_t deadline_missed_now, Clock::time_point now,
+                           std::chrono::nanoseconds max_age) const {
+    return received_ && deadline_missed_now == deadline_missed_seen_ &&
+           (max_age.count() <= 0 || now - accepted_at_ <= max_age);
+  }
+  // What decide_level() needs of this input.
+  [[nodiscard]] InputState state(const std::string& topic, std::uint64_t deadline_missed_now, Clock::time_point now,
+                                 std::chrono::nanoseconds max_age) const;
+
+ private:
+  bool received_ = false;
+  std::uint64_t deadline_missed_seen_ = 0;  // the reader's count at the last accepted sample
+  Clock::time_point accepted_at_{};
+  std::uint64_t rejected_since_accepted_ = 0;
+  std::string last_rejection_;  // reason of the last rejected sample
 };
 
 // The wave estimate the assessment was made with.

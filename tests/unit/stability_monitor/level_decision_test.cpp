@@ -205,5 +205,66 @@ TEST(LevelDecision, AssessedLevelBoundariesPassThrough) {
   EXPECT_EQ(decide_level(all_well(level_for(0.0, s.alarm_min_moment_Nm, s))).level, Level::kAlarm);
 }
 
+// InputFreshness: the staleness half of the policy, on a clock the test moves.
+using namespace std::chrono_literals;
+using FClock = InputFreshness::Clock;
+const FClock::time_point kT0 = FClock::time_point(std::chrono::hours(1));
+
+TEST(InputFreshness, StaleUntilTheFirstAcceptedSampleNeverReceived) {
+  InputFreshness f;
+  const InputState s = f.state("WaveEstimate", 0, kT0, 1000ms);
+  EXPECT_FALSE(s.fresh);
+  EXPECT_FALSE(s.ever_accepted);
+  EXPECT_EQ(s.rejected_since_accepted, 0u);
+  EXPECT_EQ(s.topic, "WaveEstimate");
+  EXPECT_EQ(decide_level({Level::kNormal, "ok", WaveUse::kUsable, "", s, InputState{"OwnShipState", true, true, 0, ""}})
+                .reason,
+            "stale input: WaveEstimate (never received); ok");
+}
+
+TEST(InputFreshness, FreshUpToMaxAgeThenStale) {
+  InputFreshness f;
+  f.accept(3, kT0);
+  EXPECT_TRUE(f.fresh(3, kT0, 1000ms));
+  EXPECT_TRUE(f.fresh(3, kT0 + 1000ms, 1000ms)) << "at the deadline itself: still fresh";
+  EXPECT_FALSE(f.fresh(3, kT0 + 1000ms + 1ns, 1000ms));
+  EXPECT_TRUE(f.fresh(3, kT0 + 1h, 0ms)) << "no max age: only the deadline count decides";
+  f.accept(3, kT0 + 2s);
+  EXPECT_TRUE(f.fresh(3, kT0 + 2500ms, 1000ms)) << "fresh again with the next sample";
+}
+
+TEST(InputFreshness, AMissedDeadlineMakesItStaleUntilTheNextSample) {
+  InputFreshness f;
+  f.accept(0, kT0);
+  EXPECT_FALSE(f.fresh(1, kT0 + 1ms, 1000ms)) << "the reader counted a missed deadline";
+  f.accept(1, kT0 + 2ms);
+  EXPECT_TRUE(f.fresh(1, kT0 + 3ms, 1000ms));
+}
+
+TEST(InputFreshness, RejectedSamplesAreCountedUntilOneIsAccepted) {
+  InputFreshness f;
+  f.reject("WaveEstimate.wavelength_m not finite");
+  f.reject("WaveEstimate.wavelength_m out of range");
+  InputState s = f.state("WaveEstimate", 0, kT0, 1000ms);
+  EXPECT_FALSE(s.fresh);
+  EXPECT_FALSE(s.ever_accepted);
+  EXPECT_EQ(s.rejected_since_accepted, 2u);
+  EXPECT_EQ(s.last_rejection, "WaveEstimate.wavelength_m out of range");
+  f.accept(0, kT0);
+  s = f.state("WaveEstimate", 0, kT0 + 10ms, 1000ms);
+  EXPECT_TRUE(s.fresh);
+  EXPECT_TRUE(s.ever_accepted);
+  EXPECT_EQ(s.rejected_since_accepted, 0u);
+  // Rejected ones after it do not keep it fresh past its age.
+  f.reject("WaveEstimate.wavelength_m not finite");
+  s = f.state("WaveEstimate", 0, kT0 + 1500ms, 1000ms);
+  EXPECT_FALSE(s.fresh);
+  EXPECT_EQ(s.rejected_since_accepted, 1u);
+  EXPECT_EQ(decide_level({Level::kNormal, "ok", WaveUse::kUsable, "", s, InputState{"OwnShipState", true, true, 0, ""}})
+                .reason,
+            "stale input: WaveEstimate (1 sample(s) rejected since the last accepted one; last: "
+            "WaveEstimate.wavelength_m not finite); ok");
+}
+
 }  // namespace
 }  // namespace shipauto::stability
