@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iomanip>
@@ -461,6 +462,17 @@ TEST(Faults, KillEachServiceInTurn) {
       }
       if (restored_at) break;
       std::this_thread::sleep_for(20ms);
+    }
+    if (!restored_at) {
+      // Seen once in ~16 runs (a loaded machine, the recorder restarted after its SIGKILL): the
+      // new process wrote no line at all in 60 s. Where it waits, and what /dev/shm holds, for
+      // the next look at it.
+      const std::string pid = std::to_string(procs[name]->pid());
+      std::cout << "FAULT " << name << " (pid " << pid << ") not restored; running: " << procs[name]->running() << "\n";
+      std::system(("gdb -p " + pid +
+                   " -batch -ex 'thread apply all bt' 2>&1 | grep -E '^(Thread|#)' | head -150; ls -la " + kShmDir +
+                   " | head -80")
+                      .c_str());
     }
     ASSERT_TRUE(restored_at.has_value()) << name << ": flow not restored 60 s after the restart\n"
                                          << procs[name]->log();
