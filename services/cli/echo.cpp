@@ -122,11 +122,7 @@ class LiveEcho {
     t.durability =
         transient_local_by_default(o.topic) ? config::Durability::kTransientLocal : config::Durability::kVolatile;
     fdds::DataReaderQos qos = dds::reader_qos(t);
-    // Every key in the constant instance of the raw type (as the recorder does).
-    qos.resource_limits().max_instances = 0;
-    qos.resource_limits().max_samples_per_instance = 0;
-    qos.resource_limits().max_samples = 0;
-    qos.data_sharing().off();
+    recorder::set_raw_history(qos, t.depth);  // every key in the raw type's one instance
     reader_ = participant_.subscriber()->create_datareader(topic, qos, &listener_, fdds::StatusMask::all());
     if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + o.topic);
   }

@@ -63,14 +63,7 @@ class RateProbe {
     // writer's history (old samples in one burst) would distort the rate.
     qos.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
     qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
-    qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-    qos.history().depth = 1000;
-    // Every key in the constant instance of the raw type (as the recorder does).
-    qos.resource_limits().max_instances = 0;
-    qos.resource_limits().max_samples_per_instance = 0;
-    qos.resource_limits().max_samples = 0;
-    qos.resource_limits().allocated_samples = 100;
-    qos.data_sharing().off();
+    recorder::set_raw_history(qos, 1000);  // every key in the raw type's one instance
     reader_ = participant_.subscriber()->create_datareader(topic, qos, &listener_, fdds::StatusMask::all());
     if (reader_ == nullptr) throw std::runtime_error("cannot create a reader on " + topic_);
     err << "topic hz: " << topic_ << " (" << w->type_name << ")" << std::endl;

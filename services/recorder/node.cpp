@@ -173,14 +173,7 @@ void RecorderNode::subscribe(const DiscoveredWriter& w) {
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
   qos.reliability().kind = t->reliable ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
   qos.durability().kind = t->transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
-  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = depth;
-  // Unlimited together (docs/FASTDDS_NOTES.md: a bounded max_instances loses samples for good).
-  qos.resource_limits().max_instances = 0;
-  qos.resource_limits().max_samples_per_instance = 0;
-  qos.resource_limits().max_samples = 0;
-  qos.resource_limits().allocated_samples = std::min(depth, 100);
-  qos.data_sharing().off();  // never slow a writer down (docs/ARCHITECTURE.md "QoS")
+  set_raw_history(qos, depth);
   // The key hash inline gives real instance handles; Cyclone ignores readers asking for it.
   qos.expects_inline_qos(inline_key);
 

@@ -3,6 +3,7 @@
 #include <fastdds/rtps/common/InstanceHandle.h>
 
 #include <cstdint>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <string>
 #include <vector>
@@ -35,5 +36,21 @@ class RawType : public eprosima::fastdds::dds::TopicDataType {
   // is replaced by instance.
   bool getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool force_md5) override;
 };
+
+// The history of a reader of RawType: every sample of the raw type has one constant instance
+// (keys are not decoded), so max_instances, max_samples_per_instance and max_samples must be
+// unlimited together (docs/FASTDDS_NOTES.md: a bounded max_instances loses samples for good);
+// KEEP_LAST `depth`, at most 100 samples allocated up front, and no data sharing (never slow a
+// writer down, docs/ARCHITECTURE.md "QoS"). The recorder, `shipauto echo`, `topic hz` and the
+// recorder bench read with it.
+inline void set_raw_history(eprosima::fastdds::dds::DataReaderQos& qos, int depth) {
+  qos.history().kind = eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = depth;
+  qos.resource_limits().max_instances = 0;
+  qos.resource_limits().max_samples_per_instance = 0;
+  qos.resource_limits().max_samples = 0;
+  qos.resource_limits().allocated_samples = depth < 100 ? depth : 100;
+  qos.data_sharing().off();
+}
 
 }  // namespace shipauto::recorder

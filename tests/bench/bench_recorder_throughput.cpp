@@ -228,13 +228,7 @@ int null_reader_main(const std::string& dds_file) {
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
   qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
-  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 1000;
-  qos.resource_limits().max_instances = 0;
-  qos.resource_limits().max_samples_per_instance = 0;
-  qos.resource_limits().max_samples = 0;
-  qos.resource_limits().allocated_samples = 100;
-  qos.data_sharing().off();
+  recorder::set_raw_history(qos, 1000);
   NullListener listener;
   fdds::DataReader* reader =
       participant.subscriber()->create_datareader(topic, qos, &listener, fdds::StatusMask::all());
