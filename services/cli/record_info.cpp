@@ -18,6 +18,7 @@ double TopicInfo::rate_hz() const {
 
 Result<RecordingInfo> read_recording_info(const std::string& file) {
   std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) return Error{file + ": is a directory, not a recording file"};
   if (!std::filesystem::is_regular_file(file, ec)) return Error{file + ": no such recording file"};
   sqlite3* db = nullptr;
   if (sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {

@@ -62,6 +62,7 @@ RecordedQos parse_recorded_qos(const std::string& qos_text) {
 
 RecordingReader::RecordingReader(const std::string& file) : file_(file) {
   std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw RecordingError(file + ": is a directory, not a recording file");
   if (!std::filesystem::is_regular_file(file, ec)) throw RecordingError(file + ": no such recording file");
   try {
     db_ = sqlite::Database(file, SQLITE_OPEN_READONLY);

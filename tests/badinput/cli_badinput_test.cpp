@@ -299,7 +299,7 @@ std::vector<Case> cases() {
   // record-info
   c.push_back({"RecordInfoNoFile", {sa, "record-info"}, {"file is required"}});
   c.push_back({"RecordInfoMissingFile", {sa, "record-info", "$T/missing.db"}, {"$T/missing.db", "no such"}});
-  c.push_back({"RecordInfoDirectory", {sa, "record-info", "$T/dir.db"}, {"$T/dir.db"}});
+  c.push_back({"RecordInfoDirectory", {sa, "record-info", "$T/dir.db"}, {"$T/dir.db", "is a directory"}});
   c.push_back(
       {"RecordInfoGarbage", {sa, "record-info", "$T/garbage.bin"}, {"$T/garbage.bin", "not a shipauto recording"}});
   c.push_back({"RecordInfoTextFile", {sa, "record-info", "$T/text.db"}, {"$T/text.db", "not a shipauto recording"}});
@@ -526,7 +526,7 @@ std::vector<Case> cases() {
   // replay (valid arguments would replay: only bad ones here)
   c.push_back({"ReplayNoFile", {sa, "replay"}, {"file is required"}});
   c.push_back({"ReplayMissingFile", {sa, "replay", "$T/missing.db"}, {"$T/missing.db", "no such"}});
-  c.push_back({"ReplayDirectory", {sa, "replay", "$T/dir.db"}, {"$T/dir.db"}});
+  c.push_back({"ReplayDirectory", {sa, "replay", "$T/dir.db"}, {"$T/dir.db", "is a directory"}});
   c.push_back({"ReplayGarbage", {sa, "replay", "$T/garbage.bin"}, {"$T/garbage.bin", "not a shipauto recording"}});
   c.push_back({"ReplayOtherDatabase", {sa, "replay", "$T/other.db"}, {"$T/other.db", "not a shipauto recording"}});
   c.push_back({"ReplayUnreadable", {sa, "replay", "$T/noread.yaml"}, {"$T/noread.yaml"}, true});
@@ -561,7 +561,10 @@ std::vector<Case> cases() {
   c.push_back({"EchoFromGarbage",
                {sa, "echo", "--from", "$T/garbage.bin", "StabilityStatus"},
                {"$T/garbage.bin", "not a shipauto recording"}});
-  c.push_back({"EchoFromDirectory", {sa, "echo", "--from", "$T/dir.db", "StabilityStatus"}, {"$T/dir.db"}});
+  c.push_back(
+      {"EchoFromDirectory", {sa, "echo", "--from", "$T/dir.db", "StabilityStatus"}, {"$T/dir.db", "is a directory"}});
+  c.push_back(
+      {"EchoRecordingDirectory", {sa, "echo", "$T/dir.db", "StabilityStatus"}, {"$T/dir.db", "is a directory"}});
   c.push_back({"EchoFromUnknownTopic",
                {sa, "echo", "--from", "$T/recording.db", "Weather"},
                {"no topic Weather in $T/recording.db", "StabilityStatus"}});
