@@ -1,6 +1,6 @@
 # Fault tests (issue 8, ctest label `fault`): SIGKILL of each service in a running pipeline
 # and its restart, SIGSTOP past the systemd watchdog, restart storms. Real processes on their
-# own domains (211-217); every case runs alone (RUN_SERIAL) because it measures times.
+# own domains (211-219); every case runs alone (RUN_SERIAL) because it measures times.
 find_program(SHIPAUTO_FAULT_FASTDDS fastdds PATHS /usr/bin NO_CACHE)
 if(NOT SHIPAUTO_FAULT_FASTDDS)
   set(SHIPAUTO_FAULT_FASTDDS /usr/bin/fastdds)
@@ -24,3 +24,6 @@ gtest_discover_tests(fault_test TEST_FILTER "EveryService/RestartStorm.*" TEST_L
                      PROPERTIES LABELS fault TIMEOUT 120 RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30)
 gtest_discover_tests(fault_test TEST_FILTER "Faults.ABrokenShmPortFileDoesNotHangStartUp" TEST_LIST fault_port_tests
                      PROPERTIES LABELS fault TIMEOUT 120 RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(fault_test TEST_FILTER "Faults.AFrozenThenKilledReaderGetsItsInputsAgainAfterItsRestart"
+                     TEST_LIST fault_frozen_tests PROPERTIES LABELS fault TIMEOUT 180 RUN_SERIAL TRUE
+                     DISCOVERY_TIMEOUT 30)
