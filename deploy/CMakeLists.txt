@@ -17,11 +17,7 @@ set(SHIPAUTO_SYSUSERS_DIR "lib/sysusers.d" CACHE STRING
     "sysusers.d directory, relative to the install prefix or absolute")
 set(SHIPAUTO_CONFIG_INSTALL_DIR "/etc/shipauto" CACHE PATH
     "where the services' configuration files are installed and read by the unit files")
-# Fast DDS's tools come from its package, not from our prefix.
-find_program(SHIPAUTO_FASTDDS_TOOL fastdds PATHS /usr/bin NO_CACHE)
-if(NOT SHIPAUTO_FASTDDS_TOOL)
-  set(SHIPAUTO_FASTDDS_TOOL /usr/bin/fastdds)
-endif()
+# Fast DDS's discovery server comes from its package, not from our prefix.
 find_program(SHIPAUTO_FAST_DISCOVERY_SERVER fast-discovery-server PATHS /usr/bin NO_CACHE)
 if(NOT SHIPAUTO_FAST_DISCOVERY_SERVER)
   set(SHIPAUTO_FAST_DISCOVERY_SERVER /usr/bin/fast-discovery-server)
@@ -60,7 +56,6 @@ install(CODE "
   endif()
   cmake_path(NORMAL_PATH SHIPAUTO_BINDIR)
   set(SHIPAUTO_CONFDIR [[${SHIPAUTO_CONFIG_INSTALL_DIR}]])
-  set(SHIPAUTO_FASTDDS [[${SHIPAUTO_FASTDDS_TOOL}]])
   set(SHIPAUTO_FAST_DISCOVERY_SERVER [[${SHIPAUTO_FAST_DISCOVERY_SERVER}]])
   foreach(unit IN ITEMS ${_units})
     configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/systemd/\${unit}.in\" \"${_unit_build_dir}/\${unit}\" @ONLY)

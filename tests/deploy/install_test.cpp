@@ -147,7 +147,8 @@ void expect_service_units(const fs::path& unit_dir, const fs::path& root, const 
     EXPECT_EQ(value(u, "ProtectSystem"), "strict");
     EXPECT_EQ(value(u, "ProtectHome"), "yes");
     EXPECT_EQ(value(u, "PrivateTmp"), "yes");
-    EXPECT_EQ(value(u, "ExecStartPre"), "-/usr/bin/fastdds shm clean");
+    // no `fastdds shm clean`: it would unlink ports the others regenerated (docs/FASTDDS_NOTES.md)
+    EXPECT_EQ(value(u, "ExecStartPre"), "<absent>");
     EXPECT_EQ(value(u, "TimeoutStopSec"), "10s");
     EXPECT_EQ(value(u, "After").rfind("network-online.target", 0), 0u) << value(u, "After");
     EXPECT_EQ(value(u, "Wants"), "network-online.target");

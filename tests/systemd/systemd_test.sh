@@ -92,7 +92,7 @@ wait_every() {  # the same, polling every $1 s (for checks that cost more)
 
 # ------------------------------------------------------------------ rootfs (cached) ----
 # The runtime libraries of the installed programs, as Debian packages, plus systemd and
-# fastdds-tools (`fastdds shm clean` of ExecStartPre, fast-discovery-server).
+# fastdds-tools (fast-discovery-server; `fastdds shm clean` for looking at /dev/shm by hand).
 runtime_packages() {
   local libs lib pkgs=""
   libs=$(ldd "$BUILD"/bin/shipauto "$BUILD"/bin/shipauto-* | awk '/=> \// { print $3 }' | sort -u)
