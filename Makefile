@@ -29,11 +29,11 @@ build: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
 test: build
-	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS) -LE "bench|soak|fuzz|systemd"
+	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS) -LE "bench|soak|fuzz"
 
 # The units under a real systemd in a booted Debian 12 container (tests/systemd, as root;
-# deploy/README.md "Tests"). Not in `make test` yet: its watchdog check fails on a Fast DDS
-# SHM problem (a service restarted after a watchdog kill is not matched again over SHM).
+# deploy/README.md "Tests"), alone and verbose. `make test` runs it too (RUN_SERIAL: alone,
+# after or between the others).
 systemd-test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -L systemd -V
 

@@ -13,4 +13,5 @@ add_test(NAME systemd_boot
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_test.sh --build ${CMAKE_BINARY_DIR}
                  --probe $<TARGET_FILE:shipauto_systemd_probe> --cyclone $<TARGET_FILE:shipauto_cyclone_interop>)
 # 77: not root, or no systemd-nspawn/mmdebstrap (the script says which).
-set_tests_properties(systemd_boot PROPERTIES LABELS systemd TIMEOUT 600 SKIP_RETURN_CODE 77)
+# RUN_SERIAL: it checks start-up and stop times, so no other test shares the cores with it.
+set_tests_properties(systemd_boot PROPERTIES LABELS systemd TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
