@@ -170,7 +170,14 @@ int topic_hz_command(const TopicHzOptions& o, std::ostream& out, std::ostream& e
   };
   handlers.tick_period = std::chrono::milliseconds(100);
   loop.run(handlers, notifier);
-  return loop.failed() ? runtime::kExitRuntimeFailure : runtime::kExitOk;
+  if (loop.failed()) return runtime::kExitRuntimeFailure;
+  // --duration ran out with nothing measured: a script asking for a rate gets a failure.
+  if (o.duration_s > 0 && loop.stop_reason() == "duration reached" && probe->window().samples() == 0) {
+    err << "topic hz: no sample of " << o.topic << " on domain " << o.domain_id << " in " << o.duration_s << " s ("
+        << (probe->subscribe(err) ? "a writer was found, but it sent nothing" : "no writer of it") << ")" << std::endl;
+    return runtime::kExitRuntimeFailure;
+  }
+  return runtime::kExitOk;
 }
 
 void add_topic_command(CLI::App& app, Action& action) {

@@ -182,6 +182,15 @@ TEST(TopicHz, RateCloseToTheConfiguredOneAndStopsOnSigterm) {
   EXPECT_EQ(*code, 0) << hz.log();
 }
 
+TEST(TopicHz, NoSampleWithinTheDurationIsExit1) {
+  const std::string dir = make_temp_dir("topic-hz-none");
+  std::string output;
+  EXPECT_EQ(run_cli({"topic", "hz", "OwnShipState", "--domain", "183", "--duration", "1"}, dir + "/a.log", &output), 1);
+  EXPECT_NE(output.find("topic hz: no sample of OwnShipState on domain 183 in 1 s (no writer of it)"),
+            std::string::npos)
+      << output;
+}
+
 TEST(TopicHz, BadArgumentsAreExit2NamingTheProblem) {
   const std::string dir = make_temp_dir("topic-hz-args");
   std::string output;
