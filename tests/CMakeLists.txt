@@ -117,3 +117,6 @@ target_compile_definitions(bench_latency PRIVATE SHIPAUTO_SOURCE_DIR="${CMAKE_SO
                            SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(bench_latency shipauto-wave-estimator shipauto-stability-monitor shipauto-return-planner)
 set_tests_properties(bench_latency PROPERTIES TIMEOUT 1800)
+
+# NMEA 0183 / IEC 61162 core and the sensor bridge (issue 16).
+shipauto_test(nmea_test unit SOURCES unit/nmea/nmea_test.cpp LIBS shipauto_nmea)
