@@ -120,3 +120,5 @@ set_tests_properties(bench_latency PROPERTIES TIMEOUT 1800)
 
 # NMEA 0183 / IEC 61162 core and the sensor bridge (issue 16).
 shipauto_test(nmea_test unit SOURCES unit/nmea/nmea_test.cpp LIBS shipauto_nmea)
+add_executable(make_nmea_scenario support/make_nmea_scenario.cpp)
+target_link_libraries(make_nmea_scenario PRIVATE shipauto_nmea shipauto_warnings)

@@ -41,6 +41,12 @@ class Writer {
     return ok;
   }
 
+  // Disposes the sample's instance (its key fields): readers see NOT_ALIVE_DISPOSED.
+  bool dispose(const Sample& key_sample) {
+    return writer_->dispose(const_cast<Sample*>(&key_sample), fdds::HANDLE_NIL) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
+
   // Reliable writers: blocks until every matched reader has acknowledged every sample written,
   // or `timeout` passes (false). Tests wait on it instead of sleeping after a burst.
   [[nodiscard]] bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {

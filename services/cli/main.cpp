@@ -11,6 +11,7 @@
 #include "services/cli/export_csv.hpp"
 #include "services/cli/figures.hpp"
 #include "services/cli/launch.hpp"
+#include "services/cli/nmea_check.hpp"
 #include "services/cli/record_info.hpp"
 #include "services/cli/replay.hpp"
 #include "services/cli/topic.hpp"
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   cli::add_calc_guidance_command(*calc, action);
   cli::add_calc_gz_command(*calc, action);
   cli::add_figures_command(app, action);
+  cli::add_nmea_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,10 @@
+shipauto_core_library(sensor_bridge_core core/plane.cpp core/own_ship.cpp core/targets.cpp)
+target_link_libraries(sensor_bridge_core PUBLIC shipauto_nmea)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBGPS REQUIRED IMPORTED_TARGET libgps)
+
+add_library(sensor_bridge_lib STATIC config.cpp inputs.cpp node.cpp)
+target_link_libraries(sensor_bridge_lib PUBLIC sensor_bridge_core shipauto_config shipauto_dds shipauto_runtime
+                      shipauto_idl PkgConfig::LIBGPS PRIVATE shipauto_warnings)
+shipauto_service(shipauto-sensor-bridge sensor_bridge_lib)

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "common/config/common_sections.hpp"
+#include "services/sensor_bridge/core/own_ship.hpp"
+#include "services/sensor_bridge/core/plane.hpp"
+#include "services/sensor_bridge/core/targets.hpp"
+
+namespace shipauto::sensor_bridge {
+
+struct GpsdSettings {
+  bool enabled = true;
+  std::string host = "127.0.0.1";
+  int port = 2947;
+  double reconnect_min_s = 0.5;  // first wait after a lost or refused connection, doubled up to max
+  double reconnect_max_s = 8.0;
+};
+
+struct UdpSettings {
+  bool enabled = false;
+  std::string address = "0.0.0.0";  // IPv4 address to bind
+  int port = 10110;
+};
+
+struct SensorBridgeConfig {
+  config::CommonSettings common;
+  config::TopicSettings own_ship_topic, target_topic;
+
+  std::string vessel_id = "own";
+  double draft_m = 4.0;            // OwnShipState.draft_m: the loading's mean draft (no sensor gives it)
+  double publish_rate_hz = 5.0;    // OwnShipState, when every configured quantity is fresh
+  std::optional<GeoPoint> origin;  // absent: the first good fix
+  GpsdSettings gpsd;
+  UdpSettings udp;
+  std::array<QuantityRule, kQuantityCount> quantities;
+  double target_timeout_s = 360.0;  // unheard this long: disposed
+  std::optional<std::uint32_t> own_mmsi;
+  MissingRateOfTurn missing_rate_of_turn = MissingRateOfTurn::kWithhold;
+};
+
+// Reads and validates a sensor-bridge file; throws config::ConfigError with every problem.
+SensorBridgeConfig load_sensor_bridge_config(const std::string& path);
+
+}  // namespace shipauto::sensor_bridge

@@ -1,0 +1,245 @@
+#include "services/sensor_bridge/inputs.hpp"
+
+#include <arpa/inet.h>
+#include <gps.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <spdlog/spdlog.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "common/nmea/sentence.hpp"
+
+namespace shipauto::sensor_bridge {
+
+std::int64_t monotonic_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+void InputQueue::push(Input in) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (queue_.size() >= capacity_) {
+      queue_.pop_front();
+      ++dropped_;
+    }
+    queue_.push_back(std::move(in));
+  }
+  wake_();
+}
+
+std::vector<Input> InputQueue::take() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<Input> out(std::make_move_iterator(queue_.begin()), std::make_move_iterator(queue_.end()));
+  queue_.clear();
+  return out;
+}
+
+namespace {
+
+std::optional<double> finite(double v) { return std::isfinite(v) ? std::optional<double>(v) : std::nullopt; }
+
+std::optional<std::string> text(const char* s) {
+  std::string t(s);
+  while (!t.empty() && (t.back() == ' ' || t.back() == '@')) t.pop_back();
+  if (t.empty()) return std::nullopt;
+  return t;
+}
+
+// gpsd's unscaled AIS values -> shipauto's (not available -> nullopt).
+template <typename T>
+void fill_motion(nmea::ais::Position& p, const T& m) {
+  if (m.speed != AIS_SPEED_NOT_AVAILABLE) p.sog_kn = m.speed / 10.0;
+  if (m.lon != AIS_LON_NOT_AVAILABLE) p.lon_deg = m.lon / AIS_LATLON_DIV;
+  if (m.lat != AIS_LAT_NOT_AVAILABLE) p.lat_deg = m.lat / AIS_LATLON_DIV;
+  if (m.course != AIS_COURSE_NOT_AVAILABLE) p.cog_deg = m.course / 10.0;
+  if (m.heading != AIS_HEADING_NOT_AVAILABLE) p.heading_deg = static_cast<int>(m.heading);
+}
+
+AisInput from_gpsd(const struct ais_t& a) {
+  using nmea::ais::Position;
+  using nmea::ais::StaticData;
+  const int type = static_cast<int>(a.type);
+  if (type == 1 || type == 2 || type == 3) {
+    Position p;
+    p.type = type;
+    p.mmsi = a.mmsi;
+    p.nav_status = static_cast<int>(a.type1.status);
+    fill_motion(p, a.type1);
+    const int turn = a.type1.turn;
+    if (turn != AIS_TURN_NOT_AVAILABLE && std::abs(turn) < 127) {
+      p.rot_dpm = std::copysign(std::pow(std::abs(turn) / 4.733, 2.0), turn);
+    }
+    return {p};
+  }
+  if (type == 18 || type == 19) {
+    Position p;
+    p.type = type;
+    p.mmsi = a.mmsi;
+    if (type == 18) {
+      fill_motion(p, a.type18);
+    } else {
+      fill_motion(p, a.type19);
+      p.name = text(a.type19.shipname);
+    }
+    return {p};
+  }
+  if (type == 5) {
+    StaticData s;
+    s.type = 5;
+    s.mmsi = a.mmsi;
+    s.name = text(a.type5.shipname);
+    s.callsign = text(a.type5.callsign);
+    return {s};
+  }
+  if (type == 24) {
+    StaticData s;
+    s.type = 24;
+    s.mmsi = a.mmsi;
+    s.name = text(a.type24.shipname);
+    s.callsign = text(a.type24.callsign);
+    return {s};
+  }
+  return {nmea::ais::Other{type, a.mmsi}};
+}
+
+}  // namespace
+
+GpsdClient::GpsdClient(const GpsdSettings& settings, InputQueue& queue)
+    : settings_(settings), queue_(queue), thread_([this] { run(); }) {}
+
+GpsdClient::~GpsdClient() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  thread_.join();
+}
+
+bool GpsdClient::wait_or_stop(double seconds) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return cv_.wait_for(lock, std::chrono::duration<double>(seconds), [this] { return stop_.load(); });
+}
+
+void GpsdClient::run() {
+  const std::string port = std::to_string(settings_.port);
+  double backoff = settings_.reconnect_min_s;
+  std::string last_error;
+  while (!stop_) {
+    struct gps_data_t data;
+    std::memset(&data, 0, sizeof data);
+    if (gps_open(settings_.host.c_str(), port.c_str(), &data) != 0) {
+      const std::string error =
+          std::string("cannot connect to gpsd at ") + settings_.host + ":" + port + ": " + gps_errstr(errno);
+      if (error != last_error)
+        spdlog::warn("{}; retrying every {}..{} s", error, settings_.reconnect_min_s, settings_.reconnect_max_s);
+      last_error = error;
+      if (wait_or_stop(backoff)) break;
+      backoff = std::min(backoff * 2.0, settings_.reconnect_max_s);
+      continue;
+    }
+    gps_stream(&data, WATCH_ENABLE | WATCH_JSON | WATCH_NMEA, nullptr);
+    connected_ = true;
+    ++connects_;
+    last_error.clear();
+    spdlog::info("connected to gpsd at {}:{}", settings_.host, port);
+    queue_.push(Input{Source::kGpsd, monotonic_ns(), ConnectionInput{true, settings_.host + ":" + port}});
+    bool good = false;  // a report arrived on this connection: the back-off starts again from its minimum
+    std::string reason = "closed";
+    while (!stop_) {
+      if (!gps_waiting(&data, 200000)) continue;
+      char buf[8192];  // one JSON report or sentence (gpsd caps its responses at 4096 bytes)
+      buf[0] = '\0';
+      data.set = 0;
+      const int n = gps_read(&data, buf, sizeof buf - 1);
+      if (n < 0) {
+        reason = std::string("read failed: ") + gps_errstr(errno);
+        break;
+      }
+      if (n == 0) continue;
+      buf[sizeof buf - 1] = '\0';
+      const std::int64_t now = monotonic_ns();
+      good = true;
+      std::string line(buf);
+      while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+      if (line.empty()) continue;
+      if (line[0] == '$' || line[0] == '!') {
+        queue_.push(Input{Source::kGpsd, now, LineInput{line}});
+      } else if (line.rfind("{\"class\":\"TPV\"", 0) == 0) {
+        TpvInput t;
+        t.mode = data.fix.mode;
+        if (data.set & TIME_SET) {
+          t.time_ns = static_cast<std::int64_t>(data.fix.time.tv_sec) * 1000000000LL + data.fix.time.tv_nsec;
+        }
+        if (data.set & LATLON_SET) {
+          t.lat_deg = finite(data.fix.latitude);
+          t.lon_deg = finite(data.fix.longitude);
+        }
+        if (data.set & TRACK_SET) t.track_deg = finite(data.fix.track);
+        if (data.set & SPEED_SET) t.speed_mps = finite(data.fix.speed);
+        queue_.push(Input{Source::kGpsd, now, t});
+      } else if (line.rfind("{\"class\":\"AIS\"", 0) == 0 && (data.set & AIS_SET)) {
+        queue_.push(Input{Source::kGpsd, now, from_gpsd(data.ais)});
+      }
+    }
+    gps_close(&data);
+    connected_ = false;
+    if (stop_) break;
+    spdlog::warn("gpsd connection lost ({}); reconnecting", reason);
+    queue_.push(Input{Source::kGpsd, monotonic_ns(), ConnectionInput{false, reason}});
+    if (good) backoff = settings_.reconnect_min_s;
+    if (wait_or_stop(backoff)) break;
+    backoff = std::min(backoff * 2.0, settings_.reconnect_max_s);
+  }
+}
+
+UdpInput::UdpInput(const UdpSettings& settings, InputQueue& queue) : queue_(queue) {
+  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd_ < 0) throw std::runtime_error(std::string("nmea_udp: socket: ") + std::strerror(errno));
+  const int one = 1;
+  ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<std::uint16_t>(settings.port));
+  ::inet_pton(AF_INET, settings.address.c_str(), &addr.sin_addr);
+  if (::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
+    const std::string error = std::strerror(errno);
+    ::close(fd_);
+    throw std::runtime_error("nmea_udp: cannot bind " + settings.address + ":" + std::to_string(settings.port) + ": " +
+                             error);
+  }
+  socklen_t len = sizeof addr;
+  ::getsockname(fd_, reinterpret_cast<sockaddr*>(&addr), &len);
+  port_ = ntohs(addr.sin_port);
+  thread_ = std::thread([this] { run(); });
+}
+
+UdpInput::~UdpInput() {
+  stop_ = true;
+  thread_.join();
+  ::close(fd_);
+}
+
+void UdpInput::run() {
+  std::vector<char> buf(65536);
+  while (!stop_) {
+    pollfd p{fd_, POLLIN, 0};
+    if (::poll(&p, 1, 200) <= 0) continue;
+    const ssize_t n = ::recv(fd_, buf.data(), buf.size(), 0);
+    if (n <= 0) continue;
+    const std::int64_t now = monotonic_ns();
+    ++datagrams_;
+    const auto d = nmea::split_datagram(std::string_view(buf.data(), static_cast<std::size_t>(n)));
+    if (d.iec_61162_450) ++datagrams_450_;
+    for (const std::string& line : d.lines) queue_.push(Input{Source::kUdp, now, LineInput{line}});
+  }
+}
+
+}  // namespace shipauto::sensor_bridge

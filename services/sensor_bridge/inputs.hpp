@@ -1,0 +1,113 @@
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <variant>
+#include <vector>
+
+#include "common/nmea/ais.hpp"
+#include "services/sensor_bridge/config.hpp"
+#include "services/sensor_bridge/core/own_ship.hpp"
+
+namespace shipauto::sensor_bridge {
+
+// A gpsd TPV report; absent values stay empty (gpsd leaves them out).
+struct TpvInput {
+  int mode = 0;                         // 0 unknown, 1 no fix, 2 2D, 3 3D
+  std::optional<std::int64_t> time_ns;  // GNSS time, UTC
+  std::optional<double> lat_deg, lon_deg, track_deg, speed_mps;
+};
+// An AIS report decoded by gpsd (unscaled values mapped to shipauto's AIS types).
+struct AisInput {
+  std::variant<nmea::ais::Position, nmea::ais::StaticData, nmea::ais::Other> report;
+};
+// A raw sentence: passed on by gpsd (WATCH nmea) or received on the UDP input.
+struct LineInput {
+  std::string line;
+};
+// gpsd connection state changes (for counters and the status line).
+struct ConnectionInput {
+  bool connected = false;
+  std::string detail;
+};
+using InputEvent = std::variant<TpvInput, AisInput, LineInput, ConnectionInput>;
+
+struct Input {
+  Source source;
+  std::int64_t received_ns;  // monotonic
+  InputEvent event;
+};
+
+// Hand-off from the input threads to the loop thread; bounded, dropping the oldest beyond
+// `capacity` (counted), so a stalled loop cannot grow memory without limit.
+class InputQueue {
+ public:
+  explicit InputQueue(std::size_t capacity, std::function<void()> wake) : capacity_(capacity), wake_(std::move(wake)) {}
+  void push(Input in);
+  std::vector<Input> take();
+  std::uint64_t dropped() const { return dropped_.load(); }
+
+ private:
+  std::size_t capacity_;
+  std::function<void()> wake_;
+  std::mutex mutex_;
+  std::deque<Input> queue_;
+  std::atomic<std::uint64_t> dropped_{0};
+};
+
+std::int64_t monotonic_ns();
+
+// A thread that keeps a gpsd connection (libgps, WATCH json + nmea), reconnecting with
+// back-off (reconnect_min_s doubling up to reconnect_max_s); never blocks the loop.
+class GpsdClient {
+ public:
+  GpsdClient(const GpsdSettings& settings, InputQueue& queue);
+  ~GpsdClient();
+  GpsdClient(const GpsdClient&) = delete;
+  GpsdClient& operator=(const GpsdClient&) = delete;
+  bool connected() const { return connected_.load(); }
+  std::uint64_t connects() const { return connects_.load(); }
+
+ private:
+  void run();
+  bool wait_or_stop(double seconds);
+  GpsdSettings settings_;
+  InputQueue& queue_;
+  std::atomic<bool> stop_{false};
+  std::atomic<bool> connected_{false};
+  std::atomic<std::uint64_t> connects_{0};
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::thread thread_;
+};
+
+// A thread reading datagrams of NMEA sentences (plain, or IEC 61162-450 "UdPbC\0") on a UDP
+// port. The socket is bound in the constructor (throws std::runtime_error when it cannot be).
+class UdpInput {
+ public:
+  UdpInput(const UdpSettings& settings, InputQueue& queue);
+  ~UdpInput();
+  UdpInput(const UdpInput&) = delete;
+  UdpInput& operator=(const UdpInput&) = delete;
+  std::uint64_t datagrams() const { return datagrams_.load(); }
+  std::uint64_t datagrams_450() const { return datagrams_450_.load(); }
+  int port() const { return port_; }
+
+ private:
+  void run();
+  InputQueue& queue_;
+  int fd_ = -1;
+  int port_ = 0;
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> datagrams_{0}, datagrams_450_{0};
+  std::thread thread_;
+};
+
+}  // namespace shipauto::sensor_bridge

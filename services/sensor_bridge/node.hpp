@@ -1,0 +1,75 @@
+#pragma once
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/writer.hpp"
+#include "common/nmea/ais.hpp"
+#include "common/nmea/messages.hpp"
+#include "common/runtime/run_loop.hpp"
+#include "common/runtime/service_node.hpp"
+#include "services/sensor_bridge/config.hpp"
+#include "services/sensor_bridge/core/own_ship.hpp"
+#include "services/sensor_bridge/core/plane.hpp"
+#include "services/sensor_bridge/core/targets.hpp"
+#include "services/sensor_bridge/inputs.hpp"
+#include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/TargetTrackPubSubTypes.h"
+
+namespace shipauto::sensor_bridge {
+
+// gpsd and the UDP NMEA input -> OwnShipState (when every configured quantity is fresh)
+// and TargetTrack per AIS MMSI (disposed when unheard for targets.timeout_s).
+class SensorBridgeNode : public runtime::ServiceNode {
+ public:
+  SensorBridgeNode(const SensorBridgeConfig& config, runtime::RunLoop& loop);
+  ~SensorBridgeNode() override;
+
+  void on_wake() override;
+  void on_tick() override;
+  std::chrono::nanoseconds tick_period() const override;
+  std::string status() const override;
+
+ private:
+  void process(const Input& in);
+  void on_tpv(const TpvInput& t, std::int64_t now);
+  void on_ais(const nmea::ais::Report& r, bool own, Source source, std::int64_t now);
+  void on_line(const std::string& line, Source source, std::int64_t now);
+  void on_message(const nmea::Message& m, Source source, std::int64_t now);
+  void reject(const std::string& reason, const std::string& detail);
+  void reject(const nmea::Problem& p) { reject(nmea::reason_name(p.reason), p.detail); }
+  bool ensure_plane(double lat_deg, double lon_deg);
+  void publish_own_ship(std::int64_t now);
+
+  SensorBridgeConfig config_;
+  dds::Participant participant_;
+  dds::Writer<shipauto::OwnShipStatePubSubType> own_writer_;
+  dds::Writer<shipauto::TargetTrackPubSubType> target_writer_;
+  InputQueue queue_;
+  std::optional<LocalPlane> plane_;
+  OwnShipFusion fusion_;
+  TargetTable targets_;
+  nmea::ais::Assembler udp_ais_, gpsd_vdo_;
+  MonotonicTime gpsd_time_{0}, udp_time_{0};
+
+  // Counters for the status line.
+  std::map<std::string, long long> sentences_;  // per "source:TYPE"
+  std::map<std::string, long long> rejects_;    // per reason
+  std::map<std::string, std::string> first_reject_;
+  long long tpv_ = 0, ais_ = 0, own_ais_ = 0;
+  long long own_published_ = 0, own_withheld_ = 0;
+  long long targets_published_ = 0, targets_disposed_ = 0, targets_incomplete_ = 0;
+  long long gpsd_connects_ = 0, gpsd_disconnects_ = 0;
+  std::string last_stale_;  // names of the stale quantities at the last tick
+  std::string stale_text_;  // with their sources' ages
+
+  // Last: the threads push into queue_ and are joined first on destruction.
+  std::unique_ptr<UdpInput> udp_;
+  std::unique_ptr<GpsdClient> gpsd_;
+};
+
+}  // namespace shipauto::sensor_bridge
