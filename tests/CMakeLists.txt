@@ -122,3 +122,5 @@ set_tests_properties(bench_latency PROPERTIES TIMEOUT 1800)
 shipauto_test(nmea_test unit SOURCES unit/nmea/nmea_test.cpp LIBS shipauto_nmea)
 add_executable(make_nmea_scenario support/make_nmea_scenario.cpp)
 target_link_libraries(make_nmea_scenario PRIVATE shipauto_nmea shipauto_warnings)
+shipauto_test(sensor_bridge_core_test unit SOURCES unit/sensor_bridge/core_test.cpp support/geodesic_oracle.cpp
+              LIBS sensor_bridge_core)

@@ -1,0 +1,142 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "services/sensor_bridge/core/own_ship.hpp"
+#include "services/sensor_bridge/core/plane.hpp"
+#include "services/sensor_bridge/core/targets.hpp"
+#include "tests/support/geodesic_oracle.hpp"
+
+namespace shipauto::sensor_bridge {
+namespace {
+
+// Measured here: 0.0005 m at 5 km, 0.004 m at 10 km, 0.033 m at 20 km, 0.52 m at 50 km, at
+// every latitude tried: the orthographic shortening d^3 / (6 R^2).
+// The plane's point against the geodesic's polar coordinates (distance, azimuth) from the
+// origin: the largest difference over a ring of bearings at `range_m`.
+double worst_error_m(GeoPoint origin, double range_m) {
+  const LocalPlane plane(origin);
+  double worst = 0;
+  for (int k = 0; k < 36; ++k) {
+    const double brg = k * 10.0 * M_PI / 180.0;
+    // A point about range_m away (spherical step; the oracle measures where it really is).
+    const double dlat = range_m * std::cos(brg) / 111132.0;
+    const double dlon = range_m * std::sin(brg) / (111320.0 * std::cos(origin.lat_deg * M_PI / 180.0));
+    const GeoPoint p{origin.lat_deg + dlat, origin.lon_deg + dlon};
+    double s = 0, az = 0;
+    EXPECT_TRUE(test::vincenty_inverse(origin.lat_deg, origin.lon_deg, p.lat_deg, p.lon_deg, s, az));
+    const PlanePoint q = plane.to_plane(p);
+    const double ex = s * std::sin(az * M_PI / 180.0), ey = s * std::cos(az * M_PI / 180.0);
+    worst = std::max(worst, std::hypot(q.x_m - ex, q.y_m - ey));
+  }
+  return worst;
+}
+
+TEST(LocalPlane, AgreesWithVincentyOverThePlanesExtent) {
+  for (GeoPoint origin : {GeoPoint{54.0, 10.0}, GeoPoint{0.0, -30.0}, GeoPoint{-33.9, 151.2}, GeoPoint{70.5, 20.0}}) {
+    EXPECT_LT(worst_error_m(origin, 1000), 0.001) << origin.lat_deg;
+    EXPECT_LT(worst_error_m(origin, 10000), 0.01) << origin.lat_deg;
+    EXPECT_LT(worst_error_m(origin, 20000), 0.05) << origin.lat_deg;
+    EXPECT_LT(worst_error_m(origin, 50000), 0.6) << origin.lat_deg;
+  }
+  const LocalPlane plane(GeoPoint{54.0, 10.0});
+  const PlanePoint o = plane.to_plane(GeoPoint{54.0, 10.0});
+  EXPECT_NEAR(o.x_m, 0.0, 1e-6);
+  EXPECT_NEAR(o.y_m, 0.0, 1e-6);
+  EXPECT_GT(plane.to_plane(GeoPoint{54.0, 10.01}).x_m, 0.0);  // east is +x
+  EXPECT_GT(plane.to_plane(GeoPoint{54.01, 10.0}).y_m, 0.0);  // north is +y
+}
+
+std::array<QuantityRule, kQuantityCount> rules() {
+  std::array<QuantityRule, kQuantityCount> r;
+  for (auto& q : r) q = QuantityRule{{Source::kGpsd}, 2.0};
+  r[static_cast<int>(Quantity::kHeading)] = QuantityRule{{Source::kUdp, Source::kGpsd}, 1.0};
+  return r;
+}
+
+constexpr std::int64_t kS = 1000000000LL;
+
+TEST(OwnShipFusion, PriorityFreshnessAndNoDefault) {
+  OwnShipFusion f(rules());
+  EXPECT_FALSE(f.select(Quantity::kHeading, 0).has_value());
+  EXPECT_TRUE(f.update(Quantity::kHeading, Source::kGpsd, 40.0, 0, 0));
+  EXPECT_EQ(f.select(Quantity::kHeading, 0)->a, 40.0);
+  EXPECT_TRUE(f.update(Quantity::kHeading, Source::kUdp, 41.0, 0, kS / 2));
+  auto h = f.select(Quantity::kHeading, kS / 2);
+  EXPECT_EQ(h->a, 41.0);  // udp first
+  EXPECT_EQ(h->source, Source::kUdp);
+  EXPECT_TRUE(f.update(Quantity::kHeading, Source::kGpsd, 42.0, 0, 2 * kS));
+  h = f.select(Quantity::kHeading, 2 * kS);  // udp now 1.5 s old > 1 s: gpsd
+  EXPECT_EQ(h->a, 42.0);
+  EXPECT_EQ(h->source, Source::kGpsd);
+  EXPECT_FALSE(f.select(Quantity::kHeading, 4 * kS).has_value());    // both stale: missing, not the last value
+  EXPECT_FALSE(f.update(Quantity::kHeel, Source::kUdp, 3.0, 0, 0));  // heel has no udp source
+  const auto stale = f.stale(4 * kS);
+  bool named = false;
+  for (const auto& s : stale) named = named || s.rfind("heading (udp 3.5 s, gpsd 2.0 s)", 0) == 0;
+  EXPECT_TRUE(named) << (stale.empty() ? "" : stale.front());
+}
+
+TEST(MonotonicTime, RejectsStepsBackThenResyncs) {
+  MonotonicTime m(0, 3);
+  EXPECT_TRUE(m.accept(10));
+  EXPECT_TRUE(m.accept(11));
+  EXPECT_FALSE(m.accept(5));
+  EXPECT_TRUE(m.accept(12));  // compared with 11, not with the rejected 5
+  EXPECT_FALSE(m.accept(1));
+  EXPECT_FALSE(m.accept(2));
+  EXPECT_TRUE(m.accept(3));  // third step back in a row: a restarted source
+  EXPECT_TRUE(m.accept(4));
+}
+
+nmea::ais::Position report(std::uint32_t mmsi, double lat, double lon) {
+  nmea::ais::Position p;
+  p.type = 1;
+  p.mmsi = mmsi;
+  p.lat_deg = lat;
+  p.lon_deg = lon;
+  p.sog_kn = 10.0;
+  p.cog_deg = 90.0;
+  p.rot_dpm = 6.0;
+  return p;
+}
+
+TEST(TargetTable, OwnShipNotAvailableExpiry) {
+  const LocalPlane plane(GeoPoint{54.0, 10.0});
+  TargetTable t(std::nullopt, MissingRateOfTurn::kWithhold);
+  auto own = t.position(report(211000001, 54.0, 10.0), true, plane, 0);
+  EXPECT_FALSE(own.ok());
+  EXPECT_EQ(t.own_mmsi().value(), 211000001u);
+  EXPECT_FALSE(t.position(report(211000001, 54.0, 10.0), false, plane, 0).ok());  // own MMSI on VDM too
+  auto a = t.position(report(244000001, 54.01, 10.0), false, plane, 0);
+  ASSERT_TRUE(a.ok());
+  EXPECT_NEAR(a.value()->sog_mps.value(), 10.0 * 1852 / 3600, 1e-12);
+  EXPECT_NEAR(a.value()->rot_dps.value(), 0.1, 1e-12);
+  EXPECT_FALSE(t.incomplete(*a.value()).has_value());
+  auto na = report(244000002, 54.0, 10.0);
+  na.lat_deg.reset();
+  auto r = t.position(na, false, plane, 0);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.problem().reason, nmea::Reason::kNotAvailable);
+  auto no_rot = report(244000003, 54.0, 10.01);
+  no_rot.rot_dpm.reset();
+  no_rot.sog_kn = 102.2;  // "102.2 kn or more": no speed
+  auto b = t.position(no_rot, false, plane, 0);
+  ASSERT_TRUE(b.ok());
+  auto missing = t.incomplete(*b.value());
+  ASSERT_TRUE(missing.has_value());
+  EXPECT_NE(missing->detail.find("speed rate_of_turn"), std::string::npos) << missing->detail;
+  EXPECT_EQ(t.targets().size(), 2u);
+  (void)t.position(report(244000001, 54.01, 10.0), false, plane, 5 * kS);
+  const auto gone = t.expire(7 * kS, 6.0);  // 244000003 heard at 0, 7 s ago; 244000001 at 5 s
+  ASSERT_EQ(gone.size(), 1u);
+  EXPECT_EQ(gone[0], 244000003u);
+  TargetTable straight(211000001, MissingRateOfTurn::kStraight);
+  no_rot.sog_kn = 5.0;
+  auto c = straight.position(no_rot, false, plane, 0);
+  ASSERT_TRUE(c.ok());
+  EXPECT_FALSE(straight.incomplete(*c.value()).has_value());
+}
+
+}  // namespace
+}  // namespace shipauto::sensor_bridge
