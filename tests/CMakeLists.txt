@@ -124,3 +124,6 @@ add_executable(make_nmea_scenario support/make_nmea_scenario.cpp)
 target_link_libraries(make_nmea_scenario PRIVATE shipauto_nmea shipauto_warnings)
 shipauto_test(sensor_bridge_core_test unit SOURCES unit/sensor_bridge/core_test.cpp support/geodesic_oracle.cpp
               LIBS sensor_bridge_core)
+shipauto_test(sensor_bridge_test integration SOURCES integration/sensor_bridge_test.cpp integration/process.cpp
+              support/geodesic_oracle.cpp LIBS shipauto_nmea shipauto_dds shipauto_idl TIMEOUT 300)
+add_dependencies(sensor_bridge_test shipauto-sensor-bridge)

@@ -56,6 +56,24 @@ class Reader {
     return n;
   }
 
+  // As take(on_sample), and calls on_not_alive(const fdds::SampleInfo&) for every
+  // instance-state notification (disposed, or no writers left); its instance_handle is the one
+  // of that instance's samples (Fast DDS 2.9.1 does not support get_key_value()).
+  template <typename F, typename G>
+  std::size_t take(F&& on_sample, G&& on_not_alive) {
+    std::size_t n = 0;
+    fdds::SampleInfo info;
+    while (reader_->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) {
+        on_not_alive(static_cast<const fdds::SampleInfo&>(info));
+        continue;
+      }
+      on_sample(static_cast<const Sample&>(sample_), info);
+      ++n;
+    }
+    return n;
+  }
+
   const ReaderCounters& counters() const { return listener_.counters(); }
   const std::string& topic_name() const { return name_; }
 

@@ -160,7 +160,7 @@ void GpsdClient::run() {
       data.set = 0;
       const int n = gps_read(&data, buf, sizeof buf - 1);
       if (n < 0) {
-        reason = std::string("read failed: ") + gps_errstr(errno);
+        reason = "gpsd closed the connection or the read failed";
         break;
       }
       if (n == 0) continue;

@@ -1,0 +1,443 @@
+// shipauto-sensor-bridge against a real gpsd 3.22 run by gpsfake (gpsd-clients) on two
+// ptys (the GNSS receiver's log and the AIS transponder's, tests/data/nmea/crossing_*.nmea),
+// plus the gyro's $HEHDT/$HEROT on the UDP input (gpsd 3.22 drops the HE talker). Every
+// expected value comes from the sentences themselves: positions are projected with Vincenty's
+// inverse on WGS-84 (tests/support/geodesic_oracle), not with the bridge's plane. The tests
+// wait on conditions (samples received, status lines logged), never for a fixed time.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/reader.hpp"
+#include "common/nmea/ais.hpp"
+#include "common/nmea/messages.hpp"
+#include "common/nmea/sentence.hpp"
+#include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/TargetTrackPubSubTypes.h"
+#include "tests/integration/process.hpp"
+#include "tests/support/eventually.hpp"
+#include "tests/support/geodesic_oracle.hpp"
+
+namespace shipauto::test {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fdds = dds::fdds;
+constexpr double kOriginLat = 54.0, kOriginLon = 10.0;
+constexpr double kKnot = 1852.0 / 3600.0;
+const std::string kData = SHIPAUTO_TEST_DATA_DIR "/nmea/";
+const std::string kPositionStale = "OwnShipState withheld, stale or missing: position (gpsd ";
+
+// The oracle's plane point: geodesic distance and azimuth from the origin as polar coordinates.
+std::pair<double, double> oracle_xy(double lat, double lon) {
+  double s = 0, az = 0;
+  EXPECT_TRUE(vincenty_inverse(kOriginLat, kOriginLon, lat, lon, s, az));
+  return {s * std::sin(az * M_PI / 180), s * std::cos(az * M_PI / 180)};
+}
+
+std::vector<std::string> lines_of(const std::string& file) {
+  std::ifstream in(file);
+  std::vector<std::string> out;
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+// The own-ship positions of the GNSS log (its RMC sentences), in the oracle's plane.
+std::vector<std::pair<double, double>> log_own_positions(const std::string& file) {
+  std::vector<std::pair<double, double>> out;
+  for (const auto& l : lines_of(file)) {
+    auto m = nmea::parse_line(l);
+    if (m.ok() && std::holds_alternative<nmea::Rmc>(m.value())) {
+      const auto& r = std::get<nmea::Rmc>(m.value());
+      out.push_back(oracle_xy(r.lat_deg, r.lon_deg));
+    }
+  }
+  return out;
+}
+
+// The AIS positions of the AIS log per MMSI (VDM only; VDO is own ship), in the oracle's plane.
+std::map<std::string, std::vector<std::pair<double, double>>> log_targets(const std::string& file) {
+  std::map<std::string, std::vector<std::pair<double, double>>> out;
+  nmea::ais::Assembler assembler;
+  for (const auto& l : lines_of(file)) {
+    auto m = nmea::parse_line(l);
+    if (!m.ok() || !std::holds_alternative<nmea::Vdm>(m.value())) continue;
+    const auto& v = std::get<nmea::Vdm>(m.value());
+    if (v.own_ship) continue;
+    auto whole = assembler.add(v);
+    if (!whole.ok() || !whole.value()) continue;
+    auto r = nmea::ais::decode_payload(whole.value()->payload, whole.value()->fill_bits);
+    if (!r.ok() || !std::holds_alternative<nmea::ais::Position>(r.value())) continue;
+    const auto& p = std::get<nmea::ais::Position>(r.value());
+    out[std::to_string(p.mmsi)].push_back(oracle_xy(*p.lat_deg, *p.lon_deg));
+  }
+  return out;
+}
+
+double nearest_m(const std::vector<std::pair<double, double>>& points, double x, double y) {
+  double best = 1e300;
+  for (const auto& [px, py] : points) best = std::min(best, std::hypot(px - x, py - y));
+  return best;
+}
+
+int free_tcp_port() {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof a;
+  const bool ok = bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
+                  getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0;
+  close(fd);
+  if (!ok) throw std::runtime_error("no free TCP port on 127.0.0.1");
+  return ntohs(a.sin_port);
+}
+
+// gpsfake (and the gpsd it starts) in a process group of their own: SIGTERM does not stop
+// gpsfake 3.22 and leaves its gpsd running, so they are killed as a group.
+class GpsFake {
+ public:
+  GpsFake(std::vector<std::string> args, const std::string& log_file) {
+    args.insert(args.begin(), "/usr/bin/gpsfake");
+    pid_ = fork();
+    if (pid_ == 0) {
+      setpgid(0, 0);
+      const int fd = open(log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd >= 0) {
+        dup2(fd, 1);
+        dup2(fd, 2);
+      }
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(argv[0], argv.data());
+      _exit(127);
+    }
+    setpgid(pid_, pid_);
+  }
+  ~GpsFake() { kill_group(); }
+  void kill_group() {
+    if (pid_ <= 0) return;
+    ::kill(-pid_, SIGKILL);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+  }
+ private:
+  pid_t pid_ = -1;
+};
+
+// The gyro: $HEHDT and $HEROT every 50 ms, alternately as plain datagrams and in the
+// IEC 61162-450 form with tag blocks.
+class Gyro {
+ public:
+  Gyro(int port, double heading_deg, double rot_dpm) : thread_([=] { run(port, heading_deg, rot_dpm); }) {}
+  ~Gyro() {
+    stop_ = true;
+    thread_.join();
+  }
+  long sent() const { return sent_.load(); }
+
+ private:
+  void run(int port, double heading, double rot) {
+    const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    char h[16], r[16];
+    std::snprintf(h, sizeof h, "%.1f", heading);
+    std::snprintf(r, sizeof r, "%.1f", rot);
+    const std::string hdt = nmea::encode_sentence("HEHDT", {h, "T"});
+    const std::string rotl = nmea::encode_sentence("HEROT", {r, "A"});
+    for (long n = 0; !stop_; ++n) {
+      std::string d;
+      if (n % 2 == 0) {
+        d = hdt + rotl;
+      } else {
+        d = std::string(nmea::kUdPbCHeader) + nmea::encode_tag_block({{'s', "HE0001"}, {'n', std::to_string(n)}}) +
+            hdt + nmea::encode_tag_block({{'s', "HE0001"}}) + rotl;
+      }
+      sendto(fd, d.data(), d.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a);
+      ++sent_;
+      std::this_thread::sleep_for(50ms);  // the gyro's own rate, not a synchronisation
+    }
+    close(fd);
+  }
+  std::atomic<bool> stop_{false};
+  std::atomic<long> sent_{0};
+  std::thread thread_;
+};
+
+void send_udp(int port, const std::string& datagram) {
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  sendto(fd, datagram.data(), datagram.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  close(fd);
+}
+
+// The count of `reason` in the bridge's last status line (-1 before any status line).
+long last_reject_count(const std::string& log, const std::string& reason) {
+  const auto at = log.rfind("status: ");
+  if (at == std::string::npos) return -1;
+  const std::string line = log.substr(at, log.find('\n', at) - at);
+  std::smatch m;
+  if (std::regex_search(line, m, std::regex("rejects [^|]*\\b" + reason + " ([0-9]+)"))) return std::stol(m[1]);
+  return 0;
+}
+
+long occurrences(const std::string& text, const std::string& what) {
+  long n = 0;
+  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+class SensorBridge : public ::testing::Test {
+ protected:
+  void start(int domain, bool gpsd, const std::string& extra = "") {
+    dir_ = make_temp_dir("sensor-bridge-" + std::to_string(domain));
+    gpsd_port_ = free_tcp_port();
+    udp_port_ = free_udp_port();
+    std::ostringstream c;
+    c << "service: {name: sensor-bridge, log_level: info, status_log_period_s: 0.2}\n"
+      << "dds: {domain_id: " << domain << "}\n"
+      << "own_ship: {vessel_id: own, draft_m: 4.0, publish_rate_hz: 10}\n"
+      << "origin: {lat_deg: " << kOriginLat << ", lon_deg: " << kOriginLon << "}\n"
+      << "gpsd: {enabled: " << (gpsd ? "true" : "false") << ", port: " << gpsd_port_
+      << ", reconnect_min_s: 0.1, reconnect_max_s: 0.5}\n"
+      << "nmea_udp: {address: 127.0.0.1, port: " << udp_port_ << "}\n"
+      << "targets: {timeout_s: 3, missing_rate_of_turn: straight}\n"
+      << extra;
+    write_file(dir_ + "/bridge.yaml", c.str());
+    config::DdsSettings dds;
+    dds.domain_id = domain;
+    participant_ = std::make_unique<dds::Participant>(dds, "sensor-bridge-test");
+    config::TopicSettings own;
+    own.name = "OwnShipState";
+    own.depth = 5;
+    config::TopicSettings tgt = own;
+    tgt.name = "TargetTrack";
+    own_reader_ = std::make_unique<dds::Reader<OwnShipStatePubSubType>>(*participant_, own, nullptr);
+    target_reader_ = std::make_unique<dds::Reader<TargetTrackPubSubType>>(*participant_, tgt, nullptr);
+    bridge_ = std::make_unique<Process>(
+        std::vector<std::string>{SHIPAUTO_BINARY_DIR "/bin/shipauto-sensor-bridge", "--config", dir_ + "/bridge.yaml"},
+        dir_ + "/bridge.log");
+    ASSERT_TRUE(eventually([&] { return udp_port_bound(udp_port_) || !bridge_->running(); })) << bridge_->log();
+    ASSERT_TRUE(bridge_->running()) << bridge_->log();
+  }
+
+  std::unique_ptr<GpsFake> gpsfake(bool once, const std::string& name) {
+    std::vector<std::string> args;
+    if (once) args.push_back("-1");
+    for (const char* a : {"-q", "-c", "0.05", "-P"}) args.push_back(a);
+    args.push_back(std::to_string(gpsd_port_));
+    args.push_back(kData + "crossing_gnss.nmea");
+    args.push_back(kData + "crossing_ais.nmea");
+    return std::make_unique<GpsFake>(args, dir_ + "/" + name + ".log");
+  }
+
+  void poll() {
+    own_reader_->take([&](const OwnShipState& s, const auto&) { own_.push_back(s); });
+    target_reader_->take(
+        [&](const TargetTrack& t, const fdds::SampleInfo& info) {
+          targets_.push_back(t);
+          handles_[info.instance_handle] = t.target_id();
+        },
+        [&](const fdds::SampleInfo& info) {
+          if (info.instance_state == fdds::NOT_ALIVE_DISPOSED_INSTANCE_STATE) {
+            const auto it = handles_.find(info.instance_handle);
+            if (it != handles_.end()) disposed_.insert(it->second);
+          }
+        });
+  }
+
+  // The bridge's log after the first occurrence of `marker` ("" before it is logged).
+  std::string log_after(const std::string& marker) const {
+    const std::string log = bridge_->log();
+    const auto at = log.find(marker);
+    return at == std::string::npos ? std::string() : log.substr(at);
+  }
+
+  void TearDown() override {
+    if (bridge_ && bridge_->running()) {
+      const auto rc = bridge_->terminate(10s);
+      EXPECT_EQ(rc, std::optional<int>(0)) << bridge_->log();
+    }
+  }
+
+  std::string dir_;
+  int gpsd_port_ = 0, udp_port_ = 0;
+  std::unique_ptr<dds::Participant> participant_;
+  std::unique_ptr<dds::Reader<OwnShipStatePubSubType>> own_reader_;
+  std::unique_ptr<dds::Reader<TargetTrackPubSubType>> target_reader_;
+  std::unique_ptr<Process> bridge_;
+  std::vector<OwnShipState> own_;
+  std::vector<TargetTrack> targets_;
+  std::map<fdds::InstanceHandle_t, std::string> handles_;
+  std::set<std::string> disposed_;
+};
+
+TEST_F(SensorBridge, OwnShipAndTargetsFromGpsdAndTheGyroOnUdp) {
+  start(80, true);
+  Gyro gyro(udp_port_, 47.3, -3.0);
+  auto fake = gpsfake(true, "gpsfake");
+  // Both targets heard, and own ship published, then the AIS log ends: both disposed.
+  ASSERT_TRUE(eventually(
+      [&] {
+        poll();
+        return own_.size() >= 20 && disposed_.size() >= 2;
+      },
+      120s))
+      << own_.size() << " own-ship samples, " << targets_.size() << " target samples, " << disposed_.size()
+      << " disposed\n"
+      << bridge_->log();
+
+  const auto own_log = log_own_positions(kData + "crossing_gnss.nmea");
+  ASSERT_EQ(own_log.size(), 60u);
+  double worst = 0;
+  for (const auto& s : own_) {
+    EXPECT_EQ(s.vessel_id(), "own");
+    worst = std::max(worst, nearest_m(own_log, s.x_m(), s.y_m()));
+    EXPECT_DOUBLE_EQ(s.heading_deg(), 47.3);              // the gyro on UDP, before gpsd
+    EXPECT_NEAR(s.rate_of_turn_dps(), -3.0 / 60, 1e-12);  // deg/min -> deg/s, to port
+    EXPECT_NEAR(s.course_deg(), 45.0, 1e-6);
+    EXPECT_NEAR(s.speed_mps(), 10.0 * kKnot, 1e-3);  // gpsd rounds to mm/s
+    EXPECT_DOUBLE_EQ(s.draft_m(), 4.0);
+    // Heel from XDR ROLL / PASHR roll of some cycle t of the log: 5 sin(2 pi t / 12).
+    double heel_err = 1e9;
+    for (int t = 0; t < 60; ++t)
+      heel_err = std::min(heel_err, std::abs(s.heel_deg() - 5 * std::sin(2 * M_PI * t / 12)));
+    EXPECT_LT(heel_err, 0.051) << s.heel_deg();
+  }
+  std::cout << own_.size() << " OwnShipState samples, worst position error " << worst << " m" << std::endl;
+  EXPECT_LT(worst, 1.0);
+
+  const auto target_log = log_targets(kData + "crossing_ais.nmea");
+  std::set<std::string> ids;
+  double worst_target = 0;
+  for (const auto& t : targets_) {
+    ids.insert(t.target_id());
+    ASSERT_TRUE(target_log.count(t.target_id())) << t.target_id();
+    worst_target = std::max(worst_target, nearest_m(target_log.at(t.target_id()), t.x_m(), t.y_m()));
+    const bool a = t.target_id() == "244000001";
+    EXPECT_NEAR(t.course_deg(), a ? 270.0 : 180.0, 1e-9);
+    EXPECT_NEAR(t.speed_mps(), (a ? 12.0 : 8.0) * kKnot, 1e-9);
+    EXPECT_DOUBLE_EQ(t.rate_of_turn_dps(), 0.0);  // A sends 0; B (class B) none: "straight"
+  }
+  std::cout << targets_.size() << " TargetTrack samples, worst position error " << worst_target << " m" << std::endl;
+  EXPECT_EQ(ids, (std::set<std::string>{"244000001", "244000002"}));  // never own ship's 211000001 (!AIVDO)
+  EXPECT_EQ(disposed_, ids);
+  EXPECT_LT(worst_target, 1.0);
+  EXPECT_NE(bridge_->log().find("own ship MMSI 211000001 (from !AIVDO)"), std::string::npos);
+
+  // The GNSS log has been played once: position goes stale and is named, nothing is defaulted.
+  ASSERT_TRUE(eventually([&] {
+    return log_after("every own-ship input fresh").find(kPositionStale) != std::string::npos;
+  })) << bridge_->log();
+}
+
+TEST_F(SensorBridge, ReconnectsAfterGpsdIsKilledAndRestarted) {
+  start(81, true);
+  Gyro gyro(udp_port_, 47.3, -3.0);
+  auto fake = gpsfake(false, "gpsfake-1");
+  ASSERT_TRUE(eventually([&] {
+    poll();
+    return own_.size() >= 5;
+  })) << bridge_->log();
+  const std::size_t mark = bridge_->log().size();
+  fake->kill_group();  // gpsd dies with gpsfake
+  ASSERT_TRUE(eventually([&] {
+    const std::string after = bridge_->log().substr(mark);
+    return after.find("gpsd connection lost") != std::string::npos && after.find(kPositionStale) != std::string::npos;
+  })) << bridge_->log();
+  poll();
+  const std::size_t before = own_.size();
+  fake = gpsfake(false, "gpsfake-2");  // the same port; the log starts at 12:00:00 again
+  ASSERT_TRUE(eventually([&] { return occurrences(bridge_->log(), "connected to gpsd at") == 2; })) << bridge_->log();
+  ASSERT_TRUE(eventually([&] {
+    poll();
+    return own_.size() >= before + 5;
+  })) << bridge_->log();
+  EXPECT_EQ(occurrences(bridge_->log(), "connected to gpsd at"), 2);
+  EXPECT_TRUE(bridge_->running());
+}
+
+// Bad input on the UDP input, where shipauto sees every byte (gpsd drops bad sentences
+// before a client sees them): each kind counted under its reason, and no crash.
+TEST_F(SensorBridge, BadInputIsCountedByReason) {
+  start(82, false);
+  auto rmc = [](const std::string& time, const std::string& status) {
+    return nmea::encode_sentence("GPRMC", {time, status, "5400.0000", "N", "01000.0000", "E", "10.0", "45.0", "201226",
+                                           "", "", status == "A" ? "A" : "N"});
+  };
+  std::string good = nmea::encode_sentence("HEHDT", {"47.3", "T"});
+  std::string bad_checksum = good;
+  bad_checksum[bad_checksum.size() - 3] = bad_checksum[bad_checksum.size() - 3] == '0' ? '1' : '0';
+  const std::string truncated = "$HEHDT,47.3,T";
+  const std::string too_long = "$GPTXT," + std::string(80, 'A') + "*00\r\n";  // 89 characters
+  std::string noise;
+  for (int i = 0; i < 256; i += 7) noise += static_cast<char>(i);
+  nmea::ais::Bits b;  // a type 1 report at latitude 95 (not 91, the "not available" value)
+  b.put_unsigned(1, 6);
+  b.put_unsigned(0, 2);
+  b.put_unsigned(244000009, 30);
+  b.put_unsigned(0, 4);
+  b.put_signed(-128, 8);
+  b.put_unsigned(100, 10);
+  b.put_unsigned(0, 1);
+  b.put_signed(10 * 600000, 28);
+  b.put_signed(95 * 600000, 27);
+  b.put_unsigned(900, 12);
+  b.put_unsigned(90, 9);
+  b.put_unsigned(0, 31);
+  const auto [payload, fill] = b.payload();
+  const std::string ais_out_of_range =
+      nmea::encode_sentence("AIVDM", {"1", "1", "", "A", payload, std::to_string(fill)}, '!');
+  const std::vector<std::string> datagrams = {
+      bad_checksum,
+      truncated + "\r\n",
+      too_long,
+      noise,
+      nmea::encode_sentence("GPZDA", {"120000.00", "20", "12", "2026", "00", "00"}),
+      ais_out_of_range,
+      rmc("120010.00", "A"),
+      rmc("120005.00", "A"),                                       // time steps back
+      rmc("120011.00", "V"),                                       // fix goes invalid
+      std::string(nmea::kUdPbCHeader) + "\\s:HE0001*00\\" + good,  // tag block checksum wrong
+  };
+  for (const auto& d : datagrams) send_udp(udp_port_, d);
+  const std::map<std::string, long> expected = {{"bad_checksum", 1},   {"truncated", 1},     {"too_long", 1},
+                                                {"binary_noise", 1},   {"unknown", 1},       {"out_of_range", 1},
+                                                {"time_step_back", 1}, {"not_available", 1}, {"bad_tag_block", 1}};
+  ASSERT_TRUE(eventually([&] {
+    const std::string log = bridge_->log();
+    for (const auto& [reason, n] : expected) {
+      if (last_reject_count(log, reason) != n) return false;
+    }
+    return true;
+  })) << bridge_->log();
+  EXPECT_TRUE(bridge_->running());
+  poll();
+  for (const auto& t : targets_) EXPECT_NE(t.target_id(), "244000009");
+}
+
+}  // namespace
+}  // namespace shipauto::test
