@@ -12,6 +12,7 @@ launch:
     - {name: monitor, executable: shipauto-stability-monitor, config: stability_monitor.yaml, start_delay_s: 0.5}
     - {name: estimator, executable: shipauto-wave-estimator, config: wave_estimator.yaml}
     - {name: planner, executable: shipauto-return-planner, config: return_planner.yaml}
+    - {name: alerts, executable: shipauto-alerts, config: alerts.yaml}
     - {name: watch, executable: shipauto,
        args: [watch, --domain, "42", --period, "2", --summary, ../demo-output/summary.txt]}
     - {name: simulator, executable: shipauto-simulator, config: simulator.yaml, start_delay_s: 0.5}

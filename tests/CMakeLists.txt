@@ -127,3 +127,9 @@ shipauto_test(sensor_bridge_core_test unit SOURCES unit/sensor_bridge/core_test.
 shipauto_test(sensor_bridge_test integration SOURCES integration/sensor_bridge_test.cpp integration/process.cpp
               support/geodesic_oracle.cpp LIBS shipauto_nmea shipauto_dds shipauto_idl TIMEOUT 300)
 add_dependencies(sensor_bridge_test shipauto-sensor-bridge)
+
+# The stability alerts as IEC 61162-1 sentences (issue 16, alerts out).
+shipauto_test(alerts_core_test unit SOURCES unit/alerts/alerts_test.cpp LIBS alerts_core)
+shipauto_test(alerts_test integration SOURCES integration/alerts_test.cpp integration/process.cpp
+              LIBS shipauto_nmea TIMEOUT 300)
+add_dependencies(alerts_test shipauto-alerts shipauto-stability-monitor)

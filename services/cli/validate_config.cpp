@@ -8,6 +8,7 @@
 
 #include "common/config/document.hpp"
 #include "common/runtime/exit_codes.hpp"
+#include "services/alerts/config.hpp"
 #include "services/cli/launch.hpp"
 #include "services/recorder/config.hpp"
 #include "services/return_planner/config.hpp"
@@ -35,6 +36,7 @@ const Kind kKinds[] = {
      [](const std::string& f) { stability_monitor::load_stability_monitor_config(f); }},
     {"planner", "shipauto-return-planner", [](const std::string& f) { return_planner::load_return_planner_config(f); }},
     {"recorder", "shipauto-recorder", [](const std::string& f) { recorder::load_recorder_config(f); }},
+    {"alerts", "shipauto-alerts", [](const std::string& f) { alerts::load_alerts_config(f); }},
 };
 
 }  // namespace

@@ -1,0 +1,92 @@
+#include "services/alerts/config.hpp"
+
+#include <arpa/inet.h>
+
+#include <cctype>
+
+namespace shipauto::alerts {
+
+using config::Range;
+
+namespace {
+
+bool is_ipv4(const std::string& a) {
+  in_addr out{};
+  return ::inet_pton(AF_INET, a.c_str(), &out) == 1;
+}
+
+UdpEndpoint parse_endpoint(config::Section s, const std::string& default_address, int min_port) {
+  UdpEndpoint e;
+  e.address = s.string("address", default_address);
+  if (!is_ipv4(e.address)) s.error("address", "must be an IPv4 address (a.b.c.d), got '" + e.address + "'");
+  e.port = static_cast<int>(s.integer("port", 0, min_port, 65535));
+  if (!s.has("port")) s.error("port", "is required (" + std::to_string(min_port) + "..65535)");
+  return e;
+}
+
+bool all_of(const std::string& s, int (*pred)(int)) {
+  for (unsigned char c : s)
+    if (!pred(c)) return false;
+  return true;
+}
+
+}  // namespace
+
+AlertsConfig load_alerts_config(const std::string& path) {
+  auto doc = config::Document::load(path);
+  auto root = doc.root();
+  AlertsConfig c;
+  c.common = config::parse_common(root, "alerts");
+
+  auto topics = root.section("topics");
+  config::TopicSettings t;
+  t.name = "StabilityStatus";
+  t.durability = config::Durability::kTransientLocal;
+  t.liveliness_lease_ms = 2000;  // "monitor lost" is seen through the writer's liveliness
+  c.status_topic = config::parse_topic(topics, "stability_status", t);
+  if (c.status_topic.liveliness_lease_ms <= 0)
+    topics.error("stability_status", "liveliness_lease_ms must be > 0: a lost monitor is seen through liveliness");
+
+  auto a = root.section("alerts");
+  c.vessel_id = a.string("vessel_id", "own");
+  if (c.vessel_id.empty()) a.error("vessel_id", "must not be empty");
+  AlertSettings& s = c.alerts;
+  s.talker = a.string("talker", "II");
+  if (s.talker.size() != 2 || !all_of(s.talker, [](int ch) { return std::isupper(ch) ? 1 : 0; }))
+    a.error("talker", "must be two upper-case letters (an IEC 61162-1 talker identifier), got '" + s.talker + "'");
+  s.manufacturer = a.string("manufacturer", "SHA");
+  if (s.manufacturer.size() != 3 || !all_of(s.manufacturer, [](int ch) { return std::isalnum(ch) ? 1 : 0; }))
+    a.error("manufacturer",
+            "must be three letters or digits (the ALF manufacturer mnemonic), got '" + s.manufacturer + "'");
+  const std::string format = a.choice("format", "both", {"alr", "alf", "both"});
+  s.format = format == "alr" ? Format::kAlr : format == "alf" ? Format::kAlf : Format::kBoth;
+  s.repeat_s = a.number("repeat_s", 30, Range::closed(0.1, 3600), "s");
+  s.monitor_grace_s = a.number("monitor_grace_s", 10, Range::closed(0, 3600), "s");
+  s.stability_alarm_number = static_cast<int>(a.integer("stability_alarm_number", 1, 1, 999));
+  s.monitor_alarm_number = static_cast<int>(a.integer("monitor_alarm_number", 2, 1, 999));
+  if (s.stability_alarm_number == s.monitor_alarm_number)
+    a.error("monitor_alarm_number", "must differ from alerts.stability_alarm_number");
+  s.stability_alert_id = static_cast<int>(a.integer("stability_alert_id", 3001, 1, 9999999));
+  s.monitor_alert_id = static_cast<int>(a.integer("monitor_alert_id", 3002, 1, 9999999));
+  if (s.stability_alert_id == s.monitor_alert_id)
+    a.error("monitor_alert_id", "must differ from alerts.stability_alert_id");
+
+  auto out = root.section("output");
+  for (auto d : out.sections("destinations")) c.destinations.push_back(parse_endpoint(d, "", 1));
+  if (c.destinations.empty())
+    out.error("destinations", "is required: a list of {address, port} to send the sentences to");
+  c.iec_61162_450 = out.boolean("iec_61162_450", false);
+  c.source_id = out.string("source_id", c.alerts.talker + "0001");
+  if (c.source_id.size() != 6 || !all_of(c.source_id.substr(0, 2), [](int ch) { return std::isupper(ch) ? 1 : 0; }) ||
+      !all_of(c.source_id.substr(2), [](int ch) { return std::isdigit(ch) ? 1 : 0; }))
+    out.error("source_id", "must be a talker and four digits (e.g. II0001), got '" + c.source_id + "'");
+  c.multicast_ttl = static_cast<int>(out.integer("multicast_ttl", 1, 0, 255));
+
+  auto in = root.section("input");
+  c.listen = in.has("listen");
+  if (c.listen) c.listen_on = parse_endpoint(in.section("listen"), "0.0.0.0", 0);  // 0: any free port, logged
+  doc.finish();
+  return c;
+}
+
+}  // namespace shipauto::alerts

@@ -1,0 +1,113 @@
+#pragma once
+// The bridge alerts of shipauto as IEC 61162-1 sentences (docs/ALERTS.md): pure, no DDS, no
+// sockets, no clock of its own (every call gets the time), so it is unit-tested directly.
+//
+// Two alerts: "stability" (active while the StabilityStatus level is CAUTION or above; its
+// priority follows the level) and "monitor lost" (active while no StabilityStatus writer is
+// alive, or none was ever seen within the start-up grace time). Each is sent
+// - as `$--ALR,hhmmss.ss,nnn,A|V,A|V,text` (alarm condition, then acknowledge state) and/or
+// - as `$--ALF,1,1,s,hhmmss.ss,cat,prio,state,mfr,id,inst,rev,esc,text` (bridge alert
+//   management form),
+// at once on every change (raised, priority changed, acknowledged, rectified), and again
+// every `repeat_s` while it is active and not acknowledged. An acknowledgement (`$--ACK,nnn`
+// with the alarm number, or `$--ACN,...,mfr,id,inst,A,C` with the alert identifier) is sent
+// back once as acknowledged and then not repeated; a rise in priority needs a new one.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/nmea/sentence.hpp"
+
+namespace shipauto::alerts {
+
+enum class Format { kAlr, kAlf, kBoth };
+
+struct AlertSettings {
+  std::string talker = "II";         // two characters, the sentences' talker identifier
+  std::string manufacturer = "SHA";  // ALF/ACN manufacturer mnemonic code (three characters)
+  Format format = Format::kBoth;
+  double repeat_s = 30;            // repetition of an active, unacknowledged alert
+  double monitor_grace_s = 10;     // no StabilityStatus writer this long after start: "monitor lost"
+  int stability_alarm_number = 1;  // ALR/ACK alarm numbers (1..999)
+  int monitor_alarm_number = 2;
+  int stability_alert_id = 3001;  // ALF/ACN alert identifiers
+  int monitor_alert_id = 3002;
+};
+
+// What the monitor says, as the alerts see it (StabilityLevel 0..3).
+enum class Level { kNormal = 0, kCaution = 1, kWarning = 2, kAlarm = 3 };
+const char* level_name(Level level);
+
+struct Alert {
+  std::string key;  // "stability", "monitor_lost"
+  int alarm_number = 0;
+  int alert_id = 0;
+  bool active = false;
+  bool acknowledged = false;
+  Level priority = Level::kCaution;  // CAUTION, WARNING or ALARM
+  std::string text;                  // ALR description
+  std::string short_text;            // ALF text (16 characters at most)
+  int revision = 0;                  // ALF revision counter 1..99, +1 on every change
+  double changed_s = 0;              // time of the last change (steady seconds)
+  std::int64_t changed_utc_ms = 0;   // the same, UTC, for the hhmmss.ss field
+  double next_send_s = -1;           // when to send it next; < 0: nothing due
+  bool rectified_pending = false;    // cleared, the "not active" sentence not yet sent
+};
+
+// Counters for the status line.
+struct AlertCounters {
+  std::uint64_t sentences_sent = 0;
+  std::uint64_t acks = 0;            // ACK/ACN that acknowledged an alert
+  std::uint64_t acks_unknown = 0;    // for an alarm number / alert we do not have, or inactive
+  std::uint64_t commands_other = 0;  // ACN silence / repeat / transfer: counted (Q resends)
+  std::uint64_t inputs_ignored = 0;  // sentences received that are neither ACK nor ACN
+};
+
+class AlertManager {
+ public:
+  explicit AlertManager(AlertSettings settings, double start_s);
+
+  // The latest StabilityStatus level and its reason.
+  void set_level(Level level, const std::string& reason, double now_s, std::int64_t utc_ms);
+  // Whether a StabilityStatus writer is alive (liveliness); `ever` whether one ever was.
+  void set_monitor_alive(bool alive, double now_s, std::int64_t utc_ms);
+  // Checks the start-up grace time (no writer ever seen).
+  void tick(double now_s, std::int64_t utc_ms);
+
+  // A received sentence: ACK or ACN acknowledges; returns a line for the log, empty if none.
+  std::string on_sentence(const nmea::Sentence& s, double now_s, std::int64_t utc_ms);
+
+  // The sentences due now (each with checksum and CR LF), in alert order; schedules the
+  // next repetition.
+  std::vector<std::string> due(double now_s);
+
+  const Alert& stability() const { return stability_; }
+  const Alert& monitor_lost() const { return monitor_; }
+  const AlertCounters& counters() const { return counters_; }
+  // When the next sentence is due (steady seconds), if any.
+  std::optional<double> next_due() const;
+
+ private:
+  void change(Alert& a, double now_s, std::int64_t utc_ms);
+  void acknowledge(Alert& a, double now_s, std::int64_t utc_ms);
+  std::vector<std::string> sentences_of(const Alert& a);
+
+  AlertSettings settings_;
+  double start_s_;
+  bool monitor_seen_ = false;
+  bool monitor_alive_ = false;
+  Alert stability_, monitor_;
+  int alf_sequence_ = 0;
+  AlertCounters counters_;
+};
+
+// hhmmss.ss of a UTC time in ms since the epoch.
+std::string utc_hhmmss(std::int64_t utc_ms);
+
+// Fits a text into an ALR/ALF field: reserved characters (`$ ! * \ , ^ ~`, CR, LF) become
+// spaces, non-ASCII becomes '?', cut to `max_chars`.
+std::string field_text(const std::string& text, std::size_t max_chars);
+
+}  // namespace shipauto::alerts

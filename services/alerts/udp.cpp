@@ -1,0 +1,99 @@
+#include "services/alerts/udp.hpp"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+namespace shipauto::alerts {
+
+namespace {
+
+sockaddr_in to_sockaddr(const UdpEndpoint& e) {
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(e.port));
+  if (::inet_pton(AF_INET, e.address.c_str(), &a.sin_addr) != 1)
+    throw std::runtime_error("not an IPv4 address: " + e.address);
+  return a;
+}
+
+std::string where(const UdpEndpoint& e) { return e.address + ":" + std::to_string(e.port); }
+
+}  // namespace
+
+UdpSender::UdpSender(const std::vector<UdpEndpoint>& destinations, int multicast_ttl) : destinations_(destinations) {
+  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd_ < 0) throw std::runtime_error(std::string("cannot create a UDP socket: ") + std::strerror(errno));
+  const unsigned char ttl = static_cast<unsigned char>(multicast_ttl);
+  ::setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof ttl);
+  const unsigned char loop = 1;  // listeners on this computer get the group's datagrams too
+  ::setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_LOOP, &loop, sizeof loop);
+  for (const auto& d : destinations_) (void)to_sockaddr(d);
+}
+
+UdpSender::~UdpSender() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+int UdpSender::send(const std::string& datagram, std::string* last_error) {
+  int failed = 0;
+  for (const auto& d : destinations_) {
+    const sockaddr_in a = to_sockaddr(d);
+    if (::sendto(fd_, datagram.data(), datagram.size(), MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&a), sizeof a) <
+        0) {
+      ++failed;
+      if (last_error) *last_error = where(d) + ": " + std::strerror(errno);
+    }
+  }
+  return failed;
+}
+
+UdpReceiver::UdpReceiver(const UdpEndpoint& listen) {
+  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+  if (fd_ < 0) throw std::runtime_error(std::string("cannot create a UDP socket: ") + std::strerror(errno));
+  const int one = 1;
+  ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+  sockaddr_in a = to_sockaddr(listen);
+  const bool multicast = (ntohl(a.sin_addr.s_addr) >> 28) == 0xe;
+  if (multicast) {
+    ip_mreq m{};
+    m.imr_multiaddr = a.sin_addr;
+    m.imr_interface.s_addr = htonl(INADDR_ANY);
+    if (::setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &m, sizeof m) != 0) {
+      const std::string e = std::strerror(errno);
+      ::close(fd_);
+      throw std::runtime_error("cannot join multicast group " + where(listen) + ": " + e);
+    }
+  }
+  if (::bind(fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0) {
+    const std::string e = std::strerror(errno);
+    ::close(fd_);
+    throw std::runtime_error("cannot listen on UDP " + where(listen) + ": " + e);
+  }
+  sockaddr_in bound{};
+  socklen_t len = sizeof bound;
+  port_ = ::getsockname(fd_, reinterpret_cast<sockaddr*>(&bound), &len) == 0 ? ntohs(bound.sin_port) : listen.port;
+}
+
+UdpReceiver::~UdpReceiver() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+std::vector<std::string> UdpReceiver::poll(std::size_t max) {
+  std::vector<std::string> out;
+  char buf[2048];
+  while (out.size() < max) {
+    const ssize_t n = ::recv(fd_, buf, sizeof buf, MSG_DONTWAIT | MSG_TRUNC);
+    if (n < 0) break;
+    out.emplace_back(buf, static_cast<std::size_t>(std::min<ssize_t>(n, static_cast<ssize_t>(sizeof buf))));
+  }
+  return out;
+}
+
+}  // namespace shipauto::alerts

@@ -1,0 +1,259 @@
+// shipauto-alerts against the real stability monitor over Fast DDS (domain 90): a UDP listener
+// of the test gets the IEC 61162-1 sentences, checks each checksum itself, acknowledges with
+// $--ACK and sees the repetition stop; a killed monitor raises "monitor lost" through
+// liveliness; a monitor with another loading condition changes the level.
+
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <functional>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/integration/process.hpp"
+#include "tests/support/eventually.hpp"
+
+namespace shipauto::test {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+const std::string kBin = SHIPAUTO_BINARY_DIR "/bin";
+const std::string kConfig = SHIPAUTO_SOURCE_DIR "/config";
+constexpr int kDomain = 90;
+
+// The fields of `s` if it is a well-framed sentence with a correct checksum (computed here).
+std::optional<std::vector<std::string>> fields_if_valid(const std::string& s) {
+  if (s.size() < 8 || s.size() > 82 || s[0] != '$' || s.compare(s.size() - 2, 2, "\r\n") != 0) return std::nullopt;
+  const auto star = s.rfind('*');
+  if (star == std::string::npos || star + 5 != s.size()) return std::nullopt;
+  unsigned x = 0;
+  for (std::size_t i = 1; i < star; ++i) x ^= static_cast<unsigned char>(s[i]);
+  char hex[3];
+  std::snprintf(hex, sizeof hex, "%02X", x);
+  if (s.compare(star + 1, 2, hex) != 0) return std::nullopt;
+  std::vector<std::string> out;
+  std::string field;
+  for (std::size_t i = 1; i < star; ++i) {
+    if (s[i] == ',') {
+      out.push_back(field);
+      field.clear();
+    } else {
+      field += s[i];
+    }
+  }
+  out.push_back(field);
+  return out;
+}
+
+struct Received {
+  Clock::time_point at;
+  std::string text;
+  bool valid;
+  std::vector<std::string> fields;
+};
+
+// A UDP socket on 127.0.0.1 (any free port) that collects every datagram in a thread.
+class Listener {
+ public:
+  Listener() {
+    fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+    socklen_t len = sizeof a;
+    ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len);
+    port_ = ntohs(a.sin_port);
+    timeval tv{0, 100000};
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+    thread_ = std::thread([this] {
+      char buf[4096];
+      while (!stop_) {
+        const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
+        if (n <= 0) continue;
+        std::string text(buf, static_cast<std::size_t>(n));
+        const auto f = fields_if_valid(text);
+        std::lock_guard<std::mutex> lock(mutex_);
+        got_.push_back({Clock::now(), text, f.has_value(), f.value_or(std::vector<std::string>{})});
+      }
+    });
+  }
+  ~Listener() {
+    stop_ = true;
+    thread_.join();
+    ::close(fd_);
+  }
+  int port() const { return port_; }
+  std::vector<Received> got() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return got_;
+  }
+  // ALR sentences with alarm number `number`, received after index `from`.
+  std::vector<Received> alr(const std::string& number, std::size_t from = 0) const {
+    std::vector<Received> out;
+    const auto all = got();
+    for (std::size_t i = from; i < all.size(); ++i)
+      if (all[i].valid && all[i].fields.size() == 6 && all[i].fields[0] == "IIALR" && all[i].fields[2] == number)
+        out.push_back(all[i]);
+    return out;
+  }
+
+ private:
+  int fd_ = -1;
+  int port_ = 0;
+  std::thread thread_;
+  std::atomic<bool> stop_{false};
+  mutable std::mutex mutex_;
+  std::vector<Received> got_;
+};
+
+void send_to(int port, const std::string& datagram) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::sendto(fd, datagram.data(), datagram.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  ::close(fd);
+}
+
+std::string with_checksum(const std::string& body) {
+  unsigned x = 0;
+  for (char c : body) x ^= static_cast<unsigned char>(c);
+  char hex[3];
+  std::snprintf(hex, sizeof hex, "%02X", x);
+  return "$" + body + "*" + hex + "\r\n";
+}
+
+// The port the service says it listens on ("... on UDP 127.0.0.1:NNNNN").
+int listen_port_of(const std::string& log) {
+  const auto at = log.find("on UDP 127.0.0.1:");
+  return at == std::string::npos ? 0 : std::atoi(log.c_str() + at + 17);
+}
+
+TEST(Alerts, LevelChangesBecomeAlrSentencesThatStopRepeatingAfterAck) {
+  const std::string dir = make_temp_dir("alerts");
+  Listener bridge;
+  std::string monitor_cfg = read_file(kConfig + "/stability_monitor.yaml");
+  ASSERT_TRUE(replace_all(monitor_cfg, "domain_id: 42", "domain_id: " + std::to_string(kDomain)));
+  write_file(dir + "/monitor.yaml", monitor_cfg);
+  std::string unstable = monitor_cfg;  // KG above KM (5.52 m): GM < 0, ALARM
+  ASSERT_TRUE(replace_all(unstable, "kg_m: 4.5", "kg_m: 5.8"));
+  write_file(dir + "/monitor-unstable.yaml", unstable);
+  write_file(dir + "/alerts.yaml",
+             "service: {name: alerts, log_level: info}\n"
+             "dds: {domain_id: " +
+                 std::to_string(kDomain) +
+                 "}\n"
+                 "alerts: {repeat_s: 0.5, monitor_grace_s: 60, format: both}\n"
+                 "output:\n  destinations: [{address: 127.0.0.1, port: " +
+                 std::to_string(bridge.port()) +
+                 "}]\n"
+                 "input:\n  listen: {address: 127.0.0.1, port: 0}\n");
+  Process alerts({kBin + "/shipauto-alerts", "--config", dir + "/alerts.yaml"}, dir + "/alerts.log");
+  ASSERT_TRUE(eventually([&] { return listen_port_of(alerts.log()) > 0 || !alerts.running(); })) << alerts.log();
+  const int ack_port = listen_port_of(alerts.log());
+  ASSERT_GT(ack_port, 0) << alerts.log();
+
+  // 1. The monitor starts without inputs: CAUTION (stale inputs), raised at once, unacknowledged.
+  auto monitor = std::make_unique<Process>(
+      std::vector<std::string>{kBin + "/shipauto-stability-monitor", "--config", dir + "/monitor.yaml"},
+      dir + "/monitor.1.log");
+  ASSERT_TRUE(eventually([&] { return bridge.alr("001").size() >= 3; })) << "no repeated ALR 001\n" << alerts.log();
+  for (const auto& r : bridge.alr("001")) {
+    EXPECT_EQ(r.fields[3], "A") << r.text;
+    EXPECT_EQ(r.fields[4], "V") << r.text;
+    EXPECT_NE(r.fields[5].find("CAUTION"), std::string::npos) << r.text;
+  }
+  // Every datagram the bridge got is a valid sentence (ALR or ALF), none of alarm 002 yet.
+  for (const auto& r : bridge.got()) EXPECT_TRUE(r.valid) << r.text;
+  EXPECT_TRUE(bridge.alr("002").empty());
+  const auto alr = bridge.alr("001");
+  const double gap_ms = std::chrono::duration<double, std::milli>(alr[2].at - alr[1].at).count();
+  std::cout << "ALERTS first " << alr[0].text.substr(0, alr[0].text.size() - 2) << ", repeated after " << gap_ms
+            << " ms (repeat_s 0.5)" << std::endl;
+
+  // 2. ACK 001: one ALR acknowledged, then no more repetitions of the unacknowledged form.
+  send_to(ack_port, with_checksum("INACK,001"));
+  ASSERT_TRUE(eventually([&] {
+    for (const auto& r : bridge.alr("001"))
+      if (r.fields[4] == "A") return true;
+    return false;
+  })) << alerts.log();
+  std::size_t acked_at = 0;
+  {
+    const auto all = bridge.got();
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (all[i].valid && all[i].fields[0] == "IIALR" && all[i].fields[2] == "001" && all[i].fields[4] == "A")
+        acked_at = i;
+  }
+  EXPECT_NE(alerts.log().find("alarm 001 (stability) acknowledged"), std::string::npos) << alerts.log();
+
+  // 3. The monitor killed: liveliness lost (lease 2 s), "monitor lost" (002) raised.
+  monitor->kill_hard();
+  ASSERT_TRUE(eventually([&] {
+    for (const auto& r : bridge.alr("002"))
+      if (r.fields[3] == "A") return true;
+    return false;
+  })) << alerts.log();
+  EXPECT_NE(bridge.alr("002").front().fields[5].find("LOST"), std::string::npos);
+  // Between the ACK and the monitor-lost alert (at least the 2 s lease, four repeat intervals:
+  // before the ACK it came every 0.5 s) alarm 001 was not sent again.
+  {
+    std::size_t lost_at = 0;
+    const auto all = bridge.got();
+    for (std::size_t i = 0; i < all.size() && lost_at == 0; ++i)
+      if (all[i].valid && all[i].fields[0] == "IIALR" && all[i].fields[2] == "002") lost_at = i;
+    for (std::size_t i = acked_at + 1; i < lost_at; ++i)
+      EXPECT_FALSE(all[i].fields.size() == 6 && all[i].fields[0] == "IIALR" && all[i].fields[2] == "001")
+          << "ALR 001 repeated after its ACK: " << all[i].text;
+    const double quiet_ms = std::chrono::duration<double, std::milli>(all[lost_at].at - all[acked_at].at).count();
+    std::cout << "ALERTS after the ACK: no ALR 001 for " << quiet_ms << " ms, until the monitor-lost ALR 002"
+              << std::endl;
+  }
+
+  // 4. A monitor with GM < 0: the level rises to ALARM, unacknowledged again (a rise needs a new
+  // ACK); the monitor-lost alert is rectified.
+  const std::size_t before = bridge.got().size();
+  monitor = std::make_unique<Process>(
+      std::vector<std::string>{kBin + "/shipauto-stability-monitor", "--config", dir + "/monitor-unstable.yaml"},
+      dir + "/monitor.2.log");
+  ASSERT_TRUE(eventually([&] {
+    for (const auto& r : bridge.alr("001", before))
+      if (r.fields[5].find("ALARM") != std::string::npos && r.fields[4] == "V") return true;
+    return false;
+  })) << alerts.log()
+      << monitor->log();
+  ASSERT_TRUE(eventually([&] {
+    for (const auto& r : bridge.alr("002", before))
+      if (r.fields[3] == "V") return true;
+    return false;
+  })) << alerts.log();
+  // The ALF form beside it: priority A (alarm), state V.
+  bool alf = false;
+  for (const auto& r : bridge.got())
+    if (r.valid && r.fields.size() == 14 && r.fields[0] == "IIALF" && r.fields[6] == "A" && r.fields[7] == "V")
+      alf = true;
+  EXPECT_TRUE(alf);
+  for (const auto& r : bridge.got()) EXPECT_TRUE(r.valid) << r.text;
+  std::cout << "ALERTS " << bridge.got().size() << " datagrams, all valid" << std::endl;
+
+  const auto rc_m = monitor->terminate(kStuck);
+  ASSERT_TRUE(rc_m.has_value());
+  EXPECT_EQ(*rc_m, 0) << monitor->log();
+  const auto rc = alerts.terminate(kStuck);
+  ASSERT_TRUE(rc.has_value());
+  EXPECT_EQ(*rc, 0) << alerts.log();
+}
+
+}  // namespace
+}  // namespace shipauto::test
