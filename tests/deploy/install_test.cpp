@@ -36,12 +36,14 @@ const Service kServices[] = {
     {"stability-monitor", "stability_monitor"},
     {"return-planner", "return_planner"},
     {"recorder", "recorder"},
+    {"alerts", "alerts"},
 };
 const char* const kUnits[] = {"shipauto-simulator.service",
                               "shipauto-wave-estimator.service",
                               "shipauto-stability-monitor.service",
                               "shipauto-return-planner.service",
                               "shipauto-recorder.service",
+                              "shipauto-alerts.service",
                               "shipauto-discovery-server.service",
                               "shipauto.target"};
 
