@@ -178,6 +178,13 @@ class Files {
     write_bytes(dir_ / "locked" / "inside.yaml", "service: {name: x}\n");
     ::chmod((dir_ / "locked").c_str(), 0700);
     write_bytes(dir_ / "domain_999.yaml", "dds:\n  domain_id: 999\n");
+    write_bytes(dir_ / "alerts_no_destination.yaml", "alerts: {talker: II}\n");
+    write_bytes(dir_ / "alerts_bad_fields.yaml",
+                "alerts: {talker: ii, manufacturer: TOOLONG, repeat_s: 0, monitor_alarm_number: 1}\n"
+                "output:\n  destinations: [{address: 300.1.1.1, port: 70000}]\n");
+    write_bytes(dir_ / "alerts_no_lease.yaml",
+                "topics: {stability_status: {liveliness_lease_ms: 0}}\n"
+                "output: {destinations: [{address: 127.0.0.1, port: 10110}]}\n");
     write_bytes(dir_ / "not_a_mapping.yaml", "- just\n- a list\n");
     write_bytes(dir_ / "unknown_service.yaml", "service: {name: x}\nweather: {wind_mps: 3}\n");
     write_bytes(dir_ / "launch_bad.yaml",
@@ -688,12 +695,25 @@ std::vector<Case> cases() {
       {"ExportTextFile", {sa, "export", "$T/text.db", "--csv", "$T/out"}, {"$T/text.db", "not a shipauto recording"}});
   c.push_back({"ExportExtraArgument", {sa, "export", "$T/recording.db", "--csv", "$T/out", "extra"}, {"extra"}});
 
+  // shipauto-alerts: its own keys.
+  c.push_back({"AlertsNoDestination",
+               {"shipauto-alerts", "--config", "$T/alerts_no_destination.yaml"},
+               {"output.destinations: is required"}});
+  c.push_back({"AlertsBadFields",
+               {"shipauto-alerts", "--validate-config", "--config", "$T/alerts_bad_fields.yaml"},
+               {"alerts.talker: must be two upper-case letters", "alerts.manufacturer: must be three",
+                "alerts.repeat_s", "alerts.monitor_alarm_number: must differ", "300.1.1.1", "70000"}});
+  c.push_back({"AlertsNoLease",
+               {"shipauto-alerts", "--config", "$T/alerts_no_lease.yaml"},
+               {"liveliness_lease_ms must be > 0"}});
+
   // Every service binary: the same arguments and file problems.
   const std::pair<std::string, std::string> services[] = {{"Simulator", "shipauto-simulator"},
                                                           {"WaveEstimator", "shipauto-wave-estimator"},
                                                           {"StabilityMonitor", "shipauto-stability-monitor"},
                                                           {"ReturnPlanner", "shipauto-return-planner"},
-                                                          {"Recorder", "shipauto-recorder"}};
+                                                          {"Recorder", "shipauto-recorder"},
+                                                          {"Alerts", "shipauto-alerts"}};
   for (const auto& [n, bin] : services) {
     c.push_back({n + "NoArguments", {bin}, {"--config is required"}});
     c.push_back({n + "ConfigMissingValue", {bin, "--config"}, {"--config"}});
