@@ -35,6 +35,20 @@ std::optional<long> parse_int(const std::string& s) {
 constexpr std::size_t kAlrTextChars = 50;
 constexpr std::size_t kAlfTextChars = 16;
 
+// The monitor joins its reasons with "; ", the CAUTION-only ones first (stale inputs, calm
+// water for want of a wave estimate): above CAUTION the one that raised the level leads.
+std::string leading_reason(Level level, const std::string& reason) {
+  if (level <= Level::kCaution) return reason;
+  std::string rest = reason;
+  for (;;) {
+    const bool caution_only = rest.rfind("stale input:", 0) == 0 || rest.rfind("no wave estimate yet", 0) == 0;
+    const auto sep = rest.find("; ");
+    if (!caution_only || sep == std::string::npos) break;
+    rest = rest.substr(sep + 2);
+  }
+  return rest;
+}
+
 }  // namespace
 
 const char* level_name(Level level) {
@@ -110,8 +124,8 @@ void AlertManager::set_level(Level level, const std::string& reason, double now_
   a.active = true;
   a.rectified_pending = false;
   a.priority = level;
-  a.text =
-      field_text(std::string("STABILITY ") + level_name(level) + (reason.empty() ? "" : ": " + reason), kAlrTextChars);
+  const std::string lead = leading_reason(level, reason);
+  a.text = field_text(std::string("STABILITY ") + level_name(level) + (lead.empty() ? "" : ": " + lead), kAlrTextChars);
   a.short_text = field_text(std::string("STAB ") + level_name(level), kAlfTextChars);
   change(a, now_s, utc_ms);
 }

@@ -216,6 +216,18 @@ TEST(Alerts, AlfFormAndAcnAcknowledgement) {
   EXPECT_FALSE(m.next_due().has_value());
 }
 
+TEST(Alerts, AboveCautionTheReasonThatRaisedTheLevelLeads) {
+  AlertManager m(settings(), 0);
+  m.set_monitor_alive(true, 0, kUtc);
+  m.set_level(Level::kAlarm,
+              "stale input: WaveEstimate (never received); no wave estimate yet: assessed in calm water; negative "
+              "initial stability: GM0 -0.28 m",
+              1, kUtc);
+  EXPECT_EQ(fields_of(m.due(1).at(0))[5], "STABILITY ALARM: negative initial stability: GM0 -");
+  m.set_level(Level::kCaution, "stale input: WaveEstimate (never received); normal", 2, kUtc);
+  EXPECT_EQ(fields_of(m.due(2).at(0))[5], "STABILITY CAUTION: stale input: WaveEstimate (neve");
+}
+
 TEST(Alerts, ALongReasonStillMakesAValidSentence) {
   AlertManager m(settings(Format::kBoth), 0);
   m.set_monitor_alive(true, 0, kUtc);
