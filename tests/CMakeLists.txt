@@ -117,3 +117,19 @@ target_compile_definitions(bench_latency PRIVATE SHIPAUTO_SOURCE_DIR="${CMAKE_SO
                            SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(bench_latency shipauto-wave-estimator shipauto-stability-monitor shipauto-return-planner)
 set_tests_properties(bench_latency PROPERTIES TIMEOUT 1800)
+
+# NMEA 0183 / IEC 61162 core and the sensor bridge (issue 16).
+shipauto_test(nmea_test unit SOURCES unit/nmea/nmea_test.cpp LIBS shipauto_nmea)
+add_executable(make_nmea_scenario support/make_nmea_scenario.cpp)
+target_link_libraries(make_nmea_scenario PRIVATE shipauto_nmea shipauto_warnings)
+shipauto_test(sensor_bridge_core_test unit SOURCES unit/sensor_bridge/core_test.cpp support/geodesic_oracle.cpp
+              LIBS sensor_bridge_core)
+shipauto_test(sensor_bridge_test integration SOURCES integration/sensor_bridge_test.cpp integration/process.cpp
+              support/geodesic_oracle.cpp LIBS shipauto_nmea shipauto_dds shipauto_idl TIMEOUT 300)
+add_dependencies(sensor_bridge_test shipauto-sensor-bridge)
+
+# The stability alerts as IEC 61162-1 sentences (issue 16, alerts out).
+shipauto_test(alerts_core_test unit SOURCES unit/alerts/alerts_test.cpp LIBS alerts_core)
+shipauto_test(alerts_test integration SOURCES integration/alerts_test.cpp integration/process.cpp
+              LIBS shipauto_nmea TIMEOUT 300)
+add_dependencies(alerts_test shipauto-alerts shipauto-stability-monitor)
