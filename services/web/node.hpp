@@ -1,0 +1,62 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/reader.hpp"
+#include "common/runtime/drop_counter.hpp"
+#include "common/runtime/run_loop.hpp"
+#include "common/runtime/service_node.hpp"
+#include "services/web/config.hpp"
+#include "services/web/core/store.hpp"
+#include "services/web/http_server.hpp"
+#include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
+#include "shipauto_idl/ReturnPlanPubSubTypes.h"
+#include "shipauto_idl/StabilityCriteriaPubSubTypes.h"
+#include "shipauto_idl/StabilityStatusPubSubTypes.h"
+#include "shipauto_idl/TargetTrackPubSubTypes.h"
+#include "shipauto_idl/WaveEstimatePubSubTypes.h"
+
+namespace shipauto::web {
+
+// Reads the topics the bridge display needs and keeps the latest sample of each (as JSON)
+// in a Store; the HTTP server serves the page, /api/state and /events from that store.
+// The DDS listeners only wake the loop; the loop takes the samples and swaps them in.
+class WebNode : public runtime::ServiceNode {
+ public:
+  WebNode(const WebConfig& config, runtime::RunLoop& loop);
+  ~WebNode() override;
+
+  void on_wake() override;
+  void on_tick() override;
+  std::chrono::nanoseconds tick_period() const override { return std::chrono::milliseconds(100); }
+  void on_stop() override;
+  std::string status() const override;
+
+ private:
+  // False (counted, logged at a bounded rate) when the sample had a non-finite number.
+  bool accept(const std::string& topic, const std::string& json_text);
+  void on_criteria(const shipauto::StabilityCriteria& s);
+  void update_polar();
+
+  WebConfig config_;
+  dds::Participant participant_;
+  Store store_;
+  dds::Reader<shipauto::StabilityStatusPubSubType> stability_reader_;
+  dds::Reader<shipauto::WaveEstimatePubSubType> wave_reader_;
+  dds::Reader<shipauto::ReturnPlanPubSubType> plan_reader_;
+  dds::Reader<shipauto::OwnShipStatePubSubType> own_reader_;
+  dds::Reader<shipauto::TargetTrackPubSubType> target_reader_;
+  dds::Reader<shipauto::ProgrammedTrackPubSubType> track_reader_;
+  dds::Reader<shipauto::StabilityCriteriaPubSubType> criteria_reader_;
+  runtime::DropCounter dropped_;
+  std::uint64_t other_vessel_ = 0;
+  std::optional<shipauto::WaveEstimate> wave_;
+  std::optional<shipauto::OwnShipState> own_;
+  std::optional<shipauto::StabilityCriteria> criteria_;
+  std::unique_ptr<HttpServer> http_;  // last: stopped and destroyed before the store and readers
+};
+
+}  // namespace shipauto::web
