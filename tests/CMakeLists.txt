@@ -66,6 +66,18 @@ shipauto_test(cli_args_test unit SOURCES unit/cli/echo_args_test.cpp unit/cli/to
 shipauto_test(topic_test integration SOURCES integration/topic_test.cpp integration/process.cpp
               LIBS cli_lib TIMEOUT 240)
 add_dependencies(topic_test shipauto shipauto-simulator)
+shipauto_test(web_core_test unit SOURCES unit/web/web_core_test.cpp LIBS web_core nlohmann_json::nlohmann_json)
+# shipauto-web as a process: paths, methods, sizes, DDS -> /api/state and /events, 50 clients
+# (5 s here; 60 s as web_http_soak, label soak).
+shipauto_test(web_http_test integration SOURCES integration/web_http_test.cpp integration/process.cpp
+              LIBS web_lib TIMEOUT 180)
+add_dependencies(web_http_test shipauto-web)
+add_executable(web_http_soak integration/web_http_test.cpp integration/process.cpp)
+target_link_libraries(web_http_soak PRIVATE web_lib GTest::gtest GTest::gtest_main shipauto_warnings)
+target_compile_definitions(web_http_soak PRIVATE SHIPAUTO_WEB_SOAK SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_test(NAME web_http_soak COMMAND web_http_soak --gtest_filter=WebHttpSoak.*)
+set_tests_properties(web_http_soak PROPERTIES LABELS soak TIMEOUT 300)
+add_dependencies(web_http_soak shipauto-web)
 
 # Benchmarks: programs, run by `make bench` (ctest label bench), never in the default run.
 find_package(benchmark REQUIRED)

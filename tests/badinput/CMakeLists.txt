@@ -3,7 +3,7 @@
 # `make test` does. One ctest entry per table row of cli_badinput_test.cpp.
 shipauto_test(cli_badinput_test badinput SOURCES cli_badinput_test.cpp LIBS recorder_storage TIMEOUT 60)
 add_dependencies(cli_badinput_test shipauto shipauto-simulator shipauto-wave-estimator shipauto-stability-monitor
-                 shipauto-return-planner shipauto-recorder)
+                 shipauto-return-planner shipauto-recorder shipauto-web)
 
 # Bad samples over real DDS to every service that reads samples (issue 8): the services as
 # processes, Fast DDS writers of our types and a raw writer of garbage payloads

@@ -178,6 +178,11 @@ class Files {
     write_bytes(dir_ / "locked" / "inside.yaml", "service: {name: x}\n");
     ::chmod((dir_ / "locked").c_str(), 0700);
     write_bytes(dir_ / "domain_999.yaml", "dds:\n  domain_id: 999\n");
+    // shipauto-web's own keys.
+    write_bytes(dir_ / "web_bad_address.yaml", "http:\n  address: localhost\n");
+    write_bytes(dir_ / "web_bad_port.yaml", "http:\n  port: 70000\n");
+    write_bytes(dir_ / "web_bad_stale.yaml", "web:\n  stale_after_s: {stability: -1}\n");
+    write_bytes(dir_ / "web_bad_events.yaml", "http:\n  events_max_rate_hz: 1\n  events_period_s: 0.1\n");
     write_bytes(dir_ / "not_a_mapping.yaml", "- just\n- a list\n");
     write_bytes(dir_ / "unknown_service.yaml", "service: {name: x}\nweather: {wind_mps: 3}\n");
     write_bytes(dir_ / "launch_bad.yaml",
@@ -693,7 +698,8 @@ std::vector<Case> cases() {
                                                           {"WaveEstimator", "shipauto-wave-estimator"},
                                                           {"StabilityMonitor", "shipauto-stability-monitor"},
                                                           {"ReturnPlanner", "shipauto-return-planner"},
-                                                          {"Recorder", "shipauto-recorder"}};
+                                                          {"Recorder", "shipauto-recorder"},
+                                                          {"Web", "shipauto-web"}};
   for (const auto& [n, bin] : services) {
     c.push_back({n + "NoArguments", {bin}, {"--config is required"}});
     c.push_back({n + "ConfigMissingValue", {bin, "--config"}, {"--config"}});
@@ -732,6 +738,19 @@ std::vector<Case> cases() {
                  {bin, "--config", "$S/config/demo.yaml", "--validate-config=maybe"},
                  {"--validate-config"}});
   }
+  // shipauto-web's own keys: named with file, line and column.
+  c.push_back({"WebAddressNotALiteral",
+               {"shipauto-web", "--config", "$T/web_bad_address.yaml"},
+               {"$T/web_bad_address.yaml:2:12: http.address: must be an IPv4 or IPv6 address literal"}});
+  c.push_back({"WebPortOutOfRange",
+               {"shipauto-web", "--config", "$T/web_bad_port.yaml"},
+               {"$T/web_bad_port.yaml:2:9: http.port: must be an integer in [0, 65535], got 70000"}});
+  c.push_back({"WebNegativeStaleAge",
+               {"shipauto-web", "--validate-config", "--config", "$T/web_bad_stale.yaml"},
+               {"$T/web_bad_stale.yaml:2:30: web.stale_after_s.stability: must be in [0, 86400] s, got -1"}});
+  c.push_back({"WebEventsPeriodBelowRate",
+               {"shipauto-web", "--config", "$T/web_bad_events.yaml"},
+               {"web_bad_events.yaml", "http.events_period_s: must be at least 1 / http.events_max_rate_hz"}});
   return c;
 }
 

@@ -1,0 +1,203 @@
+// shipauto-web's HTTP side against the real service process (issue 15): the paths, the
+// read-only methods, the request size limits, the state written over real DDS, and many
+// /events clients (some stuck) with bounded memory. Domains 62..64 (web_browser_test: 61,
+// bench_web: 65).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
+
+#include "common/core/time.hpp"
+#include "common/dds/participant.hpp"
+#include "common/dds/writer.hpp"
+#include "services/web/assets.hpp"
+#include "shipauto_idl/StabilityStatusPubSubTypes.h"
+#include "tests/integration/web_support.hpp"
+
+namespace shipauto::test {
+namespace {
+
+using nlohmann::json;
+using namespace std::chrono_literals;
+
+std::string yaml(int domain, const std::string& http_extra = "") {
+  return "service: {name: web-test, log_level: info, status_log_period_s: 2}\n"
+         "dds: {domain_id: " +
+         std::to_string(domain) +
+         "}\n"
+         "http: {port: 0, requests_per_s: 0" +
+         http_extra + "}\n";
+}
+
+TEST(WebHttp, PathsMethodsAndSizes) {
+  WebService web("web-http-paths", yaml(63));
+  ASSERT_GT(web.port(), 0) << web.process().log();
+  const int p = web.port();
+  EXPECT_EQ(status_of(get(p, "/")), 200);
+  EXPECT_EQ(status_of(get(p, "/app.js")), 200);
+  EXPECT_EQ(status_of(get(p, "/style.css")), 200);
+  EXPECT_EQ(status_of(get(p, "/api/state")), 200);
+  EXPECT_EQ(status_of(get(p, "/", "HEAD")), 200);
+  for (const char* path : {"/nope", "/api", "/api/state/x", "/index.htm", "/../etc/passwd", "/app.js.map"}) {
+    const std::string r = get(p, path);
+    EXPECT_EQ(status_of(r), 404) << path << "\n" << r;
+  }
+  for (const char* method : {"POST", "PUT", "DELETE", "PATCH", "OPTIONS"}) {
+    const std::string r = get(p, "/api/state", method, "Content-Length: 0\r\n");
+    EXPECT_EQ(status_of(r), 405) << method << "\n" << r;
+    EXPECT_NE(r.find("Allow: GET, HEAD"), std::string::npos) << r;
+  }
+  // A POST with a body is refused before the body is read.
+  EXPECT_EQ(status_of(raw_request(p, "POST /api/state HTTP/1.1\r\nHost: x\r\nContent-Length: 100000000\r\n\r\n")), 405);
+  EXPECT_EQ(status_of(get(p, "/" + std::string(3000, 'a'))), 414);
+  std::string big_headers;
+  for (int i = 0; i < 4; ++i) big_headers += "X-Pad-" + std::to_string(i) + ": " + std::string(3000, 'b') + "\r\n";
+  EXPECT_EQ(status_of(get(p, "/", "GET", big_headers)), 431);
+  EXPECT_EQ(status_of(raw_request(p, "GET / HTTP/1.1\r\nHost: x\r\nContent-Length: 5\r\n\r\nhello")), 413);
+  // Garbage is answered with 400 (by cpp-httplib), and the server goes on serving.
+  EXPECT_EQ(status_of(raw_request(p, "\x01\x02 garbage\r\n\r\n")), 400);
+  EXPECT_EQ(status_of(get(p, "/api/state")), 200);
+  EXPECT_TRUE(web.process().running());
+}
+
+TEST(WebHttp, EveryAssetIsServedFromTheBinaryWithNothingFromTheNetwork) {
+  WebService web("web-http-assets", yaml(63));
+  ASSERT_GT(web.port(), 0) << web.process().log();
+  for (const auto& [path, asset] : web::assets()) {
+    const std::string r = get(web.port(), path == "/index.html" ? "/" : path);
+    EXPECT_EQ(status_of(r), 200) << path;
+    EXPECT_NE(r.find("Content-Type: " + asset.content_type), std::string::npos) << path;
+    // No CDN, no web font, no absolute URL to fetch anything from.
+    EXPECT_EQ(asset.body.find("http://"), std::string::npos) << path;
+    EXPECT_EQ(asset.body.find("https://"), std::string::npos) << path;
+    EXPECT_EQ(asset.body.find("@import"), std::string::npos) << path;
+    EXPECT_EQ(asset.body.find("url("), std::string::npos) << path;
+  }
+  const std::string page = body_of(get(web.port(), "/"));
+  EXPECT_NE(page.find("<script src=\"/app.js\"></script>"), std::string::npos);
+  EXPECT_NE(page.find("<script id=\"initial-state\" type=\"application/json\">{"), std::string::npos);
+}
+
+TEST(WebHttp, StateAndEventsShowTheSampleWrittenOverDds) {
+  const int kDomain = 62;
+  WebService web("web-http-state", yaml(kDomain));
+  ASSERT_GT(web.port(), 0) << web.process().log();
+  SseClient events(web.port(), false);
+  ASSERT_TRUE(eventually([&] { return events.events() >= 1; })) << web.process().log();
+  EXPECT_EQ(events.status(), 200);
+
+  config::DdsSettings dds;
+  dds.domain_id = kDomain;
+  dds::Participant participant(dds, "web-http-test");
+  config::TopicSettings t;
+  t.name = "StabilityStatus";
+  t.durability = config::Durability::kTransientLocal;
+  t.liveliness_lease_ms = 2000;
+  std::optional<dds::Writer<StabilityStatusPubSubType>> writer;
+  writer.emplace(participant, t);
+  StabilityStatus s;
+  s.vessel_id("own");
+  s.stamp_ns(utc_now_ns());
+  s.heel_deg(12.25);
+  s.restoring_moment_Nm(4.5e7);
+  s.level(STABILITY_ALARM);
+  s.inputs_fresh(true);
+  s.reason("test \"reason\"\n</script>");
+  StabilityStatus other = s;
+  other.vessel_id("another-ship");  // not shown: the display is for web.vessel_id
+  other.level(STABILITY_NORMAL);
+  const auto shows_alarm = [](const std::string& text) {
+    const json j = json::parse(text, nullptr, false);
+    return !j.is_discarded() && j["stability"].is_object() && j["stability"]["sample"]["level"] == "ALARM" &&
+           j["stability"]["sample"]["heel_deg"] == 12.25 && !j["stability"]["stale"].get<bool>();
+  };
+  ASSERT_TRUE(eventually([&] {
+    writer->write(other);
+    writer->write(s);
+    return shows_alarm(body_of(get(web.port(), "/api/state")));
+  })) << body_of(get(web.port(), "/api/state"));
+  const json j = json::parse(body_of(get(web.port(), "/api/state")));
+  EXPECT_EQ(j["stability"]["sample"]["reason"], "test \"reason\"\n</script>");
+  EXPECT_EQ(j["stability"]["sample"]["vessel_id"], "own");
+  EXPECT_TRUE(j["stability"]["writer_alive"].get<bool>());
+  EXPECT_EQ(j["history"]["level"].back(), "ALARM");
+  ASSERT_TRUE(eventually([&] { return shows_alarm(events.last_data()); })) << events.last_data();
+  // The page embeds the state with "</" escaped: the reason cannot close the data block.
+  const std::string page = body_of(get(web.port(), "/"));
+  EXPECT_EQ(page.find("\\n</script>\""), std::string::npos);
+  EXPECT_NE(page.find("<\\/script>"), std::string::npos);
+
+  // The writer gone: the display says so within the lease (writer_alive false, stale).
+  writer.reset();
+  ASSERT_TRUE(eventually([&] {
+    const json k = json::parse(body_of(get(web.port(), "/api/state")), nullptr, false);
+    return !k.is_discarded() && k["stability"].is_object() && k["stability"]["stale"].get<bool>() &&
+           !k["stability"]["writer_alive"].get<bool>();
+  })) << body_of(get(web.port(), "/api/state"));
+  EXPECT_EQ(web.process().terminate(20s).value_or(-1), 0) << web.process().log();
+}
+
+// `clients` reading /events clients and `stuck` ones that never read, for `hold`: every
+// reading client keeps receiving, /api/state keeps answering, one more client is refused
+// with 503, and the service's memory stays bounded.
+void many_clients(int domain, int clients, int stuck, std::chrono::seconds hold) {
+  const int capacity = clients + stuck;
+  WebService web("web-http-clients-" + std::to_string(domain),
+                 yaml(domain, ", max_event_clients: " + std::to_string(capacity) +
+                                  ", events_max_rate_hz: 10, events_period_s: 0.1, write_timeout_s: 2"));
+  ASSERT_GT(web.port(), 0) << web.process().log();
+  const long rss_start = web.rss_kb();
+  std::vector<std::unique_ptr<SseClient>> readers, stuck_clients;
+  for (int i = 0; i < stuck; ++i) stuck_clients.push_back(std::make_unique<SseClient>(web.port(), true));
+  for (int i = 0; i < clients; ++i) readers.push_back(std::make_unique<SseClient>(web.port(), false));
+  ASSERT_TRUE(eventually([&] {
+    for (const auto& r : readers)
+      if (r->events() < 3) return false;
+    return true;
+  })) << web.process().log();
+  for (const auto& r : readers) EXPECT_EQ(r->status(), 200);
+  // Every slot is taken (stuck ones too, until the server drops them): one more is refused.
+  {
+    const std::string r = get(web.port(), "/events");
+    EXPECT_EQ(status_of(r), 503) << r.substr(0, 300);
+    EXPECT_NE(r.find("http.max_event_clients"), std::string::npos);
+  }
+  long rss_peak = 0;
+  const auto end = std::chrono::steady_clock::now() + hold;
+  std::vector<long> counts(readers.size());
+  int rounds = 0;
+  while (std::chrono::steady_clock::now() < end) {
+    // Each round: every reader got more messages, and /api/state answers.
+    for (std::size_t i = 0; i < readers.size(); ++i) counts[i] = readers[i]->events();
+    ASSERT_TRUE(eventually([&] {
+      for (std::size_t i = 0; i < readers.size(); ++i)
+        if (readers[i]->events() <= counts[i]) return false;
+      return true;
+    })) << "a reading client stopped receiving\n"
+        << web.process().log();
+    ASSERT_EQ(status_of(get(web.port(), "/api/state")), 200);
+    rss_peak = std::max(rss_peak, web.rss_kb());
+    ++rounds;
+  }
+  long least = readers.front()->events();
+  for (const auto& r : readers) least = std::min(least, r->events());
+  std::cout << clients << " reading + " << stuck << " stuck /events clients for " << hold.count() << " s: " << rounds
+            << " rounds, the slowest reader got " << least << " messages; RSS " << rss_start << " kB at start, peak "
+            << rss_peak << " kB, " << web.threads() << " threads" << std::endl;
+  // Bounded: the clients' messages are never queued (latest wins); the thread stacks and
+  // per-connection buffers are all that grows, a few tens of MB at most.
+  EXPECT_LT(rss_peak - rss_start, 64 * 1024) << "kB";
+  readers.clear();
+  stuck_clients.clear();
+  EXPECT_EQ(web.process().terminate(20s).value_or(-1), 0) << web.process().log();
+}
+
+#ifdef SHIPAUTO_WEB_SOAK
+TEST(WebHttpSoak, FiftyEventClientsForSixtySeconds) { many_clients(64, 50, 10, 60s); }
+#else
+TEST(WebHttp, FiftyEventClientsHold) { many_clients(63, 50, 10, 5s); }
+#endif
+
+}  // namespace
+}  // namespace shipauto::test
