@@ -5,12 +5,12 @@ dds:
   transports: {udp: true, shm: true, interfaces: [], initial_peers: []}
   discovery_server: ""
 topics:
-  stability_status: {name: StabilityStatus, reliability: reliable, durability: transient_local, depth: 1,
-                     liveliness_lease_ms: 2000}   # = the monitor's offer: a lost monitor shows within 2 s
-  wave_estimate: {name: WaveEstimate, reliability: reliable, durability: transient_local, depth: 1,
-                  liveliness_lease_ms: 2000}
-  return_plan: {name: ReturnPlan, reliability: reliable, durability: transient_local, depth: 1,
-                liveliness_lease_ms: 3000}
+  # No deadline and no liveliness lease requested: any writer matches. (liveliness_lease_ms:
+  # 2000 on stability_status would show a lost monitor within its lease, but then a writer
+  # offering a longer lease, or none, would not match.)
+  stability_status: {name: StabilityStatus, reliability: reliable, durability: transient_local, depth: 1}
+  wave_estimate: {name: WaveEstimate, reliability: reliable, durability: transient_local, depth: 1}
+  return_plan: {name: ReturnPlan, reliability: reliable, durability: transient_local, depth: 1}
   stability_criteria: {name: StabilityCriteria, reliability: reliable, durability: transient_local, depth: 1}
   programmed_track: {name: ProgrammedTrack, reliability: reliable, durability: transient_local, depth: 1}
   own_ship_state: {name: OwnShipState, reliability: reliable, depth: 1}

@@ -72,6 +72,10 @@ shipauto_test(web_core_test unit SOURCES unit/web/web_core_test.cpp LIBS web_cor
 shipauto_test(web_http_test integration SOURCES integration/web_http_test.cpp integration/process.cpp
               LIBS web_lib TIMEOUT 180)
 add_dependencies(web_http_test shipauto-web)
+# The page in Debian's headless Chromium with the real monitor, planner and shipauto-web.
+shipauto_test(web_browser_test integration SOURCES integration/web_browser_test.cpp integration/process.cpp
+              LIBS web_lib TIMEOUT 240)
+add_dependencies(web_browser_test shipauto-web shipauto-stability-monitor shipauto-return-planner)
 add_executable(web_http_soak integration/web_http_test.cpp integration/process.cpp)
 target_link_libraries(web_http_soak PRIVATE web_lib GTest::gtest GTest::gtest_main shipauto_warnings)
 target_compile_definitions(web_http_soak PRIVATE SHIPAUTO_WEB_SOAK SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -27,17 +27,15 @@ WebConfig load_web_config(const std::string& path) {
   auto topics = root.section("topics");
   config::TopicSettings t;
   t.durability = config::Durability::kTransientLocal;
-  // The derived outputs' writers offer a liveliness lease; requesting the same makes a lost
-  // writer show within the lease (writer_alive false, the role stale).
+  // No liveliness lease is requested by default, so that any writer matches (one that offers
+  // none too); a writer is lost when it is unmatched (its participant's lease) or, with
+  // `liveliness_lease_ms` set here, when it misses that lease.
   t.name = "StabilityStatus";
-  t.liveliness_lease_ms = 2000;
   c.stability_topic = config::parse_topic(topics, "stability_status", t);
   t.name = "WaveEstimate";
   c.wave_topic = config::parse_topic(topics, "wave_estimate", t);
   t.name = "ReturnPlan";
-  t.liveliness_lease_ms = 3000;
   c.plan_topic = config::parse_topic(topics, "return_plan", t);
-  t.liveliness_lease_ms = 0;
   t.name = "StabilityCriteria";
   c.criteria_topic = config::parse_topic(topics, "stability_criteria", t);
   t.name = "ProgrammedTrack";
