@@ -8,7 +8,8 @@ JOBS ?= 2
 DEBIAN_PACKAGES := cmake g++ make pkg-config libfastrtps-dev fastddsgen fastdds-tools libyaml-cpp-dev \
   libspdlog-dev libeigen3-dev libgtest-dev libsqlite3-dev sqlite3 libsystemd-dev libcli11-dev \
   nlohmann-json3-dev cpp libbenchmark-dev gnuplot-nox cyclonedds-dev cyclonedds-tools openssl iproute2 \
-  systemd util-linux clang libclang-rt-14-dev stress-ng systemd-container mmdebstrap
+  systemd util-linux clang libclang-rt-14-dev stress-ng systemd-container mmdebstrap \
+  libcpp-httplib-dev chromium
 
 .PHONY: all deps configure build test systemd-test stress-test bench fuzz asan tsan demo clean
 
@@ -72,6 +73,7 @@ tsan: deps
 demo: build
 	@mkdir -p demo-output
 	@rm -f demo-output/recording.db demo-output/recording.db-wal demo-output/recording.db-shm
+	@echo "bridge display (shipauto-web): http://127.0.0.1:8080/ while the demo runs"
 	$(BUILD_DIR)/bin/shipauto launch config/demo.yaml --duration $(DEMO_S)
 	@echo
 	@cat demo-output/summary.txt

@@ -1,8 +1,8 @@
 # The embedded default scenario (`make demo`): the paper's Table 1 hull (L=100 B=13 H=10 T=4)
 # rolling about a mean heel of 15 deg in a regular wave (lambda=150 m, A=3 m) from 30 deg off
 # the starboard bow; own ship 600 m to starboard of its programmed track after an evasion,
-# one target crossing. Every service is its own process on DDS domain 42; the recorder
-# starts first so no first sample is lost.
+# one target crossing; the bridge display on http://127.0.0.1:8080/. Every service is its own
+# process on DDS domain 42; the recorder starts first so no first sample is lost.
 launch:
   name: demo
   stop_timeout_s: 5
@@ -12,6 +12,7 @@ launch:
     - {name: monitor, executable: shipauto-stability-monitor, config: stability_monitor.yaml, start_delay_s: 0.5}
     - {name: estimator, executable: shipauto-wave-estimator, config: wave_estimator.yaml}
     - {name: planner, executable: shipauto-return-planner, config: return_planner.yaml}
+    - {name: web, executable: shipauto-web, config: web.yaml}   # the bridge display, http://127.0.0.1:8080/
     - {name: watch, executable: shipauto,
        args: [watch, --domain, "42", --period, "2", --summary, ../demo-output/summary.txt]}
     - {name: simulator, executable: shipauto-simulator, config: simulator.yaml, start_delay_s: 0.5}

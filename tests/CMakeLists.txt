@@ -133,3 +133,7 @@ target_compile_definitions(bench_latency PRIVATE SHIPAUTO_SOURCE_DIR="${CMAKE_SO
                            SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(bench_latency shipauto-wave-estimator shipauto-stability-monitor shipauto-return-planner)
 set_tests_properties(bench_latency PROPERTIES TIMEOUT 1800)
+# shipauto-web (issue 15): /api/state requests/s and /events latency beside a static file.
+shipauto_bench(bench_web SOURCES bench/bench_web.cpp integration/process.cpp LIBS web_lib)
+target_compile_definitions(bench_web PRIVATE SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(bench_web shipauto-web)

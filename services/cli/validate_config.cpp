@@ -14,6 +14,7 @@
 #include "services/simulator/config.hpp"
 #include "services/stability_monitor/config.hpp"
 #include "services/wave_estimator/config.hpp"
+#include "services/web/config.hpp"
 
 namespace shipauto::cli {
 
@@ -35,6 +36,7 @@ const Kind kKinds[] = {
      [](const std::string& f) { stability_monitor::load_stability_monitor_config(f); }},
     {"planner", "shipauto-return-planner", [](const std::string& f) { return_planner::load_return_planner_config(f); }},
     {"recorder", "shipauto-recorder", [](const std::string& f) { recorder::load_recorder_config(f); }},
+    {"web", "shipauto-web", [](const std::string& f) { web::load_web_config(f); }},
 };
 
 }  // namespace
@@ -84,7 +86,7 @@ int validate_config_command(const std::string& file, const std::vector<std::stri
     // hide the real problem (which service?).
     std::cerr << "shipauto validate-config: " << file
               << (matches.empty() ? ": cannot tell which service this file configures: expected one of the sections "
-                                    "simulation, estimator, monitor, planner, recorder, launch"
+                                    "simulation, estimator, monitor, planner, recorder, web, launch"
                                   : ": more than one service section in one file")
               << std::endl;
     return runtime::kExitBadConfig;

@@ -19,8 +19,12 @@ add_custom_command(
 
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
-add_library(web_lib STATIC config.cpp node.cpp http_server.cpp ${WEB_ASSETS_CPP})
-target_link_libraries(web_lib PUBLIC web_core stability_monitor_core stability_monitor_level wave_estimator_core shipauto_config
+# The configuration alone (also for `shipauto validate-config`).
+add_library(web_config STATIC config.cpp)
+target_link_libraries(web_config PUBLIC web_core shipauto_config PRIVATE shipauto_warnings)
+
+add_library(web_lib STATIC node.cpp http_server.cpp ${WEB_ASSETS_CPP})
+target_link_libraries(web_lib PUBLIC web_config web_core stability_monitor_core stability_monitor_level wave_estimator_core shipauto_config
                       shipauto_dds shipauto_runtime shipauto_idl PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
                       PRIVATE shipauto_warnings)
 shipauto_service(shipauto-web web_lib)

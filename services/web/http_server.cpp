@@ -117,7 +117,11 @@ HttpServer::HttpServer(const HttpSettings& settings, const DisplaySettings& disp
   const auto [ws, wu] = sec_usec(settings.write_timeout_s);
   server_->set_write_timeout(ws, wu);
   server_->set_keep_alive_timeout(std::max<time_t>(1, static_cast<time_t>(settings.keep_alive_s)));
+  server_->set_keep_alive_max_count(100);  // requests per connection (cpp-httplib's default: 5)
   server_->set_payload_max_length(0);
+  // Headers and body go out in separate writes: without TCP_NODELAY, Nagle's algorithm and
+  // the client's delayed ACK hold every response ~40 ms (bench_web).
+  server_->set_tcp_nodelay(true);
   routes();
   if (settings.port == 0) {
     port_ = server_->bind_to_any_port(settings.address);

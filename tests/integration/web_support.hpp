@@ -11,7 +11,9 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <regex>
 #include <string>
@@ -143,7 +145,10 @@ inline std::string body_of(const std::string& response) {
 // and never reads (with a small receive buffer, so the server's writes back up soon).
 class SseClient {
  public:
-  SseClient(int port, bool stuck) : fd_(connect_loopback(port, stuck ? 4096 : 0)) {
+  using OnMessage = std::function<void(const std::string& data, std::chrono::steady_clock::time_point at)>;
+  // `on_message` (optional) is called on the client's thread for every message.
+  SseClient(int port, bool stuck, OnMessage on_message = nullptr)
+      : fd_(connect_loopback(port, stuck ? 4096 : 0)), on_message_(std::move(on_message)) {
     if (fd_ < 0) return;
     if (!send_all(fd_, "GET /events HTTP/1.1\r\nHost: 127.0.0.1\r\nAccept: text/event-stream\r\n\r\n")) return;
     if (!stuck) thread_ = std::thread([this] { read_loop(); });
@@ -181,11 +186,13 @@ class SseClient {
       while ((pos = buf.find("event: state\ndata: ")) != std::string::npos) {
         const auto end = buf.find("\n\n", pos);
         if (end == std::string::npos) break;
+        const auto now = std::chrono::steady_clock::now();
         {
           std::lock_guard<std::mutex> lock(mutex_);
           last_data_ = buf.substr(pos + 19, end - pos - 19);
-          last_at_ = std::chrono::steady_clock::now();
+          last_at_ = now;
         }
+        if (on_message_) on_message_(buf.substr(pos + 19, end - pos - 19), now);
         ++events_;
         buf.erase(0, end + 2);
       }
@@ -194,6 +201,7 @@ class SseClient {
     closed_ = true;
   }
   int fd_ = -1;
+  OnMessage on_message_;
   std::thread thread_;
   std::atomic<bool> done_{false}, closed_{false};
   std::atomic<long> events_{0};
