@@ -66,6 +66,22 @@ shipauto_test(cli_args_test unit SOURCES unit/cli/echo_args_test.cpp unit/cli/to
 shipauto_test(topic_test integration SOURCES integration/topic_test.cpp integration/process.cpp
               LIBS cli_lib TIMEOUT 240)
 add_dependencies(topic_test shipauto shipauto-simulator)
+shipauto_test(web_core_test unit SOURCES unit/web/web_core_test.cpp LIBS web_core nlohmann_json::nlohmann_json)
+# shipauto-web as a process: paths, methods, sizes, DDS -> /api/state and /events, 50 clients
+# (5 s here; 60 s as web_http_soak, label soak).
+shipauto_test(web_http_test integration SOURCES integration/web_http_test.cpp integration/process.cpp
+              LIBS web_lib TIMEOUT 180)
+add_dependencies(web_http_test shipauto-web)
+# The page in Debian's headless Chromium with the real monitor, planner and shipauto-web.
+shipauto_test(web_browser_test integration SOURCES integration/web_browser_test.cpp integration/process.cpp
+              LIBS web_lib TIMEOUT 240)
+add_dependencies(web_browser_test shipauto-web shipauto-stability-monitor shipauto-return-planner)
+add_executable(web_http_soak integration/web_http_test.cpp integration/process.cpp)
+target_link_libraries(web_http_soak PRIVATE web_lib GTest::gtest GTest::gtest_main shipauto_warnings)
+target_compile_definitions(web_http_soak PRIVATE SHIPAUTO_WEB_SOAK SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_test(NAME web_http_soak COMMAND web_http_soak --gtest_filter=WebHttpSoak.*)
+set_tests_properties(web_http_soak PROPERTIES LABELS soak TIMEOUT 300)
+add_dependencies(web_http_soak shipauto-web)
 
 # Benchmarks: programs, run by `make bench` (ctest label bench), never in the default run.
 find_package(benchmark REQUIRED)
@@ -133,3 +149,7 @@ shipauto_test(alerts_core_test unit SOURCES unit/alerts/alerts_test.cpp LIBS ale
 shipauto_test(alerts_test integration SOURCES integration/alerts_test.cpp integration/process.cpp
               LIBS shipauto_nmea TIMEOUT 300)
 add_dependencies(alerts_test shipauto-alerts shipauto-stability-monitor)
+# shipauto-web (issue 15): /api/state requests/s and /events latency beside a static file.
+shipauto_bench(bench_web SOURCES bench/bench_web.cpp integration/process.cpp LIBS web_lib)
+target_compile_definitions(bench_web PRIVATE SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(bench_web shipauto-web)

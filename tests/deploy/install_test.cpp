@@ -37,6 +37,7 @@ const Service kServices[] = {
     {"return-planner", "return_planner"},
     {"recorder", "recorder"},
     {"alerts", "alerts"},
+    {"web", "web"},
 };
 const char* const kUnits[] = {"shipauto-simulator.service",
                               "shipauto-wave-estimator.service",
@@ -44,6 +45,7 @@ const char* const kUnits[] = {"shipauto-simulator.service",
                               "shipauto-return-planner.service",
                               "shipauto-recorder.service",
                               "shipauto-alerts.service",
+                              "shipauto-web.service",
                               "shipauto-discovery-server.service",
                               "shipauto.target"};
 
@@ -106,7 +108,7 @@ class Install : public ::testing::Test {
 TEST_F(Install, LaysOutProgramsConfigurationUnitsAndUser) {
   install_to("/usr");
   for (const char* program : {"shipauto", "shipauto-simulator", "shipauto-wave-estimator", "shipauto-stability-monitor",
-                              "shipauto-return-planner", "shipauto-recorder"}) {
+                              "shipauto-return-planner", "shipauto-recorder", "shipauto-alerts", "shipauto-web"}) {
     EXPECT_TRUE(is_executable(under_prefix(std::string("bin/") + program))) << program;
   }
   for (const auto& s : kServices) {
