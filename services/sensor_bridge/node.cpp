@@ -5,6 +5,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <ctime>
 
 namespace shipauto::sensor_bridge {
 
@@ -22,6 +24,17 @@ double wrap_360(double deg) {
 }
 
 constexpr double kKnot = 1852.0 / 3600.0;
+
+// "2026-12-20T12:00:03.000Z"
+std::string utc_text(std::int64_t ns) {
+  const std::time_t s = static_cast<std::time_t>(ns / 1000000000LL);
+  std::tm tm{};
+  gmtime_r(&s, &tm);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday,
+                tm.tm_hour, tm.tm_min, tm.tm_sec, static_cast<int>((ns / 1000000) % 1000));
+  return buf;
+}
 
 }  // namespace
 
@@ -88,6 +101,10 @@ void SensorBridgeNode::on_tpv(const TpvInput& t, std::int64_t now) {
   ++tpv_;
   if (t.mode < 2) {
     reject("not_available", fmt::format("gpsd TPV mode {}: no fix", t.mode));
+    if (t.mode == 1) {  // the receiver says it lost the fix: its last values are not current any more
+      for (Quantity q : {Quantity::kPosition, Quantity::kCourse, Quantity::kSpeed})
+        fusion_.invalidate(q, Source::kGpsd);
+    }
     return;
   }
   if (!t.lat_deg || !t.lon_deg) {
@@ -95,7 +112,8 @@ void SensorBridgeNode::on_tpv(const TpvInput& t, std::int64_t now) {
     return;
   }
   if (t.time_ns && !gpsd_time_.accept(*t.time_ns)) {
-    reject("time_step_back", fmt::format("gpsd TPV time {} s is earlier than the last fix's", *t.time_ns / 1e9));
+    reject("time_step_back", fmt::format("gpsd TPV time {} is earlier than the last fix's, {}", utc_text(*t.time_ns),
+                                         utc_text(gpsd_time_.last().value_or(0))));
     return;
   }
   if (!ensure_plane(*t.lat_deg, *t.lon_deg)) {
@@ -156,11 +174,20 @@ void SensorBridgeNode::on_line(const std::string& line, Source source, std::int6
     reject(s.problem());
     return;
   }
-  ++sentences_[std::string(source_name(source)) + ":" + s.value().type()];
+  const std::string type = s.value().type();
+  ++sentences_[std::string(source_name(source)) + ":" + type];
+  // From gpsd, the fix and the AIS targets come as TPV and AIS reports: its raw RMC, GGA, VTG,
+  // VDM ... are only counted. Decoded are the sentences gpsd 3.22 passes on without a report
+  // of its own (THS, ROT, XDR, PASHR, the route sentences), HDT and own ship's VDO.
+  if (source == Source::kGpsd) {
+    static const char* const kUsed[] = {"HDT", "THS", "ROT", "XDR", "PASHR", "VDO", "RMB", "APB", "RTE", "WPL"};
+    bool used = false;
+    for (const char* u : kUsed) used = used || type == u;
+    if (!used) return;
+  }
   auto m = nmea::decode(s.value());
   if (!m) {
-    // gpsd passes on what it does not decode itself; "unknown" is only a reject on our own input.
-    if (m.problem().reason != nmea::Reason::kUnknown || source == Source::kUdp) reject(m.problem());
+    reject(m.problem());
     return;
   }
   on_message(m.value(), source, now);

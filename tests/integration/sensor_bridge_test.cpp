@@ -138,6 +138,7 @@ class GpsFake {
     waitpid(pid_, &status, 0);
     pid_ = -1;
   }
+
  private:
   pid_t pid_ = -1;
 };
@@ -210,22 +211,94 @@ long occurrences(const std::string& text, const std::string& what) {
   return n;
 }
 
+// An AIS type 1 report of `mmsi` at latitude 95 (neither a latitude nor 91, "not available").
+std::string ais_at_latitude_95(std::uint32_t mmsi) {
+  nmea::ais::Bits b;
+  b.put_unsigned(1, 6);
+  b.put_unsigned(0, 2);
+  b.put_unsigned(mmsi, 30);
+  b.put_unsigned(0, 4);
+  b.put_signed(-128, 8);
+  b.put_unsigned(100, 10);
+  b.put_unsigned(0, 1);
+  b.put_signed(10 * 600000, 28);
+  b.put_signed(95 * 600000, 27);
+  b.put_unsigned(900, 12);
+  b.put_unsigned(90, 9);
+  b.put_unsigned(0, 31);
+  const auto [payload, fill] = b.payload();
+  return nmea::encode_sentence("AIVDM", {"1", "1", "", "A", payload, std::to_string(fill)}, '!');
+}
+
+// A GNSS log whose fix goes invalid (t = 6: RMC V, GGA quality 0, no position), whose time
+// steps back once (t = 3 after t = 9), with a bad checksum, a truncated sentence and binary
+// noise in between; and an AIS log with a target at latitude 95 (244000009), one without a
+// position (244000008) and a good one (244000001).
+void write_bad_logs(const std::string& gnss_file, const std::string& ais_file) {
+  auto hms = [](int t) {
+    char b[16];
+    std::snprintf(b, sizeof b, "1200%02d.00", t);
+    return std::string(b);
+  };
+  auto lat = [](int t) {
+    char b[16];
+    std::snprintf(b, sizeof b, "5400.%04d", t * 20);
+    return std::string(b);
+  };
+  std::string g;
+  for (int t : {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 3, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20}) {
+    if (t == 6) {
+      g += nmea::encode_sentence("GPRMC", {hms(t), "V", "", "", "", "", "", "", "201226", "", "", "N"});
+      g += nmea::encode_sentence("GPGGA", {hms(t), "", "", "", "", "0", "00", "", "", "M", "", "M", "", ""});
+      continue;
+    }
+    g += nmea::encode_sentence("GPRMC",
+                               {hms(t), "A", lat(t), "N", "01000.0000", "E", "10.0", "45.0", "201226", "", "", "A"});
+    if (t == 2) g += "$GPRMC,120002.50,A,5400.0050,N,01000.0000,E,10.0,45.0,201226,,,A*00\r\n";
+    if (t == 4) g += "$GPGGA,120004.50,5400.0090,N,0100\r\n";
+    if (t == 5) g += std::string("\x01\x02\xff\xfe noise \x80\r\n");
+    g += nmea::encode_sentence(
+        "GPGGA", {hms(t), lat(t), "N", "01000.0000", "E", "1", "09", "0.9", "12.0", "M", "40.0", "M", "", ""});
+  }
+  write_file(gnss_file, g);
+  std::string a;
+  for (int t = 0; t < 20; ++t) {
+    nmea::ais::Position p;
+    p.type = 1;
+    p.mmsi = 244000001;
+    p.lat_deg = 54.01;
+    p.lon_deg = 10.01;
+    p.sog_kn = 5;
+    p.cog_deg = 90;
+    p.heading_deg = 90;
+    p.rot_dpm = 0;
+    for (const auto& s : nmea::ais::encode_position_report(p)) a += s;
+    nmea::ais::Position n;
+    n.type = 1;
+    n.mmsi = 244000008;
+    n.sog_kn = 5;
+    n.cog_deg = 90;
+    for (const auto& s : nmea::ais::encode_position_report(n)) a += s;
+    a += ais_at_latitude_95(244000009);
+  }
+  write_file(ais_file, a);
+}
+
 class SensorBridge : public ::testing::Test {
  protected:
-  void start(int domain, bool gpsd, const std::string& extra = "") {
+  void start(int domain, bool gpsd, const std::string& log_level = "info") {
     dir_ = make_temp_dir("sensor-bridge-" + std::to_string(domain));
     gpsd_port_ = free_tcp_port();
     udp_port_ = free_udp_port();
     std::ostringstream c;
-    c << "service: {name: sensor-bridge, log_level: info, status_log_period_s: 0.2}\n"
+    c << "service: {name: sensor-bridge, log_level: " << log_level << ", status_log_period_s: 0.2}\n"
       << "dds: {domain_id: " << domain << "}\n"
       << "own_ship: {vessel_id: own, draft_m: 4.0, publish_rate_hz: 10}\n"
       << "origin: {lat_deg: " << kOriginLat << ", lon_deg: " << kOriginLon << "}\n"
       << "gpsd: {enabled: " << (gpsd ? "true" : "false") << ", port: " << gpsd_port_
       << ", reconnect_min_s: 0.1, reconnect_max_s: 0.5}\n"
       << "nmea_udp: {address: 127.0.0.1, port: " << udp_port_ << "}\n"
-      << "targets: {timeout_s: 3, missing_rate_of_turn: straight}\n"
-      << extra;
+      << "targets: {timeout_s: 3, missing_rate_of_turn: straight}\n";
     write_file(dir_ + "/bridge.yaml", c.str());
     config::DdsSettings dds;
     dds.domain_id = domain;
@@ -244,13 +317,15 @@ class SensorBridge : public ::testing::Test {
     ASSERT_TRUE(bridge_->running()) << bridge_->log();
   }
 
-  std::unique_ptr<GpsFake> gpsfake(bool once, const std::string& name) {
+  std::unique_ptr<GpsFake> gpsfake(bool once, const std::string& name,
+                                   const std::string& gnss = kData + "crossing_gnss.nmea",
+                                   const std::string& ais = kData + "crossing_ais.nmea") {
     std::vector<std::string> args;
     if (once) args.push_back("-1");
     for (const char* a : {"-q", "-c", "0.05", "-P"}) args.push_back(a);
     args.push_back(std::to_string(gpsd_port_));
-    args.push_back(kData + "crossing_gnss.nmea");
-    args.push_back(kData + "crossing_ais.nmea");
+    args.push_back(gnss);
+    args.push_back(ais);
     return std::make_unique<GpsFake>(args, dir_ + "/" + name + ".log");
   }
 
@@ -395,22 +470,7 @@ TEST_F(SensorBridge, BadInputIsCountedByReason) {
   const std::string too_long = "$GPTXT," + std::string(80, 'A') + "*00\r\n";  // 89 characters
   std::string noise;
   for (int i = 0; i < 256; i += 7) noise += static_cast<char>(i);
-  nmea::ais::Bits b;  // a type 1 report at latitude 95 (not 91, the "not available" value)
-  b.put_unsigned(1, 6);
-  b.put_unsigned(0, 2);
-  b.put_unsigned(244000009, 30);
-  b.put_unsigned(0, 4);
-  b.put_signed(-128, 8);
-  b.put_unsigned(100, 10);
-  b.put_unsigned(0, 1);
-  b.put_signed(10 * 600000, 28);
-  b.put_signed(95 * 600000, 27);
-  b.put_unsigned(900, 12);
-  b.put_unsigned(90, 9);
-  b.put_unsigned(0, 31);
-  const auto [payload, fill] = b.payload();
-  const std::string ais_out_of_range =
-      nmea::encode_sentence("AIVDM", {"1", "1", "", "A", payload, std::to_string(fill)}, '!');
+  const std::string ais_out_of_range = ais_at_latitude_95(244000009);
   const std::vector<std::string> datagrams = {
       bad_checksum,
       truncated + "\r\n",
@@ -437,6 +497,33 @@ TEST_F(SensorBridge, BadInputIsCountedByReason) {
   EXPECT_TRUE(bridge_->running());
   poll();
   for (const auto& t : targets_) EXPECT_NE(t.target_id(), "244000009");
+}
+
+// Bad input through gpsd: what gpsd passes on is checked by the bridge. gpsd itself drops the
+// sentences with a bad checksum, the truncated one and the noise (a client never sees them:
+// docs/NMEA.md); a lost fix (TPV mode 1), a time stepping back and an impossible AIS
+// position reach the bridge and are counted under their reasons.
+TEST_F(SensorBridge, BadInputThroughGpsdIsCountedByReason) {
+  start(83, true, "debug");  // every reject's detail logged
+  Gyro gyro(udp_port_, 47.3, -3.0);
+  write_bad_logs(dir_ + "/bad_gnss.nmea", dir_ + "/bad_ais.nmea");
+  auto fake = gpsfake(true, "gpsfake", dir_ + "/bad_gnss.nmea", dir_ + "/bad_ais.nmea");
+  ASSERT_TRUE(eventually([&] {
+    const std::string log = bridge_->log();
+    return last_reject_count(log, "time_step_back") == 1 && last_reject_count(log, "not_available") >= 2 &&
+           log.find("gpsd TPV mode 1: no fix") != std::string::npos && last_reject_count(log, "out_of_range") >= 1;
+  })) << bridge_->log();
+  const std::string log = bridge_->log();
+  EXPECT_NE(log.find("gpsd TPV mode 1: no fix"), std::string::npos);
+  EXPECT_NE(log.find("244000008: position not available"), std::string::npos);
+  EXPECT_NE(log.find("of MMSI 244000009"), std::string::npos);
+  EXPECT_EQ(last_reject_count(log, "bad_checksum"), 0);  // dropped by gpsd
+  ASSERT_TRUE(eventually([&] {
+    poll();
+    return !targets_.empty();
+  }));
+  for (const auto& t : targets_) EXPECT_EQ(t.target_id(), "244000001");
+  EXPECT_TRUE(bridge_->running());
 }
 
 }  // namespace

@@ -40,6 +40,8 @@ class OwnShipFusion {
 
   // False when the source is not configured for the quantity (the value is ignored).
   bool update(Quantity q, Source s, double a, double b, std::int64_t received_ns);
+  // The source said its value is no longer valid (a fix lost): dropped now, not at max_age_s.
+  void invalidate(Quantity q, Source s) { latest_[static_cast<int>(q)][static_cast<int>(s)].reset(); }
   std::optional<Value> select(Quantity q, std::int64_t now_ns) const;
   // The configured quantities that have no fresh value now ("heading (udp 3.2 s, gpsd never)").
   std::vector<std::string> stale(std::int64_t now_ns) const;
@@ -60,6 +62,7 @@ class MonotonicTime {
       : tolerance_ns_(tolerance_ns), resync_(resync) {}
   bool accept(std::int64_t t_ns);
   void reset() { last_.reset(), rejected_ = 0; }
+  std::optional<std::int64_t> last() const { return last_; }
 
  private:
   std::int64_t tolerance_ns_;

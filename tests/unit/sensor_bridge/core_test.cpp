@@ -71,6 +71,10 @@ TEST(OwnShipFusion, PriorityFreshnessAndNoDefault) {
   EXPECT_EQ(h->source, Source::kGpsd);
   EXPECT_FALSE(f.select(Quantity::kHeading, 4 * kS).has_value());    // both stale: missing, not the last value
   EXPECT_FALSE(f.update(Quantity::kHeel, Source::kUdp, 3.0, 0, 0));  // heel has no udp source
+  EXPECT_TRUE(f.update(Quantity::kPosition, Source::kGpsd, 1.0, 2.0, 4 * kS));
+  EXPECT_TRUE(f.select(Quantity::kPosition, 4 * kS).has_value());
+  f.invalidate(Quantity::kPosition, Source::kGpsd);  // fix lost: gone at once
+  EXPECT_FALSE(f.select(Quantity::kPosition, 4 * kS).has_value());
   const auto stale = f.stale(4 * kS);
   bool named = false;
   for (const auto& s : stale) named = named || s.rfind("heading (udp 3.5 s, gpsd 2.0 s)", 0) == 0;
