@@ -8,7 +8,8 @@ JOBS ?= 2
 DEBIAN_PACKAGES := cmake g++ make pkg-config libfastrtps-dev fastddsgen fastdds-tools libyaml-cpp-dev \
   libspdlog-dev libeigen3-dev libgtest-dev libsqlite3-dev sqlite3 libsystemd-dev libcli11-dev \
   nlohmann-json3-dev cpp libbenchmark-dev gnuplot-nox cyclonedds-dev cyclonedds-tools openssl iproute2 \
-  systemd util-linux clang libclang-rt-14-dev stress-ng systemd-container mmdebstrap
+  systemd util-linux clang libclang-rt-14-dev stress-ng systemd-container mmdebstrap \
+  libgps-dev gpsd gpsd-clients
 
 .PHONY: all deps configure build test systemd-test stress-test bench fuzz asan tsan demo clean
 

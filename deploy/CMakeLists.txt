@@ -34,6 +34,7 @@ install(FILES
           ${PROJECT_SOURCE_DIR}/config/wave_estimator.yaml
           ${PROJECT_SOURCE_DIR}/config/stability_monitor.yaml
           ${PROJECT_SOURCE_DIR}/config/return_planner.yaml
+          ${PROJECT_SOURCE_DIR}/config/sensor_bridge.yaml
           etc/recorder.yaml
           etc/discovery-server.env
         DESTINATION ${SHIPAUTO_CONFIG_INSTALL_DIR})
@@ -44,6 +45,7 @@ set(_units
     shipauto-stability-monitor.service
     shipauto-return-planner.service
     shipauto-recorder.service
+    shipauto-sensor-bridge.service
     shipauto-discovery-server.service
     shipauto.target)
 set(_unit_build_dir ${CMAKE_CURRENT_BINARY_DIR}/systemd)

@@ -11,6 +11,7 @@
 #include "services/cli/launch.hpp"
 #include "services/recorder/config.hpp"
 #include "services/return_planner/config.hpp"
+#include "services/sensor_bridge/config.hpp"
 #include "services/simulator/config.hpp"
 #include "services/stability_monitor/config.hpp"
 #include "services/wave_estimator/config.hpp"
@@ -35,6 +36,8 @@ const Kind kKinds[] = {
      [](const std::string& f) { stability_monitor::load_stability_monitor_config(f); }},
     {"planner", "shipauto-return-planner", [](const std::string& f) { return_planner::load_return_planner_config(f); }},
     {"recorder", "shipauto-recorder", [](const std::string& f) { recorder::load_recorder_config(f); }},
+    {"gpsd", "shipauto-sensor-bridge", [](const std::string& f) { sensor_bridge::load_sensor_bridge_config(f); }},
+    {"nmea_udp", "shipauto-sensor-bridge", [](const std::string& f) { sensor_bridge::load_sensor_bridge_config(f); }},
 };
 
 }  // namespace
@@ -76,16 +79,18 @@ int validate_config_command(const std::string& file, const std::vector<std::stri
   std::vector<const Kind*> matches;
   if (root.IsMap()) {
     for (const auto& kind : kKinds) {
-      if (root[kind.section]) matches.push_back(&kind);
+      const bool same_service = !matches.empty() && std::string(matches.back()->service) == kind.service;
+      if (root[kind.section] && !same_service) matches.push_back(&kind);
     }
   }
   if (matches.size() != 1) {
     // Not Document::finish(): it would call every key of a file nobody read "unknown" and
     // hide the real problem (which service?).
     std::cerr << "shipauto validate-config: " << file
-              << (matches.empty() ? ": cannot tell which service this file configures: expected one of the sections "
-                                    "simulation, estimator, monitor, planner, recorder, launch"
-                                  : ": more than one service section in one file")
+              << (matches.empty()
+                      ? ": cannot tell which service this file configures: expected one of the sections "
+                        "simulation, estimator, monitor, planner, recorder, gpsd or nmea_udp (sensor bridge), launch"
+                      : ": more than one service section in one file")
               << std::endl;
     return runtime::kExitBadConfig;
   }

@@ -526,5 +526,50 @@ TEST_F(SensorBridge, BadInputThroughGpsdIsCountedByReason) {
   EXPECT_TRUE(bridge_->running());
 }
 
+// The AIS encoder (common/nmea, used to write the logs) against gpsd's own decoder: every
+// report of the scenario's AIS log decodes in gpsdecode to the values common/nmea reads back.
+TEST(SensorBridgeData, EncodedAisDecodesTheSameInGpsdecode) {
+  const std::string dir = make_temp_dir("gpsdecode");
+  const std::string out = dir + "/decoded.json";
+  ASSERT_EQ(std::system(("/usr/bin/gpsdecode < " + kData + "crossing_ais.nmea > " + out).c_str()), 0);
+  std::vector<nmea::ais::Position> ours;
+  nmea::ais::Assembler assembler;
+  for (const auto& l : lines_of(kData + "crossing_ais.nmea")) {
+    auto m = nmea::parse_line(l);
+    ASSERT_TRUE(m.ok()) << l;
+    auto whole = assembler.add(std::get<nmea::Vdm>(m.value()));
+    ASSERT_TRUE(whole.ok());
+    if (!whole.value()) continue;
+    auto r = nmea::ais::decode_payload(whole.value()->payload, whole.value()->fill_bits);
+    ASSERT_TRUE(r.ok());
+    if (const auto* p = std::get_if<nmea::ais::Position>(&r.value())) ours.push_back(*p);
+  }
+  std::size_t i = 0, names = 0;
+  for (const auto& line : lines_of(out)) {
+    std::smatch m;
+    auto number = [&](const char* key) {
+      EXPECT_TRUE(std::regex_search(line, m, std::regex(std::string("\"") + key + "\":(-?[0-9.]+)"))) << key << line;
+      return std::stod(m[1]);
+    };
+    const int type = static_cast<int>(number("type"));
+    if (type == 5 || type == 24) {
+      names += line.find("\"shipname\":\"CROSSING ") != std::string::npos;
+      continue;
+    }
+    ASSERT_LT(i, ours.size());
+    const auto& p = ours[i++];
+    EXPECT_EQ(type, p.type);
+    EXPECT_EQ(static_cast<std::uint32_t>(number("mmsi")), p.mmsi);
+    EXPECT_NEAR(number("lat"), *p.lat_deg, 1e-6);  // gpsdecode prints 6 decimals
+    EXPECT_NEAR(number("lon"), *p.lon_deg, 1e-6);
+    EXPECT_NEAR(number("speed"), *p.sog_kn, 1e-9);
+    EXPECT_NEAR(number("course"), *p.cog_deg, 1e-9);
+    EXPECT_EQ(static_cast<int>(number("heading")), *p.heading_deg);
+  }
+  EXPECT_EQ(i, ours.size());
+  EXPECT_EQ(i, 126u);     // 60 type 1 + 60 type 18 targets, 6 own-ship VDO
+  EXPECT_EQ(names, 12u);  // 6 type 5, 6 type 24 (gpsdecode joins parts A and B into one report)
+}
+
 }  // namespace
 }  // namespace shipauto::test
