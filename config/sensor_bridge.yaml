@@ -8,6 +8,7 @@ dds:
 topics:
   own_ship_state: {name: OwnShipState, reliability: reliable, depth: 5, deadline_ms: 500}
   target_track: {name: TargetTrack, reliability: reliable, depth: 5}
+  programmed_track: {name: ProgrammedTrack, reliability: reliable, durability: transient_local, depth: 1}
 own_ship:
   vessel_id: own
   draft_m: 4.0              # the loading's mean draft: no sensor gives it
@@ -26,3 +27,6 @@ targets:
   timeout_s: 360            # unheard this long: the TargetTrack instance is disposed
   own_mmsi: 0               # 0: learnt from !AIVDO
   missing_rate_of_turn: withhold   # or straight: publish 0 deg/s for targets that send none
+programmed_track:
+  source: sentences         # the navigator's RMB/APB/RTE+WPL; or yaml (from:/to:), or none
+  period_s: 2

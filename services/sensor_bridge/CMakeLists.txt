@@ -1,4 +1,4 @@
-shipauto_core_library(sensor_bridge_core core/plane.cpp core/own_ship.cpp core/targets.cpp)
+shipauto_core_library(sensor_bridge_core core/plane.cpp core/own_ship.cpp core/targets.cpp core/route.cpp)
 target_link_libraries(sensor_bridge_core PUBLIC shipauto_nmea)
 
 find_package(PkgConfig REQUIRED)

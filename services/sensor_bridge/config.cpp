@@ -46,6 +46,9 @@ SensorBridgeConfig load_sensor_bridge_config(const std::string& path) {
   c.target_topic = sensor;
   c.target_topic.name = "TargetTrack";
   c.target_topic = config::parse_topic(topics, "target_track", c.target_topic);
+  c.track_topic.name = "ProgrammedTrack";
+  c.track_topic.durability = config::Durability::kTransientLocal;
+  c.track_topic = config::parse_topic(topics, "programmed_track", c.track_topic);
 
   auto own = root.section("own_ship");
   c.vessel_id = own.string("vessel_id", "own");
@@ -97,6 +100,27 @@ SensorBridgeConfig load_sensor_bridge_config(const std::string& path) {
   c.missing_rate_of_turn = t.choice("missing_rate_of_turn", "withhold", {"withhold", "straight"}) == "straight"
                                ? MissingRateOfTurn::kStraight
                                : MissingRateOfTurn::kWithhold;
+  auto pt = root.section("programmed_track");
+  const std::string source = pt.choice("source", "sentences", {"none", "sentences", "yaml"});
+  c.track_source = source == "none"   ? SensorBridgeConfig::TrackSource::kNone
+                   : source == "yaml" ? SensorBridgeConfig::TrackSource::kYaml
+                                      : SensorBridgeConfig::TrackSource::kSentences;
+  c.track_period_s = pt.number("period_s", 2.0, Range::closed(0.1, 3600), "s");
+  if (c.track_source == SensorBridgeConfig::TrackSource::kYaml) {
+    auto from = pt.section("from");
+    auto to = pt.section("to");
+    c.track_from = GeoPoint{from.required_number("lat_deg", Range::closed(-89.9, 89.9), "deg"),
+                            from.required_number("lon_deg", Range::closed(-180, 180), "deg")};
+    c.track_to = GeoPoint{to.required_number("lat_deg", Range::closed(-89.9, 89.9), "deg"),
+                          to.required_number("lon_deg", Range::closed(-180, 180), "deg")};
+    if (c.track_from.lat_deg == c.track_to.lat_deg && c.track_from.lon_deg == c.track_to.lon_deg) {
+      pt.error("to", "must differ from programmed_track.from: a leg needs two points");
+    }
+  } else {
+    for (const char* key : {"from", "to"}) {
+      if (pt.has(key)) pt.error(key, "only with source: yaml");
+    }
+  }
   doc.finish();
   return c;
 }

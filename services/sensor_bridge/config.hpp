@@ -40,6 +40,11 @@ struct SensorBridgeConfig {
   double target_timeout_s = 360.0;  // unheard this long: disposed
   std::optional<std::uint32_t> own_mmsi;
   MissingRateOfTurn missing_rate_of_turn = MissingRateOfTurn::kWithhold;
+
+  config::TopicSettings track_topic;
+  enum class TrackSource { kNone, kSentences, kYaml } track_source = TrackSource::kSentences;
+  GeoPoint track_from, track_to;  // kYaml: the leg
+  double track_period_s = 2.0;    // republished this often (and on change)
 };
 
 // Reads and validates a sensor-bridge file; throws config::ConfigError with every problem.

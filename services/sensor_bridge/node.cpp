@@ -43,6 +43,7 @@ SensorBridgeNode::SensorBridgeNode(const SensorBridgeConfig& config, runtime::Ru
       participant_(config.common.dds, config.common.service.name),
       own_writer_(participant_, config.own_ship_topic),
       target_writer_(participant_, config.target_topic),
+      track_writer_(participant_, config.track_topic),
       queue_(100000, [&loop] { loop.wake(); }),
       fusion_(config.quantities),
       targets_(config.own_mmsi, config.missing_rate_of_turn) {
@@ -246,7 +247,11 @@ void SensorBridgeNode::on_message(const nmea::Message& m, Source source, std::in
     }
     on_ais(report.value(), v->own_ship, source, now);
   }
-  // RMB, APB, RTE, WPL: decoded and counted; ProgrammedTrack from them is the next step.
+  if (config_.track_source != SensorBridgeConfig::TrackSource::kSentences) return;
+  if (const auto* v = std::get_if<nmea::Wpl>(&m)) route_.waypoint(*v);
+  if (const auto* v = std::get_if<nmea::Rte>(&m)) route_.route(*v);
+  if (const auto* v = std::get_if<nmea::Rmb>(&m)) route_.rmb(*v);
+  if (const auto* v = std::get_if<nmea::Apb>(&m)) route_.apb(*v);
 }
 
 void SensorBridgeNode::publish_own_ship(std::int64_t now) {
@@ -298,10 +303,36 @@ void SensorBridgeNode::publish_own_ship(std::int64_t now) {
   if (own_writer_.write(out)) ++own_published_;
 }
 
+void SensorBridgeNode::publish_track(std::int64_t now) {
+  if (!plane_ || config_.track_source == SensorBridgeConfig::TrackSource::kNone) return;
+  const std::optional<Leg> leg =
+      config_.track_source == SensorBridgeConfig::TrackSource::kYaml
+          ? std::optional<Leg>(leg_between(*plane_, config_.track_from, config_.track_to, "from", "to"))
+          : route_.leg(*plane_);
+  if (!leg) return;
+  const bool changed = !last_leg_ || last_leg_->point.x_m != leg->point.x_m || last_leg_->point.y_m != leg->point.y_m ||
+                       last_leg_->course_deg != leg->course_deg;
+  if (!changed && now < next_track_ns_) return;
+  if (changed) {
+    spdlog::info("programmed track: leg {} -> {}, course {:.1f} deg, through x {:.1f} m, y {:.1f} m", leg->origin_id,
+                 leg->destination_id, leg->course_deg, leg->point.x_m, leg->point.y_m);
+  }
+  shipauto::ProgrammedTrack out;
+  out.vessel_id(config_.vessel_id);
+  out.stamp_ns(wall_ns());
+  out.x_m(leg->point.x_m);
+  out.y_m(leg->point.y_m);
+  out.course_deg(leg->course_deg);
+  if (track_writer_.write(out)) ++tracks_published_;
+  last_leg_ = leg;
+  next_track_ns_ = now + static_cast<std::int64_t>(config_.track_period_s * 1e9);
+}
+
 void SensorBridgeNode::on_tick() {
   on_wake();
   const std::int64_t now = monotonic_ns();
   publish_own_ship(now);
+  publish_track(now);
   for (std::uint32_t mmsi : targets_.expire(now, config_.target_timeout_s)) {
     shipauto::TargetTrack gone;
     gone.target_id(std::to_string(mmsi));
@@ -323,6 +354,12 @@ std::string SensorBridgeNode::status() const {
                      gpsd_n, udp_n, tpv_, ais_, own_ais_, own_published_, own_withheld_);
   out += fmt::format(" | targets {} (published {}, incomplete {}, disposed {})", targets_.targets().size(),
                      targets_published_, targets_incomplete_, targets_disposed_);
+  if (config_.track_source != SensorBridgeConfig::TrackSource::kNone) {
+    out += fmt::format(
+        " | programmed track {} ({} published)",
+        last_leg_ ? "leg " + last_leg_->origin_id + " -> " + last_leg_->destination_id : std::string("none"),
+        tracks_published_);
+  }
   std::string rej;
   for (const auto& [reason, n] : rejects_) rej += fmt::format("{}{} {}", rej.empty() ? "" : ", ", reason, n);
   out += " | rejects " + (rej.empty() ? std::string("none") : rej);

@@ -15,9 +15,11 @@
 #include "services/sensor_bridge/config.hpp"
 #include "services/sensor_bridge/core/own_ship.hpp"
 #include "services/sensor_bridge/core/plane.hpp"
+#include "services/sensor_bridge/core/route.hpp"
 #include "services/sensor_bridge/core/targets.hpp"
 #include "services/sensor_bridge/inputs.hpp"
 #include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
 #include "shipauto_idl/TargetTrackPubSubTypes.h"
 
 namespace shipauto::sensor_bridge {
@@ -44,17 +46,23 @@ class SensorBridgeNode : public runtime::ServiceNode {
   void reject(const nmea::Problem& p) { reject(nmea::reason_name(p.reason), p.detail); }
   bool ensure_plane(double lat_deg, double lon_deg);
   void publish_own_ship(std::int64_t now);
+  void publish_track(std::int64_t now);
 
   SensorBridgeConfig config_;
   dds::Participant participant_;
   dds::Writer<shipauto::OwnShipStatePubSubType> own_writer_;
   dds::Writer<shipauto::TargetTrackPubSubType> target_writer_;
+  dds::Writer<shipauto::ProgrammedTrackPubSubType> track_writer_;
   InputQueue queue_;
   std::optional<LocalPlane> plane_;
   OwnShipFusion fusion_;
   TargetTable targets_;
   nmea::ais::Assembler udp_ais_, gpsd_vdo_;
   MonotonicTime gpsd_time_{0}, udp_time_{0};
+  RouteTracker route_;
+  std::optional<Leg> last_leg_;
+  std::int64_t next_track_ns_ = 0;
+  long long tracks_published_ = 0;
 
   // Counters for the status line.
   std::map<std::string, long long> sentences_;  // per "source:TYPE"

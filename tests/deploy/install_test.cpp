@@ -36,12 +36,14 @@ const Service kServices[] = {
     {"stability-monitor", "stability_monitor"},
     {"return-planner", "return_planner"},
     {"recorder", "recorder"},
+    {"sensor-bridge", "sensor_bridge"},
 };
 const char* const kUnits[] = {"shipauto-simulator.service",
                               "shipauto-wave-estimator.service",
                               "shipauto-stability-monitor.service",
                               "shipauto-return-planner.service",
                               "shipauto-recorder.service",
+                              "shipauto-sensor-bridge.service",
                               "shipauto-discovery-server.service",
                               "shipauto.target"};
 
@@ -104,7 +106,7 @@ class Install : public ::testing::Test {
 TEST_F(Install, LaysOutProgramsConfigurationUnitsAndUser) {
   install_to("/usr");
   for (const char* program : {"shipauto", "shipauto-simulator", "shipauto-wave-estimator", "shipauto-stability-monitor",
-                              "shipauto-return-planner", "shipauto-recorder"}) {
+                              "shipauto-return-planner", "shipauto-recorder", "shipauto-sensor-bridge"}) {
     EXPECT_TRUE(is_executable(under_prefix(std::string("bin/") + program))) << program;
   }
   for (const auto& s : kServices) {

@@ -28,6 +28,7 @@
 #include "common/nmea/messages.hpp"
 #include "common/nmea/sentence.hpp"
 #include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
 #include "shipauto_idl/TargetTrackPubSubTypes.h"
 #include "tests/integration/process.hpp"
 #include "tests/support/eventually.hpp"
@@ -310,6 +311,10 @@ class SensorBridge : public ::testing::Test {
     tgt.name = "TargetTrack";
     own_reader_ = std::make_unique<dds::Reader<OwnShipStatePubSubType>>(*participant_, own, nullptr);
     target_reader_ = std::make_unique<dds::Reader<TargetTrackPubSubType>>(*participant_, tgt, nullptr);
+    config::TopicSettings track;
+    track.name = "ProgrammedTrack";
+    track.durability = config::Durability::kTransientLocal;
+    track_reader_ = std::make_unique<dds::Reader<ProgrammedTrackPubSubType>>(*participant_, track, nullptr);
     bridge_ = std::make_unique<Process>(
         std::vector<std::string>{SHIPAUTO_BINARY_DIR "/bin/shipauto-sensor-bridge", "--config", dir_ + "/bridge.yaml"},
         dir_ + "/bridge.log");
@@ -331,6 +336,7 @@ class SensorBridge : public ::testing::Test {
 
   void poll() {
     own_reader_->take([&](const OwnShipState& s, const auto&) { own_.push_back(s); });
+    track_reader_->take([&](const ProgrammedTrack& t, const auto&) { tracks_.push_back(t); });
     target_reader_->take(
         [&](const TargetTrack& t, const fdds::SampleInfo& info) {
           targets_.push_back(t);
@@ -363,6 +369,8 @@ class SensorBridge : public ::testing::Test {
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::Reader<OwnShipStatePubSubType>> own_reader_;
   std::unique_ptr<dds::Reader<TargetTrackPubSubType>> target_reader_;
+  std::unique_ptr<dds::Reader<ProgrammedTrackPubSubType>> track_reader_;
+  std::vector<ProgrammedTrack> tracks_;
   std::unique_ptr<Process> bridge_;
   std::vector<OwnShipState> own_;
   std::vector<TargetTrack> targets_;
@@ -524,6 +532,43 @@ TEST_F(SensorBridge, BadInputThroughGpsdIsCountedByReason) {
   }));
   for (const auto& t : targets_) EXPECT_EQ(t.target_id(), "244000001");
   EXPECT_TRUE(bridge_->running());
+}
+
+// ProgrammedTrack from a navigator's route sentences on UDP: WPL waypoints, the route over
+// two RTE sentences, then the active leg from RMB (origin B, destination C) after APB
+// (destination B: its origin is the waypoint before it on the route, A).
+TEST_F(SensorBridge, ProgrammedTrackFromRouteSentences) {
+  start(85, false);
+  const std::string datagram =
+      nmea::encode_sentence("GPWPL", {"5400.0000", "N", "01000.0000", "E", "A"}) +
+      nmea::encode_sentence("GPWPL", {"5401.8000", "N", "01003.0000", "E", "B"}) +
+      nmea::encode_sentence("GPWPL", {"5403.6000", "N", "01003.0000", "E", "C"}) +
+      nmea::encode_sentence("GPRTE", {"2", "1", "c", "R1", "A", "B"}) +
+      nmea::encode_sentence("GPRTE", {"2", "2", "c", "R1", "C"}) +
+      nmea::encode_sentence("GPAPB", {"A", "A", "0.10", "R", "N", "V", "V", "", "T", "B", "", "T", "", "T"});
+  send_udp(udp_port_, datagram);
+  double s = 0, az = 0;
+  ASSERT_TRUE(vincenty_inverse(54.0, 10.0, 54.03, 10.05, s, az));
+  ASSERT_TRUE(eventually([&] {
+    poll();
+    return !tracks_.empty();
+  })) << bridge_->log();
+  EXPECT_EQ(tracks_.back().vessel_id(), "own");
+  EXPECT_NEAR(tracks_.back().course_deg(), az, 0.01);  // A is the plane's origin: the geodesic's azimuth
+  const auto [bx, by] = oracle_xy(54.03, 10.05);
+  EXPECT_NEAR(tracks_.back().x_m(), bx, 0.01);
+  EXPECT_NEAR(tracks_.back().y_m(), by, 0.01);
+  send_udp(udp_port_, nmea::encode_sentence("GPRMB", {"A", "0.10", "R", "B", "C", "5403.6000", "N", "01003.0000", "E",
+                                                      "1.8", "0.0", "10.0", "V"}));
+  const auto [cx, cy] = oracle_xy(54.06, 10.05);
+  // B to C along a meridian 0.05 deg east of the origin's: in the plane, 0.04 deg west of north.
+  const double course_bc = std::fmod(std::atan2(cx - bx, cy - by) * 180 / M_PI + 360, 360);
+  ASSERT_TRUE(eventually([&] {
+    poll();
+    return std::abs(tracks_.back().course_deg() - course_bc) < 0.01;
+  })) << bridge_->log();
+  EXPECT_NEAR(tracks_.back().x_m(), cx, 0.01);
+  EXPECT_NEAR(tracks_.back().y_m(), cy, 0.01);
 }
 
 // The AIS encoder (common/nmea, used to write the logs) against gpsd's own decoder: every

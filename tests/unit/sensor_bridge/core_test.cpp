@@ -4,6 +4,7 @@
 
 #include "services/sensor_bridge/core/own_ship.hpp"
 #include "services/sensor_bridge/core/plane.hpp"
+#include "services/sensor_bridge/core/route.hpp"
 #include "services/sensor_bridge/core/targets.hpp"
 #include "tests/support/geodesic_oracle.hpp"
 
@@ -140,6 +141,65 @@ TEST(TargetTable, OwnShipNotAvailableExpiry) {
   auto c = straight.position(no_rot, false, plane, 0);
   ASSERT_TRUE(c.ok());
   EXPECT_FALSE(straight.incomplete(*c.value()).has_value());
+}
+
+nmea::Wpl wpl(double lat, double lon, const std::string& id) { return nmea::Wpl{lat, lon, id}; }
+
+TEST(RouteTracker, LegFromWaypointsAndRmbOrApb) {
+  const LocalPlane plane(GeoPoint{54.0, 10.0});
+  RouteTracker r;
+  EXPECT_FALSE(r.leg(plane).has_value());
+  r.waypoint(wpl(54.0, 10.0, "A"));
+  r.waypoint(wpl(54.03, 10.05, "B"));
+  r.waypoint(wpl(54.06, 10.05, "C"));
+  // RTE over two sentences: A B / C.
+  r.route(nmea::Rte{2, 1, 'c', "R1", {"A", "B"}});
+  EXPECT_TRUE(r.route_waypoints().empty());
+  r.route(nmea::Rte{2, 2, 'c', "R1", {"C"}});
+  EXPECT_EQ(r.route_waypoints(), (std::vector<std::string>{"A", "B", "C"}));
+  EXPECT_FALSE(r.leg(plane).has_value());  // no active leg yet
+  // APB names the destination only: the origin is the waypoint before it on the route.
+  nmea::Apb apb{0.0, 'L', false, false, std::nullopt, false, "B", std::nullopt, false, std::nullopt, false};
+  r.apb(apb);
+  auto leg = r.leg(plane);
+  ASSERT_TRUE(leg.has_value());
+  EXPECT_EQ(leg->origin_id, "A");
+  double s = 0, az = 0;
+  ASSERT_TRUE(test::vincenty_inverse(54.0, 10.0, 54.03, 10.05, s, az));
+  EXPECT_NEAR(leg->course_deg, az, 0.01);  // from the origin of the plane: the geodesic's azimuth
+  EXPECT_NEAR(std::hypot(leg->point.x_m, leg->point.y_m), s, 0.01);
+  // RMB with origin and destination ids (and the destination's position) takes over.
+  nmea::Rmb rmb{0.1, 'R', "B", "C", 54.06, 10.05, std::nullopt, std::nullopt, std::nullopt, false};
+  r.rmb(rmb);
+  leg = r.leg(plane);
+  ASSERT_TRUE(leg.has_value());
+  EXPECT_EQ(leg->destination_id, "C");
+  // B to C along the meridian 10.05 E: in the plane about the origin's meridian (10.0 E) the
+  // course of that line is the oracle's, 0.04 deg west of north.
+  double sb = 0, azb = 0, sc = 0, azc = 0;
+  ASSERT_TRUE(test::vincenty_inverse(54.0, 10.0, 54.03, 10.05, sb, azb));
+  ASSERT_TRUE(test::vincenty_inverse(54.0, 10.0, 54.06, 10.05, sc, azc));
+  const double d2r = M_PI / 180;
+  const double course_bc = std::atan2(sc * std::sin(azc * d2r) - sb * std::sin(azb * d2r),
+                                      sc * std::cos(azc * d2r) - sb * std::cos(azb * d2r)) /
+                               d2r +
+                           360.0;
+  EXPECT_NEAR(leg->course_deg, std::fmod(course_bc, 360.0), 0.01);
+  EXPECT_GT(leg->course_deg, 359.9);
+  // A destination without a known origin: only APB's true bearing gives the course.
+  RouteTracker lone;
+  nmea::Rmb far{0.1, 'R', "", "Z", 54.1, 10.1, std::nullopt, std::nullopt, std::nullopt, false};
+  lone.rmb(far);
+  EXPECT_FALSE(lone.leg(plane).has_value());
+  apb.destination_id = "Z";
+  apb.bearing_origin_to_dest_deg = 33.0;
+  apb.bearing_origin_true = false;  // magnetic: not used
+  lone.apb(apb);
+  EXPECT_FALSE(lone.leg(plane).has_value());
+  apb.bearing_origin_true = true;
+  lone.apb(apb);
+  ASSERT_TRUE(lone.leg(plane).has_value());
+  EXPECT_DOUBLE_EQ(lone.leg(plane)->course_deg, 33.0);
 }
 
 }  // namespace
