@@ -11,7 +11,7 @@ DEBIAN_PACKAGES := cmake g++ make pkg-config libfastrtps-dev fastddsgen fastdds-
   systemd util-linux clang libclang-rt-14-dev stress-ng systemd-container mmdebstrap \
   libgps-dev gpsd gpsd-clients
 
-.PHONY: all deps configure build test systemd-test stress-test bench fuzz asan tsan demo clean
+.PHONY: all deps configure build test systemd-test stress-test bench fuzz asan tsan demo demo-gpsd clean
 
 all: build
 
@@ -77,6 +77,13 @@ demo: build
 	@echo
 	@cat demo-output/summary.txt
 	@echo
+	$(BUILD_DIR)/bin/shipauto record-info demo-output/recording.db
+
+# The sensor bridge with gpsd 3.22 under gpsfake and a UDP gyro (config/demo-gpsd.yaml).
+demo-gpsd: build
+	@mkdir -p demo-output
+	@rm -f demo-output/recording.db demo-output/recording.db-wal demo-output/recording.db-shm
+	$(BUILD_DIR)/bin/shipauto launch config/demo-gpsd.yaml --duration $(DEMO_S)
 	$(BUILD_DIR)/bin/shipauto record-info demo-output/recording.db
 
 clean:

@@ -127,3 +127,8 @@ shipauto_test(sensor_bridge_core_test unit SOURCES unit/sensor_bridge/core_test.
 shipauto_test(sensor_bridge_test integration SOURCES integration/sensor_bridge_test.cpp integration/process.cpp
               support/geodesic_oracle.cpp LIBS shipauto_nmea shipauto_dds shipauto_idl TIMEOUT 300)
 add_dependencies(sensor_bridge_test shipauto-sensor-bridge)
+# gpsd -> sensor bridge -> DDS beside gpspipe on the same gpsd (needs gpsd, gpsd-clients).
+shipauto_bench(bench_sensor_bridge SOURCES bench/bench_sensor_bridge.cpp integration/process.cpp
+               LIBS shipauto_nmea shipauto_dds shipauto_idl)
+target_compile_definitions(bench_sensor_bridge PRIVATE SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(bench_sensor_bridge shipauto-sensor-bridge shipauto)

@@ -10,6 +10,7 @@
 
 #include "common/nmea/check.hpp"
 #include "common/runtime/exit_codes.hpp"
+#include "services/cli/nmea_send.hpp"
 
 namespace shipauto::cli {
 
@@ -79,7 +80,7 @@ int nmea_check_command(const std::string& file, bool json) {
 }
 
 void add_nmea_command(CLI::App& app, Action& action) {
-  auto* nmea = app.add_subcommand("nmea", "NMEA 0183 / IEC 61162-1 logs: check");
+  auto* nmea = app.add_subcommand("nmea", "NMEA 0183 / IEC 61162-1 logs: check, send");
   nmea->require_subcommand(1);
   auto file = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
@@ -88,6 +89,7 @@ void add_nmea_command(CLI::App& app, Action& action) {
   check->add_option("file", *file, "NMEA log, one sentence a line (CR LF or LF)")->required();
   check->add_flag("--json", *json, "print JSON");
   check->callback([&action, file, json] { action = [file, json] { return nmea_check_command(*file, *json); }; });
+  add_nmea_send_command(*nmea, action);
 }
 
 }  // namespace shipauto::cli

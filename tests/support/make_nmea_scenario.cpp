@@ -3,9 +3,12 @@
 // receiver's sentences, its !AIVDM are passed on raw and never decoded):
 //   gnss: own ship under way, RMC, XDR roll/pitch, PASHR, GGA, one cycle per second;
 //   ais:  two targets on crossing courses (class A type 1 + 5, class B type 18 + 24 A/B) and
-//         own ship's !AIVDO.
+//         own ship's !AIVDO;
+//   gyro: $HEHDT and $HEROT at 10 Hz (gpsd 3.22 drops the HE talker: for the UDP input,
+//         `shipauto nmea send`), heading 47 deg yawing +-1 deg with a 20 s period.
 //   build/default/bin/make_nmea_scenario gnss > tests/data/nmea/crossing_gnss.nmea
 //   build/default/bin/make_nmea_scenario ais > tests/data/nmea/crossing_ais.nmea
+//   build/default/bin/make_nmea_scenario gyro > tests/data/nmea/crossing_gyro.nmea
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -56,9 +59,19 @@ std::string hms(int t) {
 
 int main(int argc, char** argv) {
   const std::string which = argc == 2 ? argv[1] : "";
-  if (which != "gnss" && which != "ais") {
-    std::cerr << "usage: make_nmea_scenario gnss|ais" << std::endl;
+  if (which != "gnss" && which != "ais" && which != "gyro") {
+    std::cerr << "usage: make_nmea_scenario gnss|ais|gyro" << std::endl;
     return 2;
+  }
+  if (which == "gyro") {
+    for (int k = 0; k < 600; ++k) {
+      const double t = k / 10.0;
+      const double heading = 47.0 + std::sin(2 * kPi * t / 20.0);
+      const double rot_dpm = 60.0 * (2 * kPi / 20.0) * std::cos(2 * kPi * t / 20.0);  // d(heading)/dt, deg/min
+      std::cout << encode_sentence("HEHDT", {fixed(heading, 2), "T"});
+      std::cout << encode_sentence("HEROT", {fixed(rot_dpm, 2), "A"});
+    }
+    return 0;
   }
   const bool gnss = which == "gnss";
   std::ostringstream ignored;
