@@ -1,4 +1,4 @@
-#!/bin/sh
+#!/bin/bash
 # gpsfake for `make demo-gpsd`: gpsd 3.22 on two ptys (the GNSS receiver's and the AIS
 # transponder's logs, tests/data/nmea/), looping, one 4-sentence GNSS cycle a second.
 # gpsfake 3.22 does not stop on SIGTERM while it plays and leaves its gpsd behind when it is
