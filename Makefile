@@ -9,9 +9,9 @@ DEBIAN_PACKAGES := cmake g++ make pkg-config libfastrtps-dev fastddsgen fastdds-
   libspdlog-dev libeigen3-dev libgtest-dev libsqlite3-dev sqlite3 libsystemd-dev libcli11-dev \
   nlohmann-json3-dev cpp libbenchmark-dev gnuplot-nox cyclonedds-dev cyclonedds-tools openssl iproute2 \
   systemd util-linux clang libclang-rt-14-dev stress-ng systemd-container mmdebstrap \
-  libcpp-httplib-dev chromium
+  libcpp-httplib-dev chromium libgps-dev gpsd gpsd-clients
 
-.PHONY: all deps configure build test systemd-test stress-test bench fuzz asan tsan demo clean
+.PHONY: all deps configure build test systemd-test stress-test bench fuzz asan tsan demo demo-gpsd clean
 
 all: build
 
@@ -78,6 +78,13 @@ demo: build
 	@echo
 	@cat demo-output/summary.txt
 	@echo
+	$(BUILD_DIR)/bin/shipauto record-info demo-output/recording.db
+
+# The sensor bridge with gpsd 3.22 under gpsfake and a UDP gyro (config/demo-gpsd.yaml).
+demo-gpsd: build
+	@mkdir -p demo-output
+	@rm -f demo-output/recording.db demo-output/recording.db-wal demo-output/recording.db-shm
+	$(BUILD_DIR)/bin/shipauto launch config/demo-gpsd.yaml --duration $(DEMO_S)
 	$(BUILD_DIR)/bin/shipauto record-info demo-output/recording.db
 
 clean:

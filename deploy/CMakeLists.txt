@@ -32,6 +32,7 @@ install(FILES
           ${PROJECT_SOURCE_DIR}/config/return_planner.yaml
           ${PROJECT_SOURCE_DIR}/config/alerts.yaml
           ${PROJECT_SOURCE_DIR}/config/web.yaml
+          ${PROJECT_SOURCE_DIR}/config/sensor_bridge.yaml
           etc/recorder.yaml
           etc/discovery-server.env
         DESTINATION ${SHIPAUTO_CONFIG_INSTALL_DIR})
@@ -44,6 +45,7 @@ set(_units
     shipauto-recorder.service
     shipauto-alerts.service
     shipauto-web.service
+    shipauto-sensor-bridge.service
     shipauto-discovery-server.service
     shipauto.target)
 set(_unit_build_dir ${CMAKE_CURRENT_BINARY_DIR}/systemd)

@@ -153,3 +153,8 @@ add_dependencies(alerts_test shipauto-alerts shipauto-stability-monitor)
 shipauto_bench(bench_web SOURCES bench/bench_web.cpp integration/process.cpp LIBS web_lib)
 target_compile_definitions(bench_web PRIVATE SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(bench_web shipauto-web)
+# gpsd -> sensor bridge -> DDS beside gpspipe on the same gpsd (needs gpsd, gpsd-clients).
+shipauto_bench(bench_sensor_bridge SOURCES bench/bench_sensor_bridge.cpp integration/process.cpp
+               LIBS shipauto_nmea shipauto_dds shipauto_idl)
+target_compile_definitions(bench_sensor_bridge PRIVATE SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(bench_sensor_bridge shipauto-sensor-bridge shipauto)

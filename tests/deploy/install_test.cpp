@@ -38,6 +38,7 @@ const Service kServices[] = {
     {"recorder", "recorder"},
     {"alerts", "alerts"},
     {"web", "web"},
+    {"sensor-bridge", "sensor_bridge"},
 };
 const char* const kUnits[] = {"shipauto-simulator.service",
                               "shipauto-wave-estimator.service",
@@ -46,6 +47,7 @@ const char* const kUnits[] = {"shipauto-simulator.service",
                               "shipauto-recorder.service",
                               "shipauto-alerts.service",
                               "shipauto-web.service",
+                              "shipauto-sensor-bridge.service",
                               "shipauto-discovery-server.service",
                               "shipauto.target"};
 
@@ -107,8 +109,9 @@ class Install : public ::testing::Test {
 
 TEST_F(Install, LaysOutProgramsConfigurationUnitsAndUser) {
   install_to("/usr");
-  for (const char* program : {"shipauto", "shipauto-simulator", "shipauto-wave-estimator", "shipauto-stability-monitor",
-                              "shipauto-return-planner", "shipauto-recorder", "shipauto-alerts", "shipauto-web"}) {
+  for (const char* program :
+       {"shipauto", "shipauto-simulator", "shipauto-wave-estimator", "shipauto-stability-monitor",
+        "shipauto-return-planner", "shipauto-recorder", "shipauto-sensor-bridge", "shipauto-alerts", "shipauto-web"}) {
     EXPECT_TRUE(is_executable(under_prefix(std::string("bin/") + program))) << program;
   }
   for (const auto& s : kServices) {

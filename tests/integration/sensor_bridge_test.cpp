@@ -28,6 +28,7 @@
 #include "common/nmea/messages.hpp"
 #include "common/nmea/sentence.hpp"
 #include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
 #include "shipauto_idl/TargetTrackPubSubTypes.h"
 #include "tests/integration/process.hpp"
 #include "tests/support/eventually.hpp"
@@ -138,6 +139,7 @@ class GpsFake {
     waitpid(pid_, &status, 0);
     pid_ = -1;
   }
+
  private:
   pid_t pid_ = -1;
 };
@@ -210,22 +212,94 @@ long occurrences(const std::string& text, const std::string& what) {
   return n;
 }
 
+// An AIS type 1 report of `mmsi` at latitude 95 (neither a latitude nor 91, "not available").
+std::string ais_at_latitude_95(std::uint32_t mmsi) {
+  nmea::ais::Bits b;
+  b.put_unsigned(1, 6);
+  b.put_unsigned(0, 2);
+  b.put_unsigned(mmsi, 30);
+  b.put_unsigned(0, 4);
+  b.put_signed(-128, 8);
+  b.put_unsigned(100, 10);
+  b.put_unsigned(0, 1);
+  b.put_signed(10 * 600000, 28);
+  b.put_signed(95 * 600000, 27);
+  b.put_unsigned(900, 12);
+  b.put_unsigned(90, 9);
+  b.put_unsigned(0, 31);
+  const auto [payload, fill] = b.payload();
+  return nmea::encode_sentence("AIVDM", {"1", "1", "", "A", payload, std::to_string(fill)}, '!');
+}
+
+// A GNSS log whose fix goes invalid (t = 6: RMC V, GGA quality 0, no position), whose time
+// steps back once (t = 3 after t = 9), with a bad checksum, a truncated sentence and binary
+// noise in between; and an AIS log with a target at latitude 95 (244000009), one without a
+// position (244000008) and a good one (244000001).
+void write_bad_logs(const std::string& gnss_file, const std::string& ais_file) {
+  auto hms = [](int t) {
+    char b[16];
+    std::snprintf(b, sizeof b, "1200%02d.00", t);
+    return std::string(b);
+  };
+  auto lat = [](int t) {
+    char b[16];
+    std::snprintf(b, sizeof b, "5400.%04d", t * 20);
+    return std::string(b);
+  };
+  std::string g;
+  for (int t : {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 3, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20}) {
+    if (t == 6) {
+      g += nmea::encode_sentence("GPRMC", {hms(t), "V", "", "", "", "", "", "", "201226", "", "", "N"});
+      g += nmea::encode_sentence("GPGGA", {hms(t), "", "", "", "", "0", "00", "", "", "M", "", "M", "", ""});
+      continue;
+    }
+    g += nmea::encode_sentence("GPRMC",
+                               {hms(t), "A", lat(t), "N", "01000.0000", "E", "10.0", "45.0", "201226", "", "", "A"});
+    if (t == 2) g += "$GPRMC,120002.50,A,5400.0050,N,01000.0000,E,10.0,45.0,201226,,,A*00\r\n";
+    if (t == 4) g += "$GPGGA,120004.50,5400.0090,N,0100\r\n";
+    if (t == 5) g += std::string("\x01\x02\xff\xfe noise \x80\r\n");
+    g += nmea::encode_sentence(
+        "GPGGA", {hms(t), lat(t), "N", "01000.0000", "E", "1", "09", "0.9", "12.0", "M", "40.0", "M", "", ""});
+  }
+  write_file(gnss_file, g);
+  std::string a;
+  for (int t = 0; t < 20; ++t) {
+    nmea::ais::Position p;
+    p.type = 1;
+    p.mmsi = 244000001;
+    p.lat_deg = 54.01;
+    p.lon_deg = 10.01;
+    p.sog_kn = 5;
+    p.cog_deg = 90;
+    p.heading_deg = 90;
+    p.rot_dpm = 0;
+    for (const auto& s : nmea::ais::encode_position_report(p)) a += s;
+    nmea::ais::Position n;
+    n.type = 1;
+    n.mmsi = 244000008;
+    n.sog_kn = 5;
+    n.cog_deg = 90;
+    for (const auto& s : nmea::ais::encode_position_report(n)) a += s;
+    a += ais_at_latitude_95(244000009);
+  }
+  write_file(ais_file, a);
+}
+
 class SensorBridge : public ::testing::Test {
  protected:
-  void start(int domain, bool gpsd, const std::string& extra = "") {
+  void start(int domain, bool gpsd, const std::string& log_level = "info") {
     dir_ = make_temp_dir("sensor-bridge-" + std::to_string(domain));
     gpsd_port_ = free_tcp_port();
     udp_port_ = free_udp_port();
     std::ostringstream c;
-    c << "service: {name: sensor-bridge, log_level: info, status_log_period_s: 0.2}\n"
+    c << "service: {name: sensor-bridge, log_level: " << log_level << ", status_log_period_s: 0.2}\n"
       << "dds: {domain_id: " << domain << "}\n"
       << "own_ship: {vessel_id: own, draft_m: 4.0, publish_rate_hz: 10}\n"
       << "origin: {lat_deg: " << kOriginLat << ", lon_deg: " << kOriginLon << "}\n"
       << "gpsd: {enabled: " << (gpsd ? "true" : "false") << ", port: " << gpsd_port_
       << ", reconnect_min_s: 0.1, reconnect_max_s: 0.5}\n"
       << "nmea_udp: {address: 127.0.0.1, port: " << udp_port_ << "}\n"
-      << "targets: {timeout_s: 3, missing_rate_of_turn: straight}\n"
-      << extra;
+      << "targets: {timeout_s: 3, missing_rate_of_turn: straight}\n";
     write_file(dir_ + "/bridge.yaml", c.str());
     config::DdsSettings dds;
     dds.domain_id = domain;
@@ -237,6 +311,10 @@ class SensorBridge : public ::testing::Test {
     tgt.name = "TargetTrack";
     own_reader_ = std::make_unique<dds::Reader<OwnShipStatePubSubType>>(*participant_, own, nullptr);
     target_reader_ = std::make_unique<dds::Reader<TargetTrackPubSubType>>(*participant_, tgt, nullptr);
+    config::TopicSettings track;
+    track.name = "ProgrammedTrack";
+    track.durability = config::Durability::kTransientLocal;
+    track_reader_ = std::make_unique<dds::Reader<ProgrammedTrackPubSubType>>(*participant_, track, nullptr);
     bridge_ = std::make_unique<Process>(
         std::vector<std::string>{SHIPAUTO_BINARY_DIR "/bin/shipauto-sensor-bridge", "--config", dir_ + "/bridge.yaml"},
         dir_ + "/bridge.log");
@@ -244,18 +322,21 @@ class SensorBridge : public ::testing::Test {
     ASSERT_TRUE(bridge_->running()) << bridge_->log();
   }
 
-  std::unique_ptr<GpsFake> gpsfake(bool once, const std::string& name) {
+  std::unique_ptr<GpsFake> gpsfake(bool once, const std::string& name,
+                                   const std::string& gnss = kData + "crossing_gnss.nmea",
+                                   const std::string& ais = kData + "crossing_ais.nmea") {
     std::vector<std::string> args;
     if (once) args.push_back("-1");
     for (const char* a : {"-q", "-c", "0.05", "-P"}) args.push_back(a);
     args.push_back(std::to_string(gpsd_port_));
-    args.push_back(kData + "crossing_gnss.nmea");
-    args.push_back(kData + "crossing_ais.nmea");
+    args.push_back(gnss);
+    args.push_back(ais);
     return std::make_unique<GpsFake>(args, dir_ + "/" + name + ".log");
   }
 
   void poll() {
     own_reader_->take([&](const OwnShipState& s, const auto&) { own_.push_back(s); });
+    track_reader_->take([&](const ProgrammedTrack& t, const auto&) { tracks_.push_back(t); });
     target_reader_->take(
         [&](const TargetTrack& t, const fdds::SampleInfo& info) {
           targets_.push_back(t);
@@ -288,6 +369,8 @@ class SensorBridge : public ::testing::Test {
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::Reader<OwnShipStatePubSubType>> own_reader_;
   std::unique_ptr<dds::Reader<TargetTrackPubSubType>> target_reader_;
+  std::unique_ptr<dds::Reader<ProgrammedTrackPubSubType>> track_reader_;
+  std::vector<ProgrammedTrack> tracks_;
   std::unique_ptr<Process> bridge_;
   std::vector<OwnShipState> own_;
   std::vector<TargetTrack> targets_;
@@ -395,22 +478,7 @@ TEST_F(SensorBridge, BadInputIsCountedByReason) {
   const std::string too_long = "$GPTXT," + std::string(80, 'A') + "*00\r\n";  // 89 characters
   std::string noise;
   for (int i = 0; i < 256; i += 7) noise += static_cast<char>(i);
-  nmea::ais::Bits b;  // a type 1 report at latitude 95 (not 91, the "not available" value)
-  b.put_unsigned(1, 6);
-  b.put_unsigned(0, 2);
-  b.put_unsigned(244000009, 30);
-  b.put_unsigned(0, 4);
-  b.put_signed(-128, 8);
-  b.put_unsigned(100, 10);
-  b.put_unsigned(0, 1);
-  b.put_signed(10 * 600000, 28);
-  b.put_signed(95 * 600000, 27);
-  b.put_unsigned(900, 12);
-  b.put_unsigned(90, 9);
-  b.put_unsigned(0, 31);
-  const auto [payload, fill] = b.payload();
-  const std::string ais_out_of_range =
-      nmea::encode_sentence("AIVDM", {"1", "1", "", "A", payload, std::to_string(fill)}, '!');
+  const std::string ais_out_of_range = ais_at_latitude_95(244000009);
   const std::vector<std::string> datagrams = {
       bad_checksum,
       truncated + "\r\n",
@@ -437,6 +505,115 @@ TEST_F(SensorBridge, BadInputIsCountedByReason) {
   EXPECT_TRUE(bridge_->running());
   poll();
   for (const auto& t : targets_) EXPECT_NE(t.target_id(), "244000009");
+}
+
+// Bad input through gpsd: what gpsd passes on is checked by the bridge. gpsd itself drops the
+// sentences with a bad checksum, the truncated one and the noise (a client never sees them:
+// docs/NMEA.md); a lost fix (TPV mode 1), a time stepping back and an impossible AIS
+// position reach the bridge and are counted under their reasons.
+TEST_F(SensorBridge, BadInputThroughGpsdIsCountedByReason) {
+  start(83, true, "debug");  // every reject's detail logged
+  Gyro gyro(udp_port_, 47.3, -3.0);
+  write_bad_logs(dir_ + "/bad_gnss.nmea", dir_ + "/bad_ais.nmea");
+  auto fake = gpsfake(true, "gpsfake", dir_ + "/bad_gnss.nmea", dir_ + "/bad_ais.nmea");
+  ASSERT_TRUE(eventually([&] {
+    const std::string log = bridge_->log();
+    return last_reject_count(log, "time_step_back") == 1 && last_reject_count(log, "not_available") >= 2 &&
+           log.find("gpsd TPV mode 1: no fix") != std::string::npos && last_reject_count(log, "out_of_range") >= 1;
+  })) << bridge_->log();
+  const std::string log = bridge_->log();
+  EXPECT_NE(log.find("gpsd TPV mode 1: no fix"), std::string::npos);
+  EXPECT_NE(log.find("244000008: position not available"), std::string::npos);
+  EXPECT_NE(log.find("of MMSI 244000009"), std::string::npos);
+  EXPECT_EQ(last_reject_count(log, "bad_checksum"), 0);  // dropped by gpsd
+  ASSERT_TRUE(eventually([&] {
+    poll();
+    return !targets_.empty();
+  }));
+  for (const auto& t : targets_) EXPECT_EQ(t.target_id(), "244000001");
+  EXPECT_TRUE(bridge_->running());
+}
+
+// ProgrammedTrack from a navigator's route sentences on UDP: WPL waypoints, the route over
+// two RTE sentences, then the active leg from RMB (origin B, destination C) after APB
+// (destination B: its origin is the waypoint before it on the route, A).
+TEST_F(SensorBridge, ProgrammedTrackFromRouteSentences) {
+  start(85, false);
+  const std::string datagram =
+      nmea::encode_sentence("GPWPL", {"5400.0000", "N", "01000.0000", "E", "A"}) +
+      nmea::encode_sentence("GPWPL", {"5401.8000", "N", "01003.0000", "E", "B"}) +
+      nmea::encode_sentence("GPWPL", {"5403.6000", "N", "01003.0000", "E", "C"}) +
+      nmea::encode_sentence("GPRTE", {"2", "1", "c", "R1", "A", "B"}) +
+      nmea::encode_sentence("GPRTE", {"2", "2", "c", "R1", "C"}) +
+      nmea::encode_sentence("GPAPB", {"A", "A", "0.10", "R", "N", "V", "V", "", "T", "B", "", "T", "", "T"});
+  send_udp(udp_port_, datagram);
+  double s = 0, az = 0;
+  ASSERT_TRUE(vincenty_inverse(54.0, 10.0, 54.03, 10.05, s, az));
+  ASSERT_TRUE(eventually([&] {
+    poll();
+    return !tracks_.empty();
+  })) << bridge_->log();
+  EXPECT_EQ(tracks_.back().vessel_id(), "own");
+  EXPECT_NEAR(tracks_.back().course_deg(), az, 0.01);  // A is the plane's origin: the geodesic's azimuth
+  const auto [bx, by] = oracle_xy(54.03, 10.05);
+  EXPECT_NEAR(tracks_.back().x_m(), bx, 0.01);
+  EXPECT_NEAR(tracks_.back().y_m(), by, 0.01);
+  send_udp(udp_port_, nmea::encode_sentence("GPRMB", {"A", "0.10", "R", "B", "C", "5403.6000", "N", "01003.0000", "E",
+                                                      "1.8", "0.0", "10.0", "V"}));
+  const auto [cx, cy] = oracle_xy(54.06, 10.05);
+  // B to C along a meridian 0.05 deg east of the origin's: in the plane, 0.04 deg west of north.
+  const double course_bc = std::fmod(std::atan2(cx - bx, cy - by) * 180 / M_PI + 360, 360);
+  ASSERT_TRUE(eventually([&] {
+    poll();
+    return std::abs(tracks_.back().course_deg() - course_bc) < 0.01;
+  })) << bridge_->log();
+  EXPECT_NEAR(tracks_.back().x_m(), cx, 0.01);
+  EXPECT_NEAR(tracks_.back().y_m(), cy, 0.01);
+}
+
+// The AIS encoder (common/nmea, used to write the logs) against gpsd's own decoder: every
+// report of the scenario's AIS log decodes in gpsdecode to the values common/nmea reads back.
+TEST(SensorBridgeData, EncodedAisDecodesTheSameInGpsdecode) {
+  const std::string dir = make_temp_dir("gpsdecode");
+  const std::string out = dir + "/decoded.json";
+  ASSERT_EQ(std::system(("/usr/bin/gpsdecode < " + kData + "crossing_ais.nmea > " + out).c_str()), 0);
+  std::vector<nmea::ais::Position> ours;
+  nmea::ais::Assembler assembler;
+  for (const auto& l : lines_of(kData + "crossing_ais.nmea")) {
+    auto m = nmea::parse_line(l);
+    ASSERT_TRUE(m.ok()) << l;
+    auto whole = assembler.add(std::get<nmea::Vdm>(m.value()));
+    ASSERT_TRUE(whole.ok());
+    if (!whole.value()) continue;
+    auto r = nmea::ais::decode_payload(whole.value()->payload, whole.value()->fill_bits);
+    ASSERT_TRUE(r.ok());
+    if (const auto* p = std::get_if<nmea::ais::Position>(&r.value())) ours.push_back(*p);
+  }
+  std::size_t i = 0, names = 0;
+  for (const auto& line : lines_of(out)) {
+    std::smatch m;
+    auto number = [&](const char* key) {
+      EXPECT_TRUE(std::regex_search(line, m, std::regex(std::string("\"") + key + "\":(-?[0-9.]+)"))) << key << line;
+      return std::stod(m[1]);
+    };
+    const int type = static_cast<int>(number("type"));
+    if (type == 5 || type == 24) {
+      names += line.find("\"shipname\":\"CROSSING ") != std::string::npos;
+      continue;
+    }
+    ASSERT_LT(i, ours.size());
+    const auto& p = ours[i++];
+    EXPECT_EQ(type, p.type);
+    EXPECT_EQ(static_cast<std::uint32_t>(number("mmsi")), p.mmsi);
+    EXPECT_NEAR(number("lat"), *p.lat_deg, 1e-6);  // gpsdecode prints 6 decimals
+    EXPECT_NEAR(number("lon"), *p.lon_deg, 1e-6);
+    EXPECT_NEAR(number("speed"), *p.sog_kn, 1e-9);
+    EXPECT_NEAR(number("course"), *p.cog_deg, 1e-9);
+    EXPECT_EQ(static_cast<int>(number("heading")), *p.heading_deg);
+  }
+  EXPECT_EQ(i, ours.size());
+  EXPECT_EQ(i, 126u);     // 60 type 1 + 60 type 18 targets, 6 own-ship VDO
+  EXPECT_EQ(names, 12u);  // 6 type 5, 6 type 24 (gpsdecode joins parts A and B into one report)
 }
 
 }  // namespace
