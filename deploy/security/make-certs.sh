@@ -11,7 +11,8 @@
 # OUT_DIR/<host>/<service>/key.pem     dds.security.key (mode 0600)
 # OUT_DIR/<host>/<service>/permissions.p7s   dds.security.permissions
 #
-# Services: simulator, wave-estimator, stability-monitor, return-planner, recorder, alerts, and
+# Services: simulator, wave-estimator, stability-monitor, return-planner, recorder,
+# sensor-bridge, alerts, web, and
 # operator (read-only access to every topic, for `shipauto watch` and bridge displays).
 # Each may publish and subscribe only its own topics (docs/ARCHITECTURE.md's data flow), so a
 # compromised estimator cannot write OwnShipState. Subjects: CN=<service>.<host>,O=shipauto.
@@ -40,11 +41,13 @@ grants() {
     stability-monitor) echo "StabilityStatus StabilityCriteria|WaveEstimate OwnShipState" ;;
     return-planner)    echo "ReturnPlan|OwnShipState TargetTrack ProgrammedTrack" ;;
     recorder)          echo "|*" ;;
+    sensor-bridge)     echo "OwnShipState TargetTrack ProgrammedTrack|" ;;
     alerts)            echo "|StabilityStatus" ;;
+    web)               echo "|OwnShipState TargetTrack ProgrammedTrack WaveEstimate StabilityStatus StabilityCriteria ReturnPlan" ;;
     operator)          echo "|*" ;;
   esac
 }
-services="simulator wave-estimator stability-monitor return-planner recorder alerts operator"
+services="simulator wave-estimator stability-monitor return-planner recorder sensor-bridge alerts web operator"
 
 if [ ! -f "$out/ca/ca_key.pem" ]; then
   openssl ecparam -name prime256v1 -genkey -noout -out "$out/ca/ca_key.pem"

@@ -350,7 +350,7 @@ fi
 # ------------------------------------------------------------------ security ----
 declare -A SCORE=()
 for u in shipauto-recorder shipauto-wave-estimator shipauto-stability-monitor shipauto-return-planner \
-  shipauto-simulator shipauto-alerts shipauto-web shipauto-discovery-server; do
+  shipauto-simulator shipauto-sensor-bridge shipauto-alerts shipauto-web shipauto-discovery-server; do
   line=$(ct systemd-analyze security --no-pager "$u.service" 2>&1 | grep "Overall exposure level")
   score=$(echo "$line" | sed -n 's/.*: \([0-9.]*\) \([A-Z]*\).*/\1 \2/p')
   if [ -n "$score" ]; then
@@ -361,7 +361,7 @@ for u in shipauto-recorder shipauto-wave-estimator shipauto-stability-monitor sh
 done
 scores=""
 for u in "${!SCORE[@]}"; do scores="$scores${scores:+, }$u ${SCORE[$u]}"; done
-[ ${#SCORE[@]} = 8 ] && pass "security: systemd-analyze security (online, systemd 252): $scores"
+[ ${#SCORE[@]} = 9 ] && pass "security: systemd-analyze security (online, systemd 252): $scores"
 
 # ------------------------------------------------------------------ watchdog ----
 # SIGSTOP freezes the monitor's loop: no WATCHDOG=1 any more; after WatchdogSec systemd sends
