@@ -203,8 +203,7 @@ void GpsdClient::run() {
 UdpInput::UdpInput(const UdpSettings& settings, InputQueue& queue) : queue_(queue) {
   fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   if (fd_ < 0) throw std::runtime_error(std::string("nmea_udp: socket: ") + std::strerror(errno));
-  const int one = 1;
-  ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+  // No SO_REUSEADDR: a second process on the port is an error at start, not a silent split.
   sockaddr_in addr{};
   addr.sin_family = AF_INET;
   addr.sin_port = htons(static_cast<std::uint16_t>(settings.port));
