@@ -338,6 +338,33 @@ std::vector<Case> cases() {
                {sa, "validate-config", "$S/config/simulator.yaml", "$S/config/demo.yaml"},
                {"demo.yaml"}});
 
+  // nmea check / nmea send
+  c.push_back({"NmeaWithoutSubcommand", {sa, "nmea"}, {"subcommand is required"}});
+  c.push_back({"NmeaCheckNoFile", {sa, "nmea", "check"}, {"file is required"}});
+  c.push_back({"NmeaCheckMissingFile", {sa, "nmea", "check", "$T/missing.nmea"}, {"$T/missing.nmea", "cannot open"}});
+  c.push_back({"NmeaCheckDirectory", {sa, "nmea", "check", "$T/dir.db"}, {"$T/dir.db", "is a directory"}});
+  c.push_back({"NmeaCheckGarbage", {sa, "nmea", "check", "$T/garbage.bin"}, {"$T/garbage.bin", "not an NMEA log"}});
+  c.push_back({"NmeaCheckYaml", {sa, "nmea", "check", "$S/config/demo.yaml"}, {"demo.yaml", "not an NMEA log"}});
+  c.push_back({"NmeaCheckEmpty", {sa, "nmea", "check", "$T/empty.yaml"}, {"$T/empty.yaml", "empty"}});
+  c.push_back(
+      {"NmeaCheckUnreadable", {sa, "nmea", "check", "$T/noread.yaml"}, {"$T/noread.yaml", "cannot open"}, true});
+  c.push_back({"NmeaCheckExtraArgument", {sa, "nmea", "check", "$T/empty.yaml", "second.nmea"}, {"second.nmea"}});
+  const std::string gyro = "$S/tests/data/nmea/crossing_gyro.nmea";
+  c.push_back({"NmeaSendNoUdp", {sa, "nmea", "send", gyro}, {"--udp is required"}});
+  c.push_back({"NmeaSendHostName", {sa, "nmea", "send", gyro, "--udp", "localhost:10110"}, {"localhost:10110"}});
+  c.push_back({"NmeaSendNoPort", {sa, "nmea", "send", gyro, "--udp", "127.0.0.1"}, {"IPV4-ADDRESS:PORT"}});
+  c.push_back({"NmeaSendPortZero", {sa, "nmea", "send", gyro, "--udp", "127.0.0.1:0"}, {"127.0.0.1:0"}});
+  c.push_back({"NmeaSendPortTooLarge", {sa, "nmea", "send", gyro, "--udp", "127.0.0.1:65536"}, {"127.0.0.1:65536"}});
+  c.push_back({"NmeaSendRateZero", {sa, "nmea", "send", gyro, "--udp", "127.0.0.1:9", "--rate", "0"}, {"--rate 0"}});
+  c.push_back({"NmeaSendRateNan", {sa, "nmea", "send", gyro, "--udp", "127.0.0.1:9", "--rate", "nan"}, {"--rate"}});
+  c.push_back(
+      {"NmeaSendCountNegative", {sa, "nmea", "send", gyro, "--udp", "127.0.0.1:9", "--count", "-1"}, {"--count"}});
+  c.push_back({"NmeaSendMissingFile",
+               {sa, "nmea", "send", "$T/missing.nmea", "--udp", "127.0.0.1:9"},
+               {"$T/missing.nmea", "cannot read"}});
+  c.push_back({"NmeaSendDirectory", {sa, "nmea", "send", "$T/dir.db", "--udp", "127.0.0.1:9"}, {"$T/dir.db"}});
+  c.push_back({"NmeaSendEmpty", {sa, "nmea", "send", "$T/empty.yaml", "--udp", "127.0.0.1:9"}, {"no line to send"}});
+
   // watch (valid arguments would run until stopped: only bad ones here)
   c.push_back({"WatchDomainTooLarge", {sa, "watch", "--domain", "233"}, {"--domain", "233"}});
   c.push_back({"WatchDomainNegative", {sa, "watch", "--domain", "-1"}, {"--domain"}});
@@ -693,7 +720,8 @@ std::vector<Case> cases() {
                                                           {"WaveEstimator", "shipauto-wave-estimator"},
                                                           {"StabilityMonitor", "shipauto-stability-monitor"},
                                                           {"ReturnPlanner", "shipauto-return-planner"},
-                                                          {"Recorder", "shipauto-recorder"}};
+                                                          {"Recorder", "shipauto-recorder"},
+                                                          {"SensorBridge", "shipauto-sensor-bridge"}};
   for (const auto& [n, bin] : services) {
     c.push_back({n + "NoArguments", {bin}, {"--config is required"}});
     c.push_back({n + "ConfigMissingValue", {bin, "--config"}, {"--config"}});
