@@ -1,7 +1,9 @@
 #include "services/sensor_bridge/inputs.hpp"
 
 #include <arpa/inet.h>
+#include <fcntl.h>
 #include <gps.h>
+#include <netdb.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <spdlog/spdlog.h>
@@ -111,6 +113,48 @@ AisInput from_gpsd(const struct ais_t& a) {
 
 }  // namespace
 
+// Whether gpsd's port answers within `limit_s`, looking at `stop` every 200 ms: libgps's
+// gps_open() connects blocking, and a host that drops SYNs would hold this thread (and a
+// SIGTERM) for the kernel's connect timeout, minutes. Only then is gps_open() called.
+static bool port_answers(const std::string& host, const std::string& port, const std::atomic<bool>& stop,
+                         double limit_s, std::string& error) {
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_STREAM;
+  addrinfo* res = nullptr;
+  const int rc = getaddrinfo(host.c_str(), port.c_str(), &hints, &res);
+  if (rc != 0) {
+    error = std::string("cannot resolve ") + host + ": " + gai_strerror(rc);
+    return false;
+  }
+  bool ok = false;
+  error = "no answer within " + std::to_string(static_cast<int>(limit_s)) + " s";
+  const int fd = ::socket(res->ai_family, res->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC, res->ai_protocol);
+  if (fd >= 0) {
+    if (::connect(fd, res->ai_addr, res->ai_addrlen) == 0) {
+      ok = true;
+    } else if (errno == EINPROGRESS) {
+      const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
+      while (!stop && std::chrono::steady_clock::now() < until) {
+        pollfd p{fd, POLLOUT, 0};
+        if (::poll(&p, 1, 200) > 0) {
+          int err = 0;
+          socklen_t len = sizeof err;
+          ::getsockopt(fd, SOL_SOCKET, SO_ERROR, &err, &len);
+          ok = err == 0;
+          if (!ok) error = std::strerror(err);
+          break;
+        }
+      }
+    } else {
+      error = std::strerror(errno);
+    }
+    ::close(fd);
+  }
+  freeaddrinfo(res);
+  return ok;
+}
+
 GpsdClient::GpsdClient(const GpsdSettings& settings, InputQueue& queue)
     : settings_(settings), queue_(queue), thread_([this] { run(); }) {}
 
@@ -135,9 +179,12 @@ void GpsdClient::run() {
   while (!stop_) {
     struct gps_data_t data;
     std::memset(&data, 0, sizeof data);
-    if (gps_open(settings_.host.c_str(), port.c_str(), &data) != 0) {
-      const std::string error =
-          std::string("cannot connect to gpsd at ") + settings_.host + ":" + port + ": " + gps_errstr(errno);
+    std::string why;
+    const bool answers = port_answers(settings_.host, port, stop_, 5.0, why);
+    if (stop_) break;
+    if (!answers || gps_open(settings_.host.c_str(), port.c_str(), &data) != 0) {
+      const std::string error = std::string("cannot connect to gpsd at ") + settings_.host + ":" + port + ": " +
+                                (answers ? std::string(gps_errstr(errno)) : why);
       if (error != last_error)
         spdlog::warn("{}; retrying every {}..{} s", error, settings_.reconnect_min_s, settings_.reconnect_max_s);
       last_error = error;

@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -287,9 +288,9 @@ void write_bad_logs(const std::string& gnss_file, const std::string& ais_file) {
 
 class SensorBridge : public ::testing::Test {
  protected:
-  void start(int domain, bool gpsd, const std::string& log_level = "info") {
+  void start(int domain, bool gpsd, const std::string& log_level = "info", int gpsd_port = 0) {
     dir_ = make_temp_dir("sensor-bridge-" + std::to_string(domain));
-    gpsd_port_ = free_tcp_port();
+    gpsd_port_ = gpsd_port > 0 ? gpsd_port : free_tcp_port();
     udp_port_ = free_udp_port();
     std::ostringstream c;
     c << "service: {name: sensor-bridge, log_level: " << log_level << ", status_log_period_s: 0.2}\n"
@@ -532,6 +533,37 @@ TEST_F(SensorBridge, BadInputThroughGpsdIsCountedByReason) {
   }));
   for (const auto& t : targets_) EXPECT_EQ(t.target_id(), "244000001");
   EXPECT_TRUE(bridge_->running());
+}
+
+// A gpsd port that never answers: a listening socket whose accept queue is full drops every
+// further SYN, as an unreachable host does (all on 127.0.0.1). libgps connects blocking; the
+// bridge must keep running, say so, and still stop at once on SIGTERM.
+TEST_F(SensorBridge, GpsdThatNeverAnswersDoesNotHoldTheStop) {
+  const int listener = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof a;
+  ASSERT_EQ(bind(listener, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  ASSERT_EQ(listen(listener, 0), 0);
+  ASSERT_EQ(getsockname(listener, reinterpret_cast<sockaddr*>(&a), &len), 0);
+  std::vector<int> fillers;  // connections never accepted, until one no longer completes
+  for (int i = 0; i < 16; ++i) {
+    const int fd = socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK, 0);
+    fillers.push_back(fd);
+    if (connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) continue;
+    pollfd p{fd, POLLOUT, 0};
+    if (::poll(&p, 1, 500) == 0) break;  // this SYN was dropped: the queue is full
+  }
+  start(84, true, "info", ntohs(a.sin_port));
+  ASSERT_TRUE(eventually([&] { return bridge_->log().find("no answer within 5 s") != std::string::npos; }))
+      << bridge_->log();
+  std::chrono::milliseconds took{};
+  const auto rc = bridge_->terminate(10s, &took);  // without the non-blocking check: minutes
+  EXPECT_EQ(rc, std::optional<int>(0)) << bridge_->log();
+  std::cout << "stopped " << took.count() << " ms after SIGTERM while connecting" << std::endl;
+  for (int fd : fillers) close(fd);
+  close(listener);
 }
 
 // ProgrammedTrack from a navigator's route sentences on UDP: WPL waypoints, the route over
