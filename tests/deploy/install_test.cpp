@@ -38,14 +38,10 @@ const Service kServices[] = {
     {"recorder", "recorder"},
     {"sensor-bridge", "sensor_bridge"},
 };
-const char* const kUnits[] = {"shipauto-simulator.service",
-                              "shipauto-wave-estimator.service",
-                              "shipauto-stability-monitor.service",
-                              "shipauto-return-planner.service",
-                              "shipauto-recorder.service",
-                              "shipauto-sensor-bridge.service",
-                              "shipauto-discovery-server.service",
-                              "shipauto.target"};
+const char* const kUnits[] = {"shipauto-simulator.service",         "shipauto-wave-estimator.service",
+                              "shipauto-stability-monitor.service", "shipauto-return-planner.service",
+                              "shipauto-recorder.service",          "shipauto-sensor-bridge.service",
+                              "shipauto-discovery-server.service",  "shipauto.target"};
 
 struct Outcome {
   std::optional<int> rc;
