@@ -382,17 +382,33 @@ class SensorBridge : public ::testing::Test {
 TEST_F(SensorBridge, OwnShipAndTargetsFromGpsdAndTheGyroOnUdp) {
   start(80, true);
   Gyro gyro(udp_port_, 47.3, -3.0);
-  auto fake = gpsfake(true, "gpsfake");
-  // Both targets heard, and own ship published, then the AIS log ends: both disposed.
+  // Looping logs (gpsd may miss the first lines of a pty while it sniffs it): until own ship
+  // has been published and both targets heard; then gpsd goes away (killed with gpsfake) and
+  // both targets must be disposed and own ship's position named stale.
+  auto fake = gpsfake(false, "gpsfake");
+  auto heard = [&] {
+    std::set<std::string> ids;
+    for (const auto& t : targets_) ids.insert(t.target_id());
+    return ids.size();
+  };
   ASSERT_TRUE(eventually(
       [&] {
         poll();
-        return own_.size() >= 20 && disposed_.size() >= 2;
+        return own_.size() >= 20 && heard() >= 2 &&
+               bridge_->log().find("own ship MMSI 211000001 (from !AIVDO)") != std::string::npos;
       },
       120s))
-      << own_.size() << " own-ship samples, " << targets_.size() << " target samples, " << disposed_.size()
-      << " disposed\n"
+      << own_.size() << " own-ship samples, " << targets_.size() << " target samples\n"
       << bridge_->log();
+  const std::size_t mark = bridge_->log().size();
+  fake->kill_group();
+  ASSERT_TRUE(eventually([&] {
+    poll();
+    return disposed_.size() >= 2;
+  })) << bridge_->log();
+  ASSERT_TRUE(eventually([&] { return bridge_->log().substr(mark).find(kPositionStale) != std::string::npos; }))
+      << bridge_->log();
+  poll();
 
   const auto own_log = log_own_positions(kData + "crossing_gnss.nmea");
   ASSERT_EQ(own_log.size(), 60u);
@@ -430,12 +446,6 @@ TEST_F(SensorBridge, OwnShipAndTargetsFromGpsdAndTheGyroOnUdp) {
   EXPECT_EQ(ids, (std::set<std::string>{"244000001", "244000002"}));  // never own ship's 211000001 (!AIVDO)
   EXPECT_EQ(disposed_, ids);
   EXPECT_LT(worst_target, 1.0);
-  EXPECT_NE(bridge_->log().find("own ship MMSI 211000001 (from !AIVDO)"), std::string::npos);
-
-  // The GNSS log has been played once: position goes stale and is named, nothing is defaulted.
-  ASSERT_TRUE(eventually([&] {
-    return log_after("every own-ship input fresh").find(kPositionStale) != std::string::npos;
-  })) << bridge_->log();
 }
 
 TEST_F(SensorBridge, ReconnectsAfterGpsdIsKilledAndRestarted) {
@@ -516,16 +526,17 @@ TEST_F(SensorBridge, BadInputThroughGpsdIsCountedByReason) {
   start(83, true, "debug");  // every reject's detail logged
   Gyro gyro(udp_port_, 47.3, -3.0);
   write_bad_logs(dir_ + "/bad_gnss.nmea", dir_ + "/bad_ais.nmea");
-  auto fake = gpsfake(true, "gpsfake", dir_ + "/bad_gnss.nmea", dir_ + "/bad_ais.nmea");
+  // Looping: gpsd may miss the first lines of a pty while it sniffs the device (on a loaded
+  // machine, seconds), so the logs repeat until every case has come through.
+  auto fake = gpsfake(false, "gpsfake", dir_ + "/bad_gnss.nmea", dir_ + "/bad_ais.nmea");
   ASSERT_TRUE(eventually([&] {
     const std::string log = bridge_->log();
-    return last_reject_count(log, "time_step_back") == 1 && last_reject_count(log, "not_available") >= 2 &&
-           log.find("gpsd TPV mode 1: no fix") != std::string::npos && last_reject_count(log, "out_of_range") >= 1;
+    return last_reject_count(log, "time_step_back") >= 1 && last_reject_count(log, "not_available") >= 2 &&
+           last_reject_count(log, "out_of_range") >= 1 && log.find("gpsd TPV mode 1: no fix") != std::string::npos &&
+           log.find("244000008: position not available") != std::string::npos &&
+           log.find("of MMSI 244000009") != std::string::npos;
   })) << bridge_->log();
   const std::string log = bridge_->log();
-  EXPECT_NE(log.find("gpsd TPV mode 1: no fix"), std::string::npos);
-  EXPECT_NE(log.find("244000008: position not available"), std::string::npos);
-  EXPECT_NE(log.find("of MMSI 244000009"), std::string::npos);
   EXPECT_EQ(last_reject_count(log, "bad_checksum"), 0);  // dropped by gpsd
   ASSERT_TRUE(eventually([&] {
     poll();
