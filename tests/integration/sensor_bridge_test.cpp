@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <fstream>
@@ -657,6 +658,45 @@ TEST(SensorBridgeData, EncodedAisDecodesTheSameInGpsdecode) {
   EXPECT_EQ(i, ours.size());
   EXPECT_EQ(i, 126u);     // 60 type 1 + 60 type 18 targets, 6 own-ship VDO
   EXPECT_EQ(names, 12u);  // 6 type 5, 6 type 24 (gpsdecode joins parts A and B into one report)
+}
+
+// `shipauto nmea check --json` on the scenario's logs and on a log with one problem of each
+// kind: counts per type and per reason, the first problem's line.
+TEST(SensorBridgeData, NmeaCheckCountsTypesAndReasons) {
+  const std::string dir = make_temp_dir("nmea-check");
+  auto run = [&](const std::string& file) {
+    const std::string out = dir + "/out.json";
+    const int rc = std::system((SHIPAUTO_BINARY_DIR "/bin/shipauto nmea check --json " + file + " > " + out).c_str());
+    EXPECT_EQ(WEXITSTATUS(rc), 0) << file;
+    std::string text = read_file(out);
+    text.erase(std::remove_if(text.begin(), text.end(), [](char c) { return c == ' ' || c == '\n'; }), text.end());
+    return text;
+  };
+  const std::string gnss = run(kData + "crossing_gnss.nmea");
+  for (const char* t : {"\"GGA\":60", "\"RMC\":60", "\"XDR\":60", "\"PASHR\":60", "\"rejected\":0"}) {
+    EXPECT_NE(gnss.find(t), std::string::npos) << t << " in " << gnss;
+  }
+  const std::string ais = run(kData + "crossing_ais.nmea");
+  for (const char* t : {"\"VDM\":144", "\"VDO\":6", "\"1\":66", "\"5\":6", "\"18\":60", "\"24\":12"}) {
+    EXPECT_NE(ais.find(t), std::string::npos) << t << " in " << ais;
+  }
+  std::string bad = nmea::encode_sentence("HEHDT", {"47.3", "T"});
+  bad += "$HEHDT,47.3,T*00\r\n";                                                         // line 2: bad checksum
+  bad += "$HEHDT,47.3,T\r\n";                                                            // line 3: truncated
+  bad += "$GPTXT," + std::string(80, 'A') + "*00\r\n";                                   // line 4: too long
+  bad += std::string("\x01\x02\xff\r\n");                                                // line 5: binary noise
+  bad += nmea::encode_sentence("HEHDT", {"400.0", "T"});                                 // line 6: out of range
+  bad += nmea::encode_sentence("HEROT", {"1.0", "V"});                                   // line 7: not available
+  bad += nmea::encode_sentence("GPZDA", {"120000.00", "20", "12", "2026", "00", "00"});  // line 8: unknown
+  write_file(dir + "/bad.nmea", bad);
+  const std::string r = run(dir + "/bad.nmea");
+  for (const char* t :
+       {"\"bad_checksum\":{\"count\":1,\"first_line\":2", "\"truncated\":{\"count\":1,\"first_line\":3",
+        "\"too_long\":{\"count\":1,\"first_line\":4", "\"binary_noise\":{\"count\":1,\"first_line\":5",
+        "\"out_of_range\":{\"count\":1,\"first_line\":6", "\"not_available\":{\"count\":1,\"first_line\":7",
+        "\"unknown\":{\"count\":1,\"first_line\":8", "\"decoded\":1"}) {
+    EXPECT_NE(r.find(t), std::string::npos) << t << " in " << r;
+  }
 }
 
 }  // namespace
