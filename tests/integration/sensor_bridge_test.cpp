@@ -7,11 +7,13 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <fstream>
@@ -287,9 +289,9 @@ void write_bad_logs(const std::string& gnss_file, const std::string& ais_file) {
 
 class SensorBridge : public ::testing::Test {
  protected:
-  void start(int domain, bool gpsd, const std::string& log_level = "info") {
+  void start(int domain, bool gpsd, const std::string& log_level = "info", int gpsd_port = 0) {
     dir_ = make_temp_dir("sensor-bridge-" + std::to_string(domain));
-    gpsd_port_ = free_tcp_port();
+    gpsd_port_ = gpsd_port > 0 ? gpsd_port : free_tcp_port();
     udp_port_ = free_udp_port();
     std::ostringstream c;
     c << "service: {name: sensor-bridge, log_level: " << log_level << ", status_log_period_s: 0.2}\n"
@@ -381,17 +383,33 @@ class SensorBridge : public ::testing::Test {
 TEST_F(SensorBridge, OwnShipAndTargetsFromGpsdAndTheGyroOnUdp) {
   start(80, true);
   Gyro gyro(udp_port_, 47.3, -3.0);
-  auto fake = gpsfake(true, "gpsfake");
-  // Both targets heard, and own ship published, then the AIS log ends: both disposed.
+  // Looping logs (gpsd may miss the first lines of a pty while it sniffs it): until own ship
+  // has been published and both targets heard; then gpsd goes away (killed with gpsfake) and
+  // both targets must be disposed and own ship's position named stale.
+  auto fake = gpsfake(false, "gpsfake");
+  auto heard = [&] {
+    std::set<std::string> ids;
+    for (const auto& t : targets_) ids.insert(t.target_id());
+    return ids.size();
+  };
   ASSERT_TRUE(eventually(
       [&] {
         poll();
-        return own_.size() >= 20 && disposed_.size() >= 2;
+        return own_.size() >= 20 && heard() >= 2 &&
+               bridge_->log().find("own ship MMSI 211000001 (from !AIVDO)") != std::string::npos;
       },
       120s))
-      << own_.size() << " own-ship samples, " << targets_.size() << " target samples, " << disposed_.size()
-      << " disposed\n"
+      << own_.size() << " own-ship samples, " << targets_.size() << " target samples\n"
       << bridge_->log();
+  const std::size_t mark = bridge_->log().size();
+  fake->kill_group();
+  ASSERT_TRUE(eventually([&] {
+    poll();
+    return disposed_.size() >= 2;
+  })) << bridge_->log();
+  ASSERT_TRUE(eventually([&] { return bridge_->log().substr(mark).find(kPositionStale) != std::string::npos; }))
+      << bridge_->log();
+  poll();
 
   const auto own_log = log_own_positions(kData + "crossing_gnss.nmea");
   ASSERT_EQ(own_log.size(), 60u);
@@ -429,12 +447,6 @@ TEST_F(SensorBridge, OwnShipAndTargetsFromGpsdAndTheGyroOnUdp) {
   EXPECT_EQ(ids, (std::set<std::string>{"244000001", "244000002"}));  // never own ship's 211000001 (!AIVDO)
   EXPECT_EQ(disposed_, ids);
   EXPECT_LT(worst_target, 1.0);
-  EXPECT_NE(bridge_->log().find("own ship MMSI 211000001 (from !AIVDO)"), std::string::npos);
-
-  // The GNSS log has been played once: position goes stale and is named, nothing is defaulted.
-  ASSERT_TRUE(eventually([&] {
-    return log_after("every own-ship input fresh").find(kPositionStale) != std::string::npos;
-  })) << bridge_->log();
 }
 
 TEST_F(SensorBridge, ReconnectsAfterGpsdIsKilledAndRestarted) {
@@ -515,16 +527,17 @@ TEST_F(SensorBridge, BadInputThroughGpsdIsCountedByReason) {
   start(83, true, "debug");  // every reject's detail logged
   Gyro gyro(udp_port_, 47.3, -3.0);
   write_bad_logs(dir_ + "/bad_gnss.nmea", dir_ + "/bad_ais.nmea");
-  auto fake = gpsfake(true, "gpsfake", dir_ + "/bad_gnss.nmea", dir_ + "/bad_ais.nmea");
+  // Looping: gpsd may miss the first lines of a pty while it sniffs the device (on a loaded
+  // machine, seconds), so the logs repeat until every case has come through.
+  auto fake = gpsfake(false, "gpsfake", dir_ + "/bad_gnss.nmea", dir_ + "/bad_ais.nmea");
   ASSERT_TRUE(eventually([&] {
     const std::string log = bridge_->log();
-    return last_reject_count(log, "time_step_back") == 1 && last_reject_count(log, "not_available") >= 2 &&
-           log.find("gpsd TPV mode 1: no fix") != std::string::npos && last_reject_count(log, "out_of_range") >= 1;
+    return last_reject_count(log, "time_step_back") >= 1 && last_reject_count(log, "not_available") >= 2 &&
+           last_reject_count(log, "out_of_range") >= 1 && log.find("gpsd TPV mode 1: no fix") != std::string::npos &&
+           log.find("244000008: position not available") != std::string::npos &&
+           log.find("of MMSI 244000009") != std::string::npos;
   })) << bridge_->log();
   const std::string log = bridge_->log();
-  EXPECT_NE(log.find("gpsd TPV mode 1: no fix"), std::string::npos);
-  EXPECT_NE(log.find("244000008: position not available"), std::string::npos);
-  EXPECT_NE(log.find("of MMSI 244000009"), std::string::npos);
   EXPECT_EQ(last_reject_count(log, "bad_checksum"), 0);  // dropped by gpsd
   ASSERT_TRUE(eventually([&] {
     poll();
@@ -532,6 +545,37 @@ TEST_F(SensorBridge, BadInputThroughGpsdIsCountedByReason) {
   }));
   for (const auto& t : targets_) EXPECT_EQ(t.target_id(), "244000001");
   EXPECT_TRUE(bridge_->running());
+}
+
+// A gpsd port that never answers: a listening socket whose accept queue is full drops every
+// further SYN, as an unreachable host does (all on 127.0.0.1). libgps connects blocking; the
+// bridge must keep running, say so, and still stop at once on SIGTERM.
+TEST_F(SensorBridge, GpsdThatNeverAnswersDoesNotHoldTheStop) {
+  const int listener = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof a;
+  ASSERT_EQ(bind(listener, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  ASSERT_EQ(listen(listener, 0), 0);
+  ASSERT_EQ(getsockname(listener, reinterpret_cast<sockaddr*>(&a), &len), 0);
+  std::vector<int> fillers;  // connections never accepted, until one no longer completes
+  for (int i = 0; i < 16; ++i) {
+    const int fd = socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK, 0);
+    fillers.push_back(fd);
+    if (connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) continue;
+    pollfd p{fd, POLLOUT, 0};
+    if (::poll(&p, 1, 500) == 0) break;  // this SYN was dropped: the queue is full
+  }
+  start(84, true, "info", ntohs(a.sin_port));
+  ASSERT_TRUE(eventually([&] { return bridge_->log().find("no answer within 5 s") != std::string::npos; }))
+      << bridge_->log();
+  std::chrono::milliseconds took{};
+  const auto rc = bridge_->terminate(10s, &took);  // without the non-blocking check: minutes
+  EXPECT_EQ(rc, std::optional<int>(0)) << bridge_->log();
+  std::cout << "stopped " << took.count() << " ms after SIGTERM while connecting" << std::endl;
+  for (int fd : fillers) close(fd);
+  close(listener);
 }
 
 // ProgrammedTrack from a navigator's route sentences on UDP: WPL waypoints, the route over
@@ -614,6 +658,45 @@ TEST(SensorBridgeData, EncodedAisDecodesTheSameInGpsdecode) {
   EXPECT_EQ(i, ours.size());
   EXPECT_EQ(i, 126u);     // 60 type 1 + 60 type 18 targets, 6 own-ship VDO
   EXPECT_EQ(names, 12u);  // 6 type 5, 6 type 24 (gpsdecode joins parts A and B into one report)
+}
+
+// `shipauto nmea check --json` on the scenario's logs and on a log with one problem of each
+// kind: counts per type and per reason, the first problem's line.
+TEST(SensorBridgeData, NmeaCheckCountsTypesAndReasons) {
+  const std::string dir = make_temp_dir("nmea-check");
+  auto run = [&](const std::string& file) {
+    const std::string out = dir + "/out.json";
+    const int rc = std::system((SHIPAUTO_BINARY_DIR "/bin/shipauto nmea check --json " + file + " > " + out).c_str());
+    EXPECT_EQ(WEXITSTATUS(rc), 0) << file;
+    std::string text = read_file(out);
+    text.erase(std::remove_if(text.begin(), text.end(), [](char c) { return c == ' ' || c == '\n'; }), text.end());
+    return text;
+  };
+  const std::string gnss = run(kData + "crossing_gnss.nmea");
+  for (const char* t : {"\"GGA\":60", "\"RMC\":60", "\"XDR\":60", "\"PASHR\":60", "\"rejected\":0"}) {
+    EXPECT_NE(gnss.find(t), std::string::npos) << t << " in " << gnss;
+  }
+  const std::string ais = run(kData + "crossing_ais.nmea");
+  for (const char* t : {"\"VDM\":144", "\"VDO\":6", "\"1\":66", "\"5\":6", "\"18\":60", "\"24\":12"}) {
+    EXPECT_NE(ais.find(t), std::string::npos) << t << " in " << ais;
+  }
+  std::string bad = nmea::encode_sentence("HEHDT", {"47.3", "T"});
+  bad += "$HEHDT,47.3,T*00\r\n";                                                         // line 2: bad checksum
+  bad += "$HEHDT,47.3,T\r\n";                                                            // line 3: truncated
+  bad += "$GPTXT," + std::string(80, 'A') + "*00\r\n";                                   // line 4: too long
+  bad += std::string("\x01\x02\xff\r\n");                                                // line 5: binary noise
+  bad += nmea::encode_sentence("HEHDT", {"400.0", "T"});                                 // line 6: out of range
+  bad += nmea::encode_sentence("HEROT", {"1.0", "V"});                                   // line 7: not available
+  bad += nmea::encode_sentence("GPZDA", {"120000.00", "20", "12", "2026", "00", "00"});  // line 8: unknown
+  write_file(dir + "/bad.nmea", bad);
+  const std::string r = run(dir + "/bad.nmea");
+  for (const char* t :
+       {"\"bad_checksum\":{\"count\":1,\"first_line\":2", "\"truncated\":{\"count\":1,\"first_line\":3",
+        "\"too_long\":{\"count\":1,\"first_line\":4", "\"binary_noise\":{\"count\":1,\"first_line\":5",
+        "\"out_of_range\":{\"count\":1,\"first_line\":6", "\"not_available\":{\"count\":1,\"first_line\":7",
+        "\"unknown\":{\"count\":1,\"first_line\":8", "\"decoded\":1"}) {
+    EXPECT_NE(r.find(t), std::string::npos) << t << " in " << r;
+  }
 }
 
 }  // namespace
