@@ -4,7 +4,7 @@ add_library(cli_lib STATIC launch.cpp launch_file.cpp child_output.cpp superviso
                     sample_fields.cpp recording_reader.cpp replay.cpp echo.cpp export_csv.cpp
                     topic.cpp topic_graph.cpp topic_hz.cpp calc_gz.cpp nmea_check.cpp nmea_send.cpp)
 target_link_libraries(cli_lib PUBLIC shipauto_config shipauto_dds shipauto_runtime shipauto_idl simulator_lib
-                      wave_estimator_lib stability_monitor_lib return_planner_lib recorder_lib alerts_lib
+                      wave_estimator_lib stability_monitor_lib return_planner_lib recorder_lib alerts_config
                       web_config sensor_bridge_config shipauto_nmea SQLite::SQLite3 nlohmann_json::nlohmann_json
                       PRIVATE shipauto_warnings)
 
