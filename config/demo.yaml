@@ -12,7 +12,9 @@ launch:
     - {name: monitor, executable: shipauto-stability-monitor, config: stability_monitor.yaml, start_delay_s: 0.5}
     - {name: estimator, executable: shipauto-wave-estimator, config: wave_estimator.yaml}
     - {name: planner, executable: shipauto-return-planner, config: return_planner.yaml}
-    - {name: web, executable: shipauto-web, config: web.yaml}   # the bridge display, http://127.0.0.1:8080/
+    # The bridge display on http://127.0.0.1:8080/; not required: with port 8080 taken on this
+    # machine it exits 1 and the demo goes on without it.
+    - {name: web, executable: shipauto-web, config: web.yaml, required: false}
     - {name: watch, executable: shipauto,
        args: [watch, --domain, "42", --period, "2", --summary, ../demo-output/summary.txt]}
     - {name: simulator, executable: shipauto-simulator, config: simulator.yaml, start_delay_s: 0.5}

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <httplib.h>
 #include <spdlog/spdlog.h>
+#include <sys/socket.h>
 
 #include <condition_variable>
 #include <deque>
@@ -19,6 +20,7 @@ namespace shipauto::web {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr int kSendBufferBytes = 32 * 1024;  // per connection (the kernel doubles it)
 
 SteadyNs steady_now() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
@@ -122,6 +124,17 @@ HttpServer::HttpServer(const HttpSettings& settings, const DisplaySettings& disp
   // Headers and body go out in separate writes: without TCP_NODELAY, Nagle's algorithm and
   // the client's delayed ACK hold every response ~40 ms (bench_web).
   server_->set_tcp_nodelay(true);
+  // cpp-httplib's default sets SO_REUSEPORT: a second server (another shipauto-web, or any
+  // process of this user) could then bind the same port and take half the connections, and
+  // "port in use" would never be reported. SO_REUSEADDR only (a restart is not held up by
+  // connections in TIME_WAIT). The send buffer, inherited by every accepted connection, is
+  // kept small so that a client that stops reading blocks its stream's writes soon, and is
+  // dropped after http.write_timeout_s, instead of the kernel buffering megabytes for it.
+  server_->set_socket_options([](int sock) {
+    const int yes = 1, send_buffer = kSendBufferBytes;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    ::setsockopt(sock, SOL_SOCKET, SO_SNDBUF, &send_buffer, sizeof send_buffer);
+  });
   routes();
   if (settings.port == 0) {
     port_ = server_->bind_to_any_port(settings.address);

@@ -145,7 +145,7 @@ void many_clients(int domain, int clients, int stuck, std::chrono::seconds hold)
   const int capacity = clients + stuck;
   WebService web("web-http-clients-" + std::to_string(domain),
                  yaml(domain, ", max_event_clients: " + std::to_string(capacity) +
-                                  ", events_max_rate_hz: 10, events_period_s: 0.1, write_timeout_s: 2"));
+                                  ", events_max_rate_hz: 20, events_period_s: 0.05, write_timeout_s: 2"));
   ASSERT_GT(web.port(), 0) << web.process().log();
   const long rss_start = web.rss_kb();
   std::vector<std::unique_ptr<SseClient>> readers, stuck_clients;
@@ -188,9 +188,31 @@ void many_clients(int domain, int clients, int stuck, std::chrono::seconds hold)
   // Bounded: the clients' messages are never queued (latest wins); the thread stacks and
   // per-connection buffers are all that grows, a few tens of MB at most.
   EXPECT_LT(rss_peak - rss_start, 64 * 1024) << "kB";
+  // The stuck clients are dropped (their writes block once the small send buffer is full,
+  // then http.write_timeout_s passes): the status line counts the reading ones only.
+  const std::string readers_only = std::to_string(clients) + " /events client(s)";
+  EXPECT_TRUE(eventually([&] {
+    const std::string log = web.process().log();
+    const auto last = log.rfind("status: ");
+    return last != std::string::npos && log.find(readers_only, last) != std::string::npos;
+  })) << web.process().log().substr(web.process().log().size() > 3000 ? web.process().log().size() - 3000 : 0);
+  for (const auto& r : readers) EXPECT_FALSE(r->closed());
   readers.clear();
   stuck_clients.clear();
   EXPECT_EQ(web.process().terminate(20s).value_or(-1), 0) << web.process().log();
+}
+
+TEST(WebHttp, ASecondServerOnTheSamePortFailsToStart) {
+  WebService first("web-http-port-a", yaml(63));
+  ASSERT_GT(first.port(), 0) << first.process().log();
+  std::string second_yaml = yaml(63);
+  ASSERT_TRUE(replace_all(second_yaml, "port: 0", "port: " + std::to_string(first.port())));
+  WebService second("web-http-port-b", second_yaml);
+  EXPECT_EQ(second.process().wait(60s).value_or(-1), 1) << second.process().log();
+  EXPECT_NE(second.process().log().find("cannot listen on 127.0.0.1:" + std::to_string(first.port())),
+            std::string::npos)
+      << second.process().log();
+  EXPECT_EQ(status_of(get(first.port(), "/api/state")), 200);
 }
 
 #ifdef SHIPAUTO_WEB_SOAK

@@ -283,7 +283,7 @@ function drawPolar(s) {
   if (s.parametric_roll) zones.push("parametric roll");
   text("polar-text", "TE " + fmt(s.encounter_period_s, 1) + " s, TR " + fmt(s.roll_period_s, 1) + " s: " +
        (zones.length ? "DANGER " + zones.join(", ") : "no dangerous zone") +
-       ". Red surf-riding, orange synchronous, violet parametric roll, yellow successive high waves; white dot: own ship.");
+       " · red surf-riding, orange synchronous, violet parametric roll, yellow successive waves; dot: own ship");
   return true;
 }
 

@@ -20,7 +20,7 @@ namespace {
 using nlohmann::json;
 constexpr SteadyNs kS = 1'000'000'000;
 
-TEST(Store, KeepsOnlyTheLatestSampleOfARoleAndCountsThem) {
+TEST(WebStore, KeepsOnlyTheLatestSampleOfARoleAndCountsThem) {
   Store store;
   store.put(Role::kStability, R"({"level":"NORMAL"})", 1 * kS);
   store.put(Role::kStability, R"({"level":"ALARM"})", 2 * kS);
@@ -33,7 +33,7 @@ TEST(Store, KeepsOnlyTheLatestSampleOfARoleAndCountsThem) {
   EXPECT_EQ(s.version, 2u);
 }
 
-TEST(Store, BoundsTheTargetsAndForgetsOldOnes) {
+TEST(WebStore, BoundsTheTargetsAndForgetsOldOnes) {
   StoreLimits limits;
   limits.max_targets = 3;
   Store store(limits);
@@ -47,7 +47,7 @@ TEST(Store, BoundsTheTargetsAndForgetsOldOnes) {
   EXPECT_EQ(store.target_count(), 2u);
 }
 
-TEST(Store, HistoryIsDecimatedAndLimitedInTime) {
+TEST(WebStore, HistoryIsDecimatedAndLimitedInTime) {
   StoreLimits limits;
   limits.history_s = 10;
   limits.history_period_s = 0.5;
@@ -64,7 +64,7 @@ TEST(Store, HistoryIsDecimatedAndLimitedInTime) {
   EXPECT_LE(h.back().received_ns - h.front().received_ns, 10 * kS);
 }
 
-TEST(Store, WaitForChangeWakesOnAPutAndOnStop) {
+TEST(WebStore, WaitForChangeWakesOnAPutAndOnStop) {
   Store store;
   const std::uint64_t v0 = store.version();
   std::thread writer([&] { store.put(Role::kPlan, "{}", 1); });
@@ -83,7 +83,7 @@ TEST(Store, WaitForChangeWakesOnAPutAndOnStop) {
   stopper.join();
 }
 
-TEST(StateJson, StaleByAgeOrLostWriterMissingWhenNeverReceived) {
+TEST(WebStateJson, StaleByAgeOrLostWriterMissingWhenNeverReceived) {
   Store store;
   store.put(Role::kStability, R"({"level":"WARNING","heel_deg":12.5})", 10 * kS);
   store.put(Role::kPlan, R"({"trajectory_type":1})", 4 * kS);  // 6 s old at 10 s: stale (5 s)
@@ -117,7 +117,7 @@ TEST(StateJson, StaleByAgeOrLostWriterMissingWhenNeverReceived) {
   EXPECT_EQ(k["stale"], json::array({"stability", "plan"}));
 }
 
-TEST(StateJson, StringsAreEscapedAndNumbersRoundTrip) {
+TEST(WebStateJson, StringsAreEscapedAndNumbersRoundTrip) {
   const std::string nasty =
       std::string("quote\" back\\ nl\n tab\t bell\x07 ctl\x1f del\x7f utf8 \xc3\xa9 ") + '\0' + "z";
   EXPECT_EQ(json::parse(json_string(nasty)).get<std::string>(), nasty);
@@ -132,7 +132,7 @@ TEST(StateJson, StringsAreEscapedAndNumbersRoundTrip) {
   EXPECT_EQ(json_number(0.1), "0.1");
 }
 
-TEST(ClientSlots, AtMostCapacityAndGivenBackWithTheToken) {
+TEST(WebClientSlots, AtMostCapacityAndGivenBackWithTheToken) {
   ClientSlots slots(2);
   auto a = slots.try_acquire();
   auto b = slots.try_acquire();
@@ -146,7 +146,7 @@ TEST(ClientSlots, AtMostCapacityAndGivenBackWithTheToken) {
   EXPECT_EQ(slots.active(), 1u);
 }
 
-TEST(RateLimiter, BurstThenRatePerClient) {
+TEST(WebRateLimiter, BurstThenRatePerClient) {
   RateLimiter limiter(10, 5);  // 10/s, bursts of 5
   int allowed = 0;
   for (int i = 0; i < 20; ++i) allowed += limiter.allow("a", 0);
@@ -161,7 +161,7 @@ TEST(RateLimiter, BurstThenRatePerClient) {
   EXPECT_TRUE(RateLimiter(0, 1).allow("x", 0));  // 0: no limit
 }
 
-TEST(RateLimiter, MemoryStaysBoundedWithManyClients) {
+TEST(WebRateLimiter, MemoryStaysBoundedWithManyClients) {
   RateLimiter limiter(1, 2, 100);
   for (int i = 0; i < 10000; ++i) limiter.allow("10.0.0." + std::to_string(i), 0);
   EXPECT_LE(limiter.tracked(), 100u);
@@ -169,7 +169,7 @@ TEST(RateLimiter, MemoryStaysBoundedWithManyClients) {
   EXPECT_GT(limiter.refused(), 9000u);
 }
 
-TEST(RequestPolicy, ReadOnlyAndBounded) {
+TEST(WebRequestPolicy, ReadOnlyAndBounded) {
   const RequestLimits limits{100, 1000};
   EXPECT_EQ(request_refusal("GET", 10, 100, false, limits), 0);
   EXPECT_EQ(request_refusal("HEAD", 10, 100, false, limits), 0);
