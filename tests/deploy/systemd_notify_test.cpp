@@ -143,6 +143,7 @@ const Service kServices[] = {
     {"stability_monitor", "shipauto-stability-monitor", "config/stability_monitor.yaml", 133},
     {"return_planner", "shipauto-return-planner", "config/return_planner.yaml", 134},
     {"recorder", "shipauto-recorder", "deploy/etc/recorder.yaml", 135},
+    {"web", "shipauto-web", "config/web.yaml", 136},
 };
 
 // Test names instead of the bytes of the struct in ctest's output.
@@ -157,6 +158,9 @@ TEST_P(SystemdNotify, ReadyWatchdogStopping) {
   ASSERT_TRUE(replace_all(text, "domain_id: 42", "domain_id: " + std::to_string(s.domain))) << s.config;
   if (std::string(s.name) == "recorder") {
     ASSERT_TRUE(replace_all(text, "file: /var/lib/shipauto/recording.db", "file: recording.db"));
+  }
+  if (std::string(s.name) == "web") {
+    ASSERT_TRUE(replace_all(text, "port: 8080", "port: 0"));  // any free port
   }
   const std::string config = dir + "/" + s.name + ".yaml";
   write_file(config, text);
