@@ -67,6 +67,7 @@ shipauto_test(topic_test integration SOURCES integration/topic_test.cpp integrat
               LIBS cli_lib TIMEOUT 240)
 add_dependencies(topic_test shipauto shipauto-simulator)
 shipauto_test(web_core_test unit SOURCES unit/web/web_core_test.cpp LIBS web_core nlohmann_json::nlohmann_json)
+shipauto_test(web_config_test unit SOURCES unit/web/web_config_test.cpp integration/process.cpp LIBS web_config)
 # shipauto-web as a process: paths, methods, sizes, DDS -> /api/state and /events, 50 clients
 # (5 s here; 60 s as web_http_soak, label soak).
 shipauto_test(web_http_test integration SOURCES integration/web_http_test.cpp integration/process.cpp
