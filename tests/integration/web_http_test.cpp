@@ -4,6 +4,7 @@
 // bench_web: 65).
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
@@ -55,6 +56,15 @@ TEST(WebHttp, PathsMethodsAndSizes) {
   for (int i = 0; i < 4; ++i) big_headers += "X-Pad-" + std::to_string(i) + ": " + std::string(3000, 'b') + "\r\n";
   EXPECT_EQ(status_of(get(p, "/", "GET", big_headers)), 431);
   EXPECT_EQ(status_of(raw_request(p, "GET / HTTP/1.1\r\nHost: x\r\nContent-Length: 5\r\n\r\nhello")), 413);
+  // A refused request closes its connection: a body left unread is never taken for the next
+  // request on it.
+  {
+    const std::string r =
+        raw_request(p, "GET / HTTP/1.1\r\nHost: x\r\nContent-Length: 22\r\n\r\nGET /nope HTTP/1.1\r\n\r\n", true);
+    EXPECT_EQ(status_of(r), 413);
+    EXPECT_NE(r.find("Connection: close"), std::string::npos) << r;
+    EXPECT_EQ(r.find("404"), std::string::npos) << r;
+  }
   // Garbage is answered with 400 (by cpp-httplib), and the server goes on serving.
   EXPECT_EQ(status_of(raw_request(p, "\x01\x02 garbage\r\n\r\n")), 400);
   EXPECT_EQ(status_of(get(p, "/api/state")), 200);
@@ -127,6 +137,16 @@ TEST(WebHttp, StateAndEventsShowTheSampleWrittenOverDds) {
   const std::string page = body_of(get(web.port(), "/"));
   EXPECT_EQ(page.find("\\n</script>\""), std::string::npos);
   EXPECT_NE(page.find("<\\/script>"), std::string::npos);
+
+  // A sample with a NaN is dropped (counted, logged), never shown: the last good one stays.
+  StabilityStatus bad = s;
+  bad.heel_deg(std::numeric_limits<double>::quiet_NaN());
+  bad.level(STABILITY_NORMAL);
+  ASSERT_TRUE(eventually([&] {
+    writer->write(bad);
+    return web.process().log().find("dropped a StabilityStatus sample with a non-finite number") != std::string::npos;
+  })) << web.process().log();
+  EXPECT_TRUE(shows_alarm(body_of(get(web.port(), "/api/state"))));
 
   // The writer gone: the display says so within the lease (writer_alive false, stale).
   writer.reset();

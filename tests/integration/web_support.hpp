@@ -95,8 +95,8 @@ inline bool send_all(int fd, const std::string& data) {
 }
 
 // Sends `request` as is and returns the whole response (the server closes, or the
-// Content-Length is reached).
-inline std::string raw_request(int port, const std::string& request) {
+// Content-Length is reached; with `until_close`, everything until the server closes).
+inline std::string raw_request(int port, const std::string& request, bool until_close = false) {
   const int fd = connect_loopback(port);
   if (fd < 0) return "";
   std::string out;
@@ -107,7 +107,7 @@ inline std::string raw_request(int port, const std::string& request) {
       if (n <= 0) break;
       out.append(buf, static_cast<std::size_t>(n));
       const auto end = out.find("\r\n\r\n");
-      if (end != std::string::npos) {
+      if (end != std::string::npos && !until_close) {
         std::smatch m;
         const std::string head = out.substr(0, end);
         if (std::regex_search(head, m, std::regex("Content-Length: (\\d+)", std::regex::icase)) &&
