@@ -28,10 +28,12 @@
 #include "common/dds/participant.hpp"
 #include "common/dds/writer.hpp"
 #include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
 #include "shipauto_idl/ReturnPlanPubSubTypes.h"
 #include "shipauto_idl/StabilityCriteriaPubSubTypes.h"
 #include "shipauto_idl/StabilityStatusPubSubTypes.h"
 #include "shipauto_idl/TargetTrackPubSubTypes.h"
+#include "shipauto_idl/WaveEstimatePubSubTypes.h"
 #include "tests/integration/web_support.hpp"
 
 namespace {
@@ -137,12 +139,30 @@ StabilityStatus status_with_heel(double heel) {
   return s;
 }
 
-// A realistic state: every role present (criteria with its curves).
+// A realistic state: every role present (criteria with its curves, five targets).
 void write_state(shipauto::dds::Participant& p) {
   static shipauto::dds::Writer<OwnShipStatePubSubType> own(p, topic("OwnShipState", false));
   static shipauto::dds::Writer<TargetTrackPubSubType> target(p, topic("TargetTrack", false));
   static shipauto::dds::Writer<ReturnPlanPubSubType> plan(p, topic("ReturnPlan", true));
   static shipauto::dds::Writer<StabilityCriteriaPubSubType> criteria(p, topic("StabilityCriteria", true));
+  static shipauto::dds::Writer<WaveEstimatePubSubType> wave(p, topic("WaveEstimate", true));
+  static shipauto::dds::Writer<ProgrammedTrackPubSubType> track(p, topic("ProgrammedTrack", true));
+  WaveEstimate w;
+  w.vessel_id("own");
+  w.stamp_ns(utc_now_ns());
+  w.amplitude_m(3);
+  w.wavelength_m(150);
+  w.wave_period_s(9.8);
+  w.encounter_period_s(6.9);
+  w.relative_heading_deg(30);
+  w.quality(1);
+  w.status(WAVE_TRACKING);
+  wave.write(w);
+  ProgrammedTrack k;
+  k.vessel_id("own");
+  k.stamp_ns(utc_now_ns());
+  k.x_m(-600);
+  track.write(k);
   OwnShipState o;
   o.vessel_id("own");
   o.stamp_ns(utc_now_ns());
@@ -225,7 +245,9 @@ int main(int argc, char** argv) {
     write_state(participant);
     status.write(status_with_heel(1.5));
     test::eventually([&] {
-      return test::body_of(test::get(web.port(), "/api/state")).find("\"heel_deg\":1.5,") != std::string::npos;
+      // Every role in: the criteria (TRANSIENT_LOCAL, written once) too.
+      const std::string state = test::body_of(test::get(web.port(), "/api/state"));
+      return state.find("\"heel_deg\":1.5,") != std::string::npos && state.find("\"missing\":[]") != std::string::npos;
     });
 
     if (rate == 5.0) {
