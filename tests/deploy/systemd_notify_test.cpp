@@ -143,7 +143,7 @@ const Service kServices[] = {
     {"stability_monitor", "shipauto-stability-monitor", "config/stability_monitor.yaml", 133},
     {"return_planner", "shipauto-return-planner", "config/return_planner.yaml", 134},
     {"recorder", "shipauto-recorder", "deploy/etc/recorder.yaml", 135},
-    {"web", "shipauto-web", "config/web.yaml", 136},
+    {"web", "shipauto-web", "config/web.yaml", 66},  // the web tests' domains: 60..69
 };
 
 // Test names instead of the bytes of the struct in ctest's output.
