@@ -20,10 +20,10 @@ alerts:
 output:
   # Where the sentences go: unicast addresses or IPv4 multicast groups.
   destinations:
-    - {address: 127.0.0.1, port: 10110}
+    - {address: 127.0.0.1, port: 10112}   # set the alert system's address (10110 is the sensor bridge's NMEA input)
   iec_61162_450: false        # true: "UdPbC" datagrams with a tag block (s:, n:)
   source_id: II0001           # the tag block's source
   multicast_ttl: 1
 input:
   # ACK / ACN from the bridge alert system (remove to send only).
-  listen: {address: 127.0.0.1, port: 10111}
+  listen: {address: 127.0.0.1, port: 10113}

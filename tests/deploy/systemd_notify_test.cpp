@@ -144,6 +144,8 @@ const Service kServices[] = {
     {"return_planner", "shipauto-return-planner", "config/return_planner.yaml", 134},
     {"recorder", "shipauto-recorder", "deploy/etc/recorder.yaml", 135},
     {"sensor_bridge", "shipauto-sensor-bridge", "config/sensor_bridge.yaml", 84},  // gpsd need not run
+    {"alerts", "shipauto-alerts", "config/alerts.yaml", 91},                       // sends to a port nobody reads
+    {"web", "shipauto-web", "config/web.yaml", 66},                                // the web tests' domains: 60..69
 };
 
 // Test names instead of the bytes of the struct in ctest's output.
@@ -161,6 +163,12 @@ TEST_P(SystemdNotify, ReadyWatchdogStopping) {
   }
   if (std::string(s.name) == "sensor_bridge") {
     ASSERT_TRUE(replace_all(text, "port: 10110", "port: " + std::to_string(free_udp_port())));
+  }
+  if (std::string(s.name) == "alerts") {
+    ASSERT_TRUE(replace_all(text, "port: 10113", "port: 0"));  // any free port
+  }
+  if (std::string(s.name) == "web") {
+    ASSERT_TRUE(replace_all(text, "port: 8080", "port: 0"));  // any free port
   }
   const std::string config = dir + "/" + s.name + ".yaml";
   write_file(config, text);

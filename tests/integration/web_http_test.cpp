@@ -4,6 +4,7 @@
 // bench_web: 65).
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
@@ -55,6 +56,15 @@ TEST(WebHttp, PathsMethodsAndSizes) {
   for (int i = 0; i < 4; ++i) big_headers += "X-Pad-" + std::to_string(i) + ": " + std::string(3000, 'b') + "\r\n";
   EXPECT_EQ(status_of(get(p, "/", "GET", big_headers)), 431);
   EXPECT_EQ(status_of(raw_request(p, "GET / HTTP/1.1\r\nHost: x\r\nContent-Length: 5\r\n\r\nhello")), 413);
+  // A refused request closes its connection: a body left unread is never taken for the next
+  // request on it.
+  {
+    const std::string r =
+        raw_request(p, "GET / HTTP/1.1\r\nHost: x\r\nContent-Length: 22\r\n\r\nGET /nope HTTP/1.1\r\n\r\n", true);
+    EXPECT_EQ(status_of(r), 413);
+    EXPECT_NE(r.find("Connection: close"), std::string::npos) << r;
+    EXPECT_EQ(r.find("404"), std::string::npos) << r;
+  }
   // Garbage is answered with 400 (by cpp-httplib), and the server goes on serving.
   EXPECT_EQ(status_of(raw_request(p, "\x01\x02 garbage\r\n\r\n")), 400);
   EXPECT_EQ(status_of(get(p, "/api/state")), 200);
@@ -128,6 +138,16 @@ TEST(WebHttp, StateAndEventsShowTheSampleWrittenOverDds) {
   EXPECT_EQ(page.find("\\n</script>\""), std::string::npos);
   EXPECT_NE(page.find("<\\/script>"), std::string::npos);
 
+  // A sample with a NaN is dropped (counted, logged), never shown: the last good one stays.
+  StabilityStatus bad = s;
+  bad.heel_deg(std::numeric_limits<double>::quiet_NaN());
+  bad.level(STABILITY_NORMAL);
+  ASSERT_TRUE(eventually([&] {
+    writer->write(bad);
+    return web.process().log().find("dropped a StabilityStatus sample with a non-finite number") != std::string::npos;
+  })) << web.process().log();
+  EXPECT_TRUE(shows_alarm(body_of(get(web.port(), "/api/state"))));
+
   // The writer gone: the display says so within the lease (writer_alive false, stale).
   writer.reset();
   ASSERT_TRUE(eventually([&] {
@@ -145,7 +165,7 @@ void many_clients(int domain, int clients, int stuck, std::chrono::seconds hold)
   const int capacity = clients + stuck;
   WebService web("web-http-clients-" + std::to_string(domain),
                  yaml(domain, ", max_event_clients: " + std::to_string(capacity) +
-                                  ", events_max_rate_hz: 10, events_period_s: 0.1, write_timeout_s: 2"));
+                                  ", events_max_rate_hz: 20, events_period_s: 0.05, write_timeout_s: 2"));
   ASSERT_GT(web.port(), 0) << web.process().log();
   const long rss_start = web.rss_kb();
   std::vector<std::unique_ptr<SseClient>> readers, stuck_clients;
@@ -188,9 +208,31 @@ void many_clients(int domain, int clients, int stuck, std::chrono::seconds hold)
   // Bounded: the clients' messages are never queued (latest wins); the thread stacks and
   // per-connection buffers are all that grows, a few tens of MB at most.
   EXPECT_LT(rss_peak - rss_start, 64 * 1024) << "kB";
+  // The stuck clients are dropped (their writes block once the small send buffer is full,
+  // then http.write_timeout_s passes): the status line counts the reading ones only.
+  const std::string readers_only = std::to_string(clients) + " /events client(s)";
+  EXPECT_TRUE(eventually([&] {
+    const std::string log = web.process().log();
+    const auto last = log.rfind("status: ");
+    return last != std::string::npos && log.find(readers_only, last) != std::string::npos;
+  })) << web.process().log().substr(web.process().log().size() > 3000 ? web.process().log().size() - 3000 : 0);
+  for (const auto& r : readers) EXPECT_FALSE(r->closed());
   readers.clear();
   stuck_clients.clear();
   EXPECT_EQ(web.process().terminate(20s).value_or(-1), 0) << web.process().log();
+}
+
+TEST(WebHttp, ASecondServerOnTheSamePortFailsToStart) {
+  WebService first("web-http-port-a", yaml(63));
+  ASSERT_GT(first.port(), 0) << first.process().log();
+  std::string second_yaml = yaml(63);
+  ASSERT_TRUE(replace_all(second_yaml, "port: 0", "port: " + std::to_string(first.port())));
+  WebService second("web-http-port-b", second_yaml);
+  EXPECT_EQ(second.process().wait(60s).value_or(-1), 1) << second.process().log();
+  EXPECT_NE(second.process().log().find("cannot listen on 127.0.0.1:" + std::to_string(first.port())),
+            std::string::npos)
+      << second.process().log();
+  EXPECT_EQ(status_of(get(first.port(), "/api/state")), 200);
 }
 
 #ifdef SHIPAUTO_WEB_SOAK
