@@ -118,14 +118,19 @@ void AlertManager::set_level(Level level, const std::string& reason, double now_
     change(a, now_s, utc_ms);
     return;
   }
-  if (a.active && level == a.priority) return;
+  const std::string lead = leading_reason(level, reason);
+  const std::string text =
+      field_text(std::string("STABILITY ") + level_name(level) + (lead.empty() ? "" : ": " + lead), kAlrTextChars);
+  if (a.active && level == a.priority) {
+    a.text = text;  // the repetitions say why now; a new reason alone is not a new alert condition
+    return;
+  }
   // Raised, or a new priority: a rise needs a new acknowledgement, a fall keeps it.
   if (!a.active || level > a.priority) a.acknowledged = false;
   a.active = true;
   a.rectified_pending = false;
   a.priority = level;
-  const std::string lead = leading_reason(level, reason);
-  a.text = field_text(std::string("STABILITY ") + level_name(level) + (lead.empty() ? "" : ": " + lead), kAlrTextChars);
+  a.text = text;
   a.short_text = field_text(std::string("STAB ") + level_name(level), kAlfTextChars);
   change(a, now_s, utc_ms);
 }

@@ -85,13 +85,17 @@ TEST(Alerts, ARaisedLevelIsSentAtOnceAndRepeatedUntilAcknowledged) {
   EXPECT_EQ(f[3], "A") << "threshold exceeded";
   EXPECT_EQ(f[4], "V") << "not acknowledged";
   EXPECT_EQ(f[5], "STABILITY WARNING: IS Code criterion not met");
-  // The same level again (every status sample) changes nothing.
+  // The same level again (every status sample) sends nothing new; a new reason is carried by
+  // the next repetition.
   m.set_level(Level::kWarning, "IS Code criterion not met", 3, kUtc);
   EXPECT_TRUE(m.due(3).empty());
+  m.set_level(Level::kWarning, "area 0-30 deg below 0.055", 4, kUtc);
+  EXPECT_TRUE(m.due(4).empty());
   EXPECT_TRUE(m.due(31.9).empty());
   out = m.due(32);
   ASSERT_EQ(out.size(), 1u) << "repeated after repeat_s";
   EXPECT_EQ(fields_of(out[0])[4], "V");
+  EXPECT_EQ(fields_of(out[0])[5], "STABILITY WARNING: area 0-30 deg below 0.055");
   EXPECT_EQ(fields_of(out[0])[1], "123456.78") << "the time of the condition change, not of the repeat";
   EXPECT_EQ(*m.next_due(), 62);
 
