@@ -638,15 +638,19 @@ TEST(Faults, AFrozenThenKilledReaderGetsItsInputsAgainAfterItsRestart) {
   ASSERT_EQ(::kill(monitor->pid(), SIGSTOP), 0);
   const auto t_stop = Clock::now();
   // The writers' SHM watchdog finds the frozen reader's ports not ok within a few seconds and,
-  // at their next send, regenerates each: a new file, which each writer then maps.
+  // at their next send, regenerates each: a new file, which each writer then maps. The user
+  // data port (the odd one, 7400 + 250 d + 11 + 2 id) is the one both writers send on all the
+  // time; the metatraffic port is only written when discovery or liveliness has something to
+  // say, so it is not waited for (Fast DDS recovers it by itself: its dead listener is found).
+  const int base = 7400 + 250 * domain;
   const bool regenerated = eventually([&] {
     for (const auto* writer : {&simulator, &estimator})
       for (const auto& [port, inode] : before)
-        if (!maps_new_port_file((*writer)->pid(), port, inode)) return false;
+        if ((port - base - 10) % 2 == 1 && !maps_new_port_file((*writer)->pid(), port, inode)) return false;
     return true;
   });
-  ASSERT_TRUE(regenerated) << "the writers did not regenerate all of the frozen monitor's ports "
-                           << ::testing::PrintToString(ports);
+  ASSERT_TRUE(regenerated) << "the writers did not regenerate the frozen monitor's user data port (of "
+                           << ::testing::PrintToString(ports) << ")";
   const auto t_regenerated = Clock::now();
   monitor->kill_hard();
   const auto t_restart = Clock::now();
