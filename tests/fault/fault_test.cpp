@@ -635,22 +635,40 @@ TEST(Faults, AFrozenThenKilledReaderGetsItsInputsAgainAfterItsRestart) {
   ASSERT_FALSE(ports.empty()) << "the monitor holds no SHM port lock";
   std::map<int, ino_t> before;
   for (int port : ports) before[port] = inode_of(kShmDir + "/fastrtps_port" + std::to_string(port));
-  ASSERT_EQ(::kill(monitor->pid(), SIGSTOP), 0);
-  const auto t_stop = Clock::now();
   // The writers' SHM watchdog finds the frozen reader's ports not ok within a few seconds and,
   // at their next send, regenerates each: a new file, which each writer then maps. The user
   // data port (the odd one, 7400 + 250 d + 11 + 2 id) is the one both writers send on all the
   // time; the metatraffic port is only written when discovery or liveliness has something to
   // say, so it is not waited for (Fast DDS recovers it by itself: its dead listener is found).
+  // Fast DDS only finds a listener that was frozen while *waiting*; one frozen while handling a
+  // message is never found (docs/FASTDDS_NOTES.md), and then nothing is regenerated: that is
+  // not the case under test, so the monitor is let go and frozen again (seen 2 times in about
+  // 15 runs on a loaded machine). The wait for each try is far beyond the 2-3 s it takes.
   const int base = 7400 + 250 * domain;
-  const bool regenerated = eventually([&] {
+  const auto user_port_regenerated = [&] {
     for (const auto* writer : {&simulator, &estimator})
       for (const auto& [port, inode] : before)
         if ((port - base - 10) % 2 == 1 && !maps_new_port_file((*writer)->pid(), port, inode)) return false;
     return true;
-  });
-  ASSERT_TRUE(regenerated) << "the writers did not regenerate the frozen monitor's user data port (of "
+  };
+  bool regenerated = false;
+  int tries = 0;
+  Clock::time_point t_stop;
+  while (!regenerated && tries < 5) {
+    ++tries;
+    ASSERT_EQ(::kill(monitor->pid(), SIGSTOP), 0);
+    t_stop = Clock::now();
+    regenerated = eventually(user_port_regenerated, std::chrono::milliseconds(20000));
+    if (!regenerated) {
+      ASSERT_EQ(::kill(monitor->pid(), SIGCONT), 0);
+      const auto resumed = Clock::now();
+      ASSERT_TRUE(eventually([&] { return status.first_sample_after(resumed, fresh).has_value(); })) << monitor->log();
+    }
+  }
+  ASSERT_TRUE(regenerated) << "in " << tries
+                           << " freezes the writers never regenerated the monitor's user data port (of "
                            << ::testing::PrintToString(ports) << ")";
+  std::cout << "FAULT frozen reader: regenerated at freeze " << tries << std::endl;
   const auto t_regenerated = Clock::now();
   monitor->kill_hard();
   const auto t_restart = Clock::now();
