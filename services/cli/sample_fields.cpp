@@ -10,10 +10,12 @@
 #include "services/stability_monitor/level_idl.hpp"
 #include "services/wave_estimator/status_idl.hpp"
 #include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/OwnShipStateQualityPubSubTypes.h"
 #include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
 #include "shipauto_idl/ReturnPlanPubSubTypes.h"
 #include "shipauto_idl/StabilityCriteriaPubSubTypes.h"
 #include "shipauto_idl/StabilityStatusPubSubTypes.h"
+#include "shipauto_idl/TargetInfoPubSubTypes.h"
 #include "shipauto_idl/TargetTrackPubSubTypes.h"
 #include "shipauto_idl/WaveElevationPubSubTypes.h"
 #include "shipauto_idl/WaveEstimatePubSubTypes.h"
@@ -33,6 +35,62 @@ Fields fields_of(const shipauto::OwnShipState& s) {
           {"rate_of_turn_dps", s.rate_of_turn_dps()},
           {"heel_deg", s.heel_deg()},
           {"draft_m", s.draft_m()}};
+}
+
+const char* value_status_name(shipauto::ValueStatus s) {
+  switch (s) {
+    case shipauto::VALUE_VALID: return "VALID";
+    case shipauto::VALUE_STALE: return "STALE";
+    case shipauto::VALUE_MISSING: return "MISSING";
+    case shipauto::VALUE_NOT_USED: return "NOT_USED";
+  }
+  return "UNKNOWN";
+}
+
+Fields fields_of(const shipauto::OwnShipStateQuality& s) {
+  Fields f{
+      {"vessel_id", s.vessel_id()}, {"stamp_ns", std::int64_t{s.stamp_ns()}}, {"state_published", s.state_published()}};
+  const auto add = [&f](const char* name, const shipauto::ValueQuality& q) {
+    f.push_back({std::string(name) + ".status", std::string(value_status_name(q.status()))});
+    f.push_back({std::string(name) + ".source", q.source()});
+    f.push_back({std::string(name) + ".age_s", q.age_s()});
+  };
+  add("position", s.position());
+  add("course", s.course());
+  add("speed", s.speed());
+  add("heading", s.heading());
+  add("rate_of_turn", s.rate_of_turn());
+  add("heel", s.heel());
+  add("pitch", s.pitch());
+  f.push_back({"pitch_deg", s.pitch_deg()});
+  f.push_back({"stale", s.stale()});
+  return f;
+}
+
+Fields fields_of(const shipauto::TargetInfo& s) {
+  return {{"target_id", s.target_id()},
+          {"stamp_ns", std::int64_t{s.stamp_ns()}},
+          {"mmsi", std::int64_t{s.mmsi()}},
+          {"ais_class", s.ais_class()},
+          {"message_type", std::int64_t{s.message_type()}},
+          {"nav_status", std::int64_t{s.nav_status()}},
+          {"heading_deg", s.heading_deg()},
+          {"rate_of_turn_dps", s.rate_of_turn_dps()},
+          {"position_age_s", s.position_age_s()},
+          {"static_age_s", s.static_age_s()},
+          {"track_published", s.track_published()},
+          {"missing", s.missing()},
+          {"name", s.name()},
+          {"call_sign", s.call_sign()},
+          {"destination", s.destination()},
+          {"ship_type", std::int64_t{s.ship_type()}},
+          {"to_bow_m", s.to_bow_m()},
+          {"to_stern_m", s.to_stern_m()},
+          {"to_port_m", s.to_port_m()},
+          {"to_starboard_m", s.to_starboard_m()},
+          {"length_m", s.length_m()},
+          {"beam_m", s.beam_m()},
+          {"draught_m", s.draught_m()}};
 }
 
 Fields fields_of(const shipauto::ProgrammedTrack& s) {
@@ -169,6 +227,8 @@ Result<Fields> decode_with(const std::vector<std::uint8_t>& bytes) {
 const std::map<std::string, Decoder>& decoders() {
   static const std::map<std::string, Decoder> map{
       {"shipauto::OwnShipState", decode_with<shipauto::OwnShipStatePubSubType>},
+      {"shipauto::OwnShipStateQuality", decode_with<shipauto::OwnShipStateQualityPubSubType>},
+      {"shipauto::TargetInfo", decode_with<shipauto::TargetInfoPubSubType>},
       {"shipauto::ProgrammedTrack", decode_with<shipauto::ProgrammedTrackPubSubType>},
       {"shipauto::ReturnPlan", decode_with<shipauto::ReturnPlanPubSubType>},
       {"shipauto::StabilityCriteria", decode_with<shipauto::StabilityCriteriaPubSubType>},
@@ -200,6 +260,8 @@ std::string default_type_of_topic(const std::string& topic_name) {
 
 std::vector<std::string> field_names(const std::string& type_name) {
   if (type_name == "shipauto::OwnShipState") return names_of<shipauto::OwnShipState>();
+  if (type_name == "shipauto::OwnShipStateQuality") return names_of<shipauto::OwnShipStateQuality>();
+  if (type_name == "shipauto::TargetInfo") return names_of<shipauto::TargetInfo>();
   if (type_name == "shipauto::ProgrammedTrack") return names_of<shipauto::ProgrammedTrack>();
   if (type_name == "shipauto::ReturnPlan") return names_of<shipauto::ReturnPlan>();
   if (type_name == "shipauto::StabilityCriteria") return names_of<shipauto::StabilityCriteria>();

@@ -23,11 +23,11 @@ struct Field {
 
 using Fields = std::vector<Field>;
 
-// The one place that knows the fields of shipauto's seven types (echo, export, tests).
+// The one place that knows the fields of shipauto's topic types (echo, export, tests).
 
-// True for the seven shipauto type names ("shipauto::OwnShipState", ...).
+// True for the shipauto topic type names ("shipauto::OwnShipState", ...).
 bool is_shipauto_type(const std::string& type_name);
-// "shipauto::<name>" for one of the seven default topic names, "" otherwise.
+// "shipauto::<name>" for one of the default topic names, "" otherwise.
 std::string default_type_of_topic(const std::string& topic_name);
 // The field names of a shipauto type in IDL order (empty for other types).
 std::vector<std::string> field_names(const std::string& type_name);
