@@ -4,7 +4,8 @@
 find_package(CycloneDDS REQUIRED)
 find_program(SHIPAUTO_IDLC idlc REQUIRED)   # Debian: package cyclonedds-tools
 
-set(_idl_types OwnShipState ProgrammedTrack ReturnPlan StabilityStatus StabilityCriteria TargetTrack WaveEstimate)
+set(_idl_types OwnShipState ProgrammedTrack ReturnPlan StabilityStatus StabilityCriteria TargetTrack WaveEstimate
+    OwnShipStateQuality TargetInfo)
 set(_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/cyclone_gen)
 file(MAKE_DIRECTORY ${_gen_dir})
 set(_gen_sources)
@@ -35,4 +36,4 @@ shipauto_test(cyclone_interop_test interop SOURCES cyclone_interop_test.cpp ../i
 target_compile_definitions(cyclone_interop_test PRIVATE
                            SHIPAUTO_CYCLONE_INTEROP="$<TARGET_FILE:shipauto_cyclone_interop>")
 add_dependencies(cyclone_interop_test shipauto_cyclone_interop shipauto-simulator shipauto-wave-estimator
-                 shipauto-stability-monitor shipauto-return-planner)
+                 shipauto-stability-monitor shipauto-return-planner shipauto-sensor-bridge shipauto)

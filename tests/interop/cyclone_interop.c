@@ -11,6 +11,12 @@
  *       (one crossing target) and ProgrammedTrack, as shipauto-simulator would, and checks the
  *       ReturnPlan of shipauto-return-planner and the StabilityStatus of the stability monitor.
  *
+ *   shipauto_cyclone_interop bridge [--domain N] [--timeout-s S] [--network ...]
+ *       Reads OwnShipState, OwnShipStateQuality and TargetInfo written by
+ *       shipauto-sensor-bridge, fed over UDP with RMC, the gyro's HDT/ROT and AIS (the
+ *       crossing logs of tests/data/nmea) but no roll: checks that heel is NaN in OwnShipState
+ *       and marked missing in the quality, and the AIS static data of both targets.
+ *
  * Exit code 0 when every check passed, 1 when a check failed or the timeout passed first (with
  * a message on stderr), 2 on bad arguments. Every wait is bounded by --timeout-s.
  *
@@ -34,10 +40,12 @@
 #include <time.h>
 
 #include "OwnShipState.h"
+#include "OwnShipStateQuality.h"
 #include "ProgrammedTrack.h"
 #include "ReturnPlan.h"
 #include "StabilityCriteria.h"
 #include "StabilityStatus.h"
+#include "TargetInfo.h"
 #include "TargetTrack.h"
 #include "WaveEstimate.h"
 #include "dds/dds.h"
@@ -275,7 +283,8 @@ static int run_subscribe(dds_entity_t participant, double timeout_s) {
         fail("StabilityCriteria criterion names \"%s\" .. \"%s\"", c->criterion_name._buffer[0],
              c->criterion_name._buffer[6]);
       if (c->curve_gz_m._length != 19) fail("StabilityCriteria curve of %u points", c->curve_gz_m._length);
-      snprintf(last_c_text, sizeof last_c_text, "criteria_pass %d GM %.4f m GZmax %.4f m wave curve %u guidance %d TE %.2f s advice \"%.200s\"",
+      snprintf(last_c_text, sizeof last_c_text,
+               "criteria_pass %d GM %.4f m GZmax %.4f m wave curve %u guidance %d TE %.2f s advice \"%.200s\"",
                (int)c->criteria_pass, c->gm_m, c->gz_max_m, c->wave_gz_m._length, (int)c->guidance_valid,
                c->encounter_period_s, c->advice ? c->advice : "");
       criteria_ok = c->criteria_pass && c->wave_gz_m._length == 19 && c->guidance_valid && c->encounter_period_s > 0;
@@ -313,6 +322,111 @@ static int run_subscribe(dds_entity_t participant, double timeout_s) {
     else if (!status_ok)
       fail("no StabilityStatus assessed on the tracked wave with fresh inputs and moments > 0 within %.0f s",
            timeout_s);
+  }
+  return g_failures == 0 ? 0 : 1;
+}
+
+/* ------------------------------------------------------------------- bridge ---- */
+
+static const char *str(const char *s) { return s ? s : ""; }
+
+static bool quality_is(const shipauto_ValueQuality *q, shipauto_ValueStatus status, const char *source) {
+  return q->status == status && strcmp(str(q->source), source) == 0;
+}
+
+static int run_bridge(dds_entity_t participant, double timeout_s) {
+  endpoint own = make_endpoint(participant, &shipauto_OwnShipState_desc, "OwnShipState", true, false, 5, 0);
+  endpoint quality =
+      make_endpoint(participant, &shipauto_OwnShipStateQuality_desc, "OwnShipStateQuality", true, false, 1, 0);
+  endpoint info = make_endpoint(participant, &shipauto_TargetInfo_desc, "TargetInfo", true, false, 5, 0);
+
+  int n_own = 0, n_quality = 0, n_info = 0;
+  bool own_ok = false, quality_ok = false, a_ok = false, b_ok = false;
+  char last_quality[600] = "", last_a[400] = "", last_b[400] = "";
+  const dds_time_t deadline = now_mono() + (dds_time_t)(timeout_s * 1e9);
+  while (now_mono() < deadline && g_failures == 0 && !(own_ok && quality_ok && a_ok && b_ok)) {
+    void *buf[MAX_SAMPLES] = {NULL};
+    dds_sample_info_t si[MAX_SAMPLES];
+    int n = dds_take(own.entity, buf, si, MAX_SAMPLES, MAX_SAMPLES);
+    for (int i = 0; i < n; ++i) {
+      if (!si[i].valid_data) continue;
+      const shipauto_OwnShipState *s = buf[i];
+      ++n_own;
+      const double v[] = {s->x_m, s->y_m, s->course_deg, s->speed_mps, s->heading_deg, s->rate_of_turn_dps, s->draft_m};
+      if (!is_own(s->vessel_id)) fail("OwnShipState vessel_id \"%s\"", str(s->vessel_id));
+      if (!finite_all(v, sizeof v / sizeof v[0])) fail("OwnShipState with a non-finite position, motion or heading");
+      if (!isnan(s->heel_deg)) fail("OwnShipState heel_deg %g: no roll was sent, expected NaN", s->heel_deg);
+      own_ok = true;
+    }
+    if (n > 0) dds_return_loan(own.entity, buf, n);
+
+    n = dds_take(quality.entity, buf, si, MAX_SAMPLES, MAX_SAMPLES);
+    for (int i = 0; i < n; ++i) {
+      if (!si[i].valid_data) continue;
+      const shipauto_OwnShipStateQuality *q = buf[i];
+      ++n_quality;
+      if (!is_own(q->vessel_id)) fail("OwnShipStateQuality vessel_id \"%s\"", str(q->vessel_id));
+      snprintf(last_quality, sizeof last_quality,
+               "published %d position %d/%s/%.2f s heading %d/%s/%.2f s heel %d/\"%s\"/%.0f pitch %d stale \"%.300s\"",
+               (int)q->state_published, (int)q->position.status, str(q->position.source), q->position.age_s,
+               (int)q->heading.status, str(q->heading.source), q->heading.age_s, (int)q->heel.status,
+               str(q->heel.source), q->heel.age_s, (int)q->pitch.status, str(q->stale));
+      if (q->state_published && quality_is(&q->position, shipauto_VALUE_VALID, "udp") &&
+          quality_is(&q->heading, shipauto_VALUE_VALID, "udp")) {
+        quality_ok = quality_is(&q->heel, shipauto_VALUE_MISSING, "") && q->heel.age_s == -1.0 &&
+                     q->pitch.status == shipauto_VALUE_MISSING && isnan(q->pitch_deg) &&
+                     strstr(str(q->stale), "heel (udp never)") != NULL && q->position.age_s >= 0 &&
+                     q->position.age_s <= 2.0;
+        if (!quality_ok) fail("OwnShipStateQuality: heel and pitch not marked missing: %s", last_quality);
+      }
+    }
+    if (n > 0) dds_return_loan(quality.entity, buf, n);
+
+    n = dds_take(info.entity, buf, si, MAX_SAMPLES, MAX_SAMPLES);
+    for (int i = 0; i < n; ++i) {
+      if (!si[i].valid_data) continue;
+      const shipauto_TargetInfo *t = buf[i];
+      ++n_info;
+      char text[400];
+      snprintf(text, sizeof text,
+               "mmsi %u class %s name \"%s\" call sign \"%s\" destination \"%s\" type %d L %.1f m B %.1f m "
+               "draught %.1f m heading %.1f rot %g track %d missing \"%.120s\"",
+               (unsigned)t->mmsi, str(t->ais_class), str(t->name), str(t->call_sign), str(t->destination),
+               (int)t->ship_type, t->length_m, t->beam_m, t->draught_m, t->heading_deg, t->rate_of_turn_dps,
+               (int)t->track_published, str(t->missing));
+      if (t->mmsi == 244000001u && strcmp(str(t->name), "CROSSING A") == 0) {
+        snprintf(last_a, sizeof last_a, "%s", text);
+        /* Static data comes in its own messages: a sample may have the name before the rest. */
+        if (strcmp(str(t->target_id), "244000001") != 0 || strcmp(str(t->ais_class), "A") != 0)
+          fail("TargetInfo of 244000001: %s", text);
+        a_ok = a_ok || (strcmp(str(t->call_sign), "DA1234") == 0 && strcmp(str(t->destination), "KIEL") == 0 &&
+                        t->ship_type == 70 && t->length_m == 100.0 && t->beam_m == 13.0 && t->draught_m == 5.5 &&
+                        t->heading_deg == 270.0 && t->track_published);
+      } else if (t->mmsi == 244000002u && strcmp(str(t->name), "CROSSING B") == 0) {
+        snprintf(last_b, sizeof last_b, "%s", text);
+        /* Class B: no rate of turn, so (missing_rate_of_turn: withhold) no TargetTrack. */
+        if (strcmp(str(t->ais_class), "B") != 0 || !isnan(t->rate_of_turn_dps) || t->track_published ||
+            !isnan(t->length_m) || strstr(str(t->missing), "rate_of_turn") == NULL)
+          fail("TargetInfo of 244000002: %s", text);
+        b_ok = b_ok || (strcmp(str(t->call_sign), "DB5678") == 0 && t->ship_type == 37 && t->heading_deg == 180.0);
+      } else if (t->mmsi != 244000001u && t->mmsi != 244000002u) {
+        fail("TargetInfo of MMSI %u: not a target of the log (own ship is 211000001)", (unsigned)t->mmsi);
+      }
+    }
+    if (n > 0) dds_return_loan(info.entity, buf, n);
+    dds_sleepfor(DDS_MSECS(50));
+  }
+  printf("OwnShipState: %d received (heel NaN in every one)\n", n_own);
+  printf("OwnShipStateQuality: %d received; last: %s\n", n_quality, last_quality);
+  printf("TargetInfo: %d received; A: %s\nB: %s\n", n_info, last_a, last_b);
+  report_endpoint(&own);
+  report_endpoint(&quality);
+  report_endpoint(&info);
+  if (g_failures == 0) {
+    if (!own_ok) fail("no OwnShipState within %.0f s", timeout_s);
+    if (!quality_ok) fail("no OwnShipStateQuality with position and heading valid from udp within %.0f s", timeout_s);
+    if (!a_ok) fail("no TargetInfo of 244000001 with its static data within %.0f s", timeout_s);
+    if (!b_ok) fail("no TargetInfo of 244000002 with its static data within %.0f s", timeout_s);
   }
   return g_failures == 0 ? 0 : 1;
 }
@@ -490,10 +604,10 @@ static int run_publish(dds_entity_t participant, double timeout_s, double offset
 /* --------------------------------------------------------------------- main ---- */
 
 static void usage(FILE *out) {
-  fprintf(
-      out,
-      "usage: shipauto_cyclone_interop subscribe|publish [--domain N] [--timeout-s S] [--network loopback|default]\n"
-      "                                [--offset-m D] [--heel-deg H] [--hold-s S]   (publish only)\n");
+  fprintf(out,
+          "usage: shipauto_cyclone_interop subscribe|publish|bridge [--domain N] [--timeout-s S] [--network "
+          "loopback|default]\n"
+          "                                [--offset-m D] [--heel-deg H] [--hold-s S]   (publish only)\n");
 }
 
 static bool parse_double(const char *s, double lo, double hi, double *out) {
@@ -516,7 +630,8 @@ int main(int argc, char **argv) {
   }
   const char *mode = argv[1];
   const bool subscribe = strcmp(mode, "subscribe") == 0;
-  if (!subscribe && strcmp(mode, "publish") != 0) {
+  const bool bridge = strcmp(mode, "bridge") == 0;
+  if (!subscribe && !bridge && strcmp(mode, "publish") != 0) {
     fprintf(stderr, "unknown mode \"%s\"\n", mode);
     usage(stderr);
     return 2;
@@ -561,6 +676,7 @@ int main(int argc, char **argv) {
   fflush(stdout);
 
   const int rc = subscribe ? run_subscribe(participant, timeout_s)
+                 : bridge  ? run_bridge(participant, timeout_s)
                            : run_publish(participant, timeout_s, offset_m, heel_deg, hold_s);
   if (rc == 0)
     printf("OK: %s checks passed\n", mode);

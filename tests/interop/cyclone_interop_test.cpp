@@ -9,9 +9,11 @@
 // never see participants of other hosts or tests.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -101,6 +103,66 @@ TEST(CycloneInterop, OurPlannerAndMonitorConsumeCycloneSamples) {
               {{"monitor", "shipauto-stability-monitor", "stability_monitor.yaml"},
                {"planner", "shipauto-return-planner", "return_planner.yaml"}},
               {"publish", "--offset-m", "600", "--heel-deg", "12", "--hold-s", "2"}, 60s);
+}
+
+// (c) The sensor bridge's new types to Cyclone: shipauto-sensor-bridge (the shipped
+// config/sensor_bridge.yaml without gpsd, heel from the UDP input only) is fed over UDP by
+// `shipauto nmea send` with the crossing logs' RMC, the gyro's HDT/ROT and the AIS sentences,
+// but no roll; the Cyclone program checks OwnShipState (heel NaN), OwnShipStateQuality (heel
+// and pitch missing, position and heading valid from udp) and both targets' TargetInfo.
+TEST(CycloneInterop, CycloneReadsTheSensorBridgesQualityAndTargetInfo) {
+  const int domain = 153;
+  const std::string dir = make_temp_dir("interop-bridge");
+  const Service bridge{"bridge", "shipauto-sensor-bridge", "sensor_bridge.yaml"};
+  write_config(dir, bridge, domain);
+  const int port = free_udp_port();
+  std::string text = read_file(dir + "/sensor_bridge.yaml");
+  ASSERT_TRUE(replace_all(text, "gpsd: {enabled: true,", "gpsd: {enabled: false,"));
+  ASSERT_TRUE(replace_all(text, "nmea_udp: {enabled: true, address: 0.0.0.0, port: 10110}",
+                          "nmea_udp: {enabled: true, address: 127.0.0.1, port: " + std::to_string(port) + "}"));
+  ASSERT_TRUE(replace_all(text, "heel: {sources: [gpsd, udp]", "heel: {sources: [udp]"));
+  ASSERT_TRUE(replace_all(text, "# origin: {lat_deg: 54.0, lon_deg: 10.0}", "origin: {lat_deg: 54.0, lon_deg: 10.0}"));
+  write_file(dir + "/sensor_bridge.yaml", text);
+  // One second of the log at a time: RMC, HDT and ROT of the gyro, then the AIS of that second.
+  const auto lines = [](const std::string& file, const std::string& prefix) {
+    std::vector<std::string> out;
+    std::istringstream in(read_file(file));
+    for (std::string l; std::getline(in, l);)
+      if (prefix.empty() || l.rfind(prefix, 0) == 0) out.push_back(l);
+    return out;
+  };
+  const std::string data = SHIPAUTO_SOURCE_DIR "/tests/data/nmea/";
+  const auto rmc = lines(data + "crossing_gnss.nmea", "$GPRMC");
+  const auto gyro = lines(data + "crossing_gyro.nmea", "");
+  const auto ais = lines(data + "crossing_ais.nmea", "!");
+  ASSERT_FALSE(rmc.empty());
+  std::string feed;
+  const std::size_t ais_per_s = (ais.size() + rmc.size() - 1) / rmc.size();
+  for (std::size_t t = 0; t < rmc.size(); ++t) {
+    feed += rmc[t] + "\n";
+    for (std::size_t k = 0; k < 2 && 2 * t + k < gyro.size(); ++k) feed += gyro[2 * t + k] + "\n";
+    for (std::size_t k = t * ais_per_s; k < std::min(ais.size(), (t + 1) * ais_per_s); ++k) feed += ais[k] + "\n";
+  }
+  write_file(dir + "/feed.nmea", feed);
+
+  Process service({kBin + "/shipauto-sensor-bridge", "--config", dir + "/sensor_bridge.yaml"}, dir + "/bridge.log");
+  Process sender({kBin + "/shipauto", "nmea", "send", dir + "/feed.nmea", "--udp", "127.0.0.1:" + std::to_string(port),
+                  "--rate", "40", "--loop"},
+                 dir + "/send.log");
+  Process cyclone(
+      {kCyclone, "bridge", "--domain", std::to_string(domain), "--network", "loopback", "--timeout-s", "60"},
+      dir + "/cyclone.log");
+  const auto rc = cyclone.wait(80s);
+  const std::string log = cyclone.log();
+  std::cout << "--- shipauto_cyclone_interop bridge ---\n" << log << std::flush;
+  EXPECT_EQ(rc.value_or(-1), 0) << log << "\n--- bridge ---\n" << service.log();
+  EXPECT_NE(log.find("OK: bridge checks passed"), std::string::npos) << log;
+  EXPECT_TRUE(service.running()) << service.log();
+  EXPECT_EQ(service.log().find("incompatible QoS"), std::string::npos) << service.log();
+  (void)sender.terminate(10s);
+  const auto src = service.terminate(30s);
+  ASSERT_TRUE(src.has_value()) << service.log();
+  EXPECT_EQ(*src, 0) << service.log();
 }
 
 }  // namespace
