@@ -143,7 +143,7 @@ shipauto_test(sensor_bridge_core_test unit SOURCES unit/sensor_bridge/core_test.
               LIBS sensor_bridge_core)
 shipauto_test(sensor_bridge_test integration SOURCES integration/sensor_bridge_test.cpp integration/process.cpp
               support/geodesic_oracle.cpp LIBS shipauto_nmea shipauto_dds shipauto_idl TIMEOUT 300)
-add_dependencies(sensor_bridge_test shipauto-sensor-bridge)
+add_dependencies(sensor_bridge_test shipauto-sensor-bridge shipauto-stability-monitor shipauto)
 
 # The stability alerts as IEC 61162-1 sentences (issue 16, alerts out).
 shipauto_test(alerts_core_test unit SOURCES unit/alerts/alerts_test.cpp LIBS alerts_core)

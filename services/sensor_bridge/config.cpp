@@ -10,20 +10,37 @@ using config::Range;
 
 namespace {
 
-QuantityRule parse_rule(config::Section s, const std::vector<std::string>& default_sources, double default_age) {
-  QuantityRule r;
-  r.max_age_s = s.number("max_age_s", default_age, Range::positive(), "s");
+std::vector<Source> parse_sources(config::Section& s, const std::string& key,
+                                  const std::vector<std::string>& fallback) {
+  std::vector<Source> out;
   std::set<std::string> seen;
-  for (const std::string& name : s.strings("sources", default_sources)) {
+  for (const std::string& name : s.strings(key, fallback)) {
     if (name != "gpsd" && name != "udp") {
-      s.error("sources", "unknown source '" + name + "' (known: gpsd, udp)");
+      s.error(key, "unknown source '" + name + "' (known: gpsd, udp)");
       continue;
     }
     if (!seen.insert(name).second) {
-      s.error("sources", "source '" + name + "' listed twice");
+      s.error(key, "source '" + name + "' listed twice");
       continue;
     }
-    r.sources.push_back(name == "gpsd" ? Source::kGpsd : Source::kUdp);
+    out.push_back(name == "gpsd" ? Source::kGpsd : Source::kUdp);
+  }
+  return out;
+}
+
+// `signed_value`: heel, pitch and rate of turn, whose sign a sensor may have the other way.
+QuantityRule parse_rule(config::Section s, const std::vector<std::string>& default_sources, double default_age,
+                        bool signed_value) {
+  QuantityRule r;
+  r.max_age_s = s.number("max_age_s", default_age, Range::positive(), "s");
+  r.sources = parse_sources(s, "sources", default_sources);
+  if (s.has("negate") && !signed_value) s.error("negate", "only heel, pitch and rate_of_turn can be negated");
+  for (Source n : parse_sources(s, "negate", {})) {
+    bool listed = false;
+    for (Source x : r.sources) listed = listed || x == n;
+    if (!listed)
+      s.error("negate", std::string("source '") + source_name(n) + "' is not one of this quantity's sources");
+    r.negate[static_cast<int>(n)] = true;
   }
   return r;
 }
@@ -46,6 +63,13 @@ SensorBridgeConfig load_sensor_bridge_config(const std::string& path) {
   c.target_topic = sensor;
   c.target_topic.name = "TargetTrack";
   c.target_topic = config::parse_topic(topics, "target_track", c.target_topic);
+  c.quality_topic.name = "OwnShipStateQuality";
+  c.quality_topic.reliability = config::Reliability::kReliable;
+  c.quality_topic.depth = 1;
+  c.quality_topic = config::parse_topic(topics, "own_ship_state_quality", c.quality_topic);
+  c.target_info_topic = sensor;
+  c.target_info_topic.name = "TargetInfo";
+  c.target_info_topic = config::parse_topic(topics, "target_info", c.target_info_topic);
   c.track_topic.name = "ProgrammedTrack";
   c.track_topic.durability = config::Durability::kTransientLocal;
   c.track_topic = config::parse_topic(topics, "programmed_track", c.track_topic);
@@ -83,15 +107,37 @@ SensorBridgeConfig load_sensor_bridge_config(const std::string& path) {
   if (!c.gpsd.enabled && !c.udp.enabled) root.error("gpsd", "no input: enable gpsd or nmea_udp");
 
   auto q = root.section("quantities");
-  c.quantities[static_cast<int>(Quantity::kPosition)] = parse_rule(q.section("position"), {"gpsd"}, 2.0);
-  c.quantities[static_cast<int>(Quantity::kCourse)] = parse_rule(q.section("course"), {"gpsd"}, 2.0);
-  c.quantities[static_cast<int>(Quantity::kSpeed)] = parse_rule(q.section("speed"), {"gpsd"}, 2.0);
-  c.quantities[static_cast<int>(Quantity::kHeading)] = parse_rule(q.section("heading"), {"udp", "gpsd"}, 1.0);
-  c.quantities[static_cast<int>(Quantity::kRateOfTurn)] = parse_rule(q.section("rate_of_turn"), {"udp", "gpsd"}, 2.0);
-  c.quantities[static_cast<int>(Quantity::kHeel)] = parse_rule(q.section("heel"), {"gpsd", "udp"}, 1.0);
+  const auto rule = [&](Quantity which, std::vector<std::string> sources, double age, bool signed_value) {
+    c.quantities[static_cast<int>(which)] = parse_rule(q.section(quantity_name(which)), sources, age, signed_value);
+  };
+  rule(Quantity::kPosition, {"gpsd"}, 2.0, false);
+  rule(Quantity::kCourse, {"gpsd"}, 2.0, false);
+  rule(Quantity::kSpeed, {"gpsd"}, 2.0, false);
+  rule(Quantity::kHeading, {"udp", "gpsd"}, 1.0, false);
+  rule(Quantity::kRateOfTurn, {"udp", "gpsd"}, 2.0, true);
+  rule(Quantity::kHeel, {"gpsd", "udp"}, 1.0, true);
+  rule(Quantity::kPitch, {"gpsd", "udp"}, 1.0, true);
   if (c.quantities[static_cast<int>(Quantity::kPosition)].sources.empty()) {
     q.error("position", "sources must not be empty: OwnShipState needs a position");
   }
+  // Pitch is not an OwnShipState field: it cannot be required.
+  for (const std::string& name : own.strings("require", {"position", "course", "speed"})) {
+    bool known = false;
+    for (int i = 0; i < kQuantityCount; ++i) {
+      if (name != quantity_name(static_cast<Quantity>(i)) || static_cast<Quantity>(i) == Quantity::kPitch) continue;
+      known = true;
+      if (c.required[i]) own.error("require", "'" + name + "' listed twice");
+      c.required[i] = true;
+      if (c.quantities[i].sources.empty()) {
+        own.error("require", "'" + name + "' is required but quantities." + name + ".sources is empty");
+      }
+    }
+    if (!known) {
+      own.error("require",
+                "unknown quantity '" + name + "' (known: position, course, speed, heading, rate_of_turn, heel)");
+    }
+  }
+  c.required[static_cast<int>(Quantity::kPosition)] = true;  // a sample without a position is no state
 
   auto t = root.section("targets");
   c.target_timeout_s = t.number("timeout_s", 360, Range::closed(1, 86400), "s");
@@ -106,18 +152,33 @@ SensorBridgeConfig load_sensor_bridge_config(const std::string& path) {
                    : source == "yaml" ? SensorBridgeConfig::TrackSource::kYaml
                                       : SensorBridgeConfig::TrackSource::kSentences;
   c.track_period_s = pt.number("period_s", 2.0, Range::closed(0.1, 3600), "s");
+  const auto waypoint = [](config::Section w, const std::string& fallback_id) {
+    WaypointRoute::Waypoint out;
+    out.id = w.string("id", fallback_id);
+    if (out.id.empty()) w.error("id", "must not be empty");
+    out.geo = GeoPoint{w.required_number("lat_deg", Range::closed(-89.9, 89.9), "deg"),
+                       w.required_number("lon_deg", Range::closed(-180, 180), "deg")};
+    return out;
+  };
   if (c.track_source == SensorBridgeConfig::TrackSource::kYaml) {
-    auto from = pt.section("from");
-    auto to = pt.section("to");
-    c.track_from = GeoPoint{from.required_number("lat_deg", Range::closed(-89.9, 89.9), "deg"),
-                            from.required_number("lon_deg", Range::closed(-180, 180), "deg")};
-    c.track_to = GeoPoint{to.required_number("lat_deg", Range::closed(-89.9, 89.9), "deg"),
-                          to.required_number("lon_deg", Range::closed(-180, 180), "deg")};
-    if (c.track_from.lat_deg == c.track_to.lat_deg && c.track_from.lon_deg == c.track_to.lon_deg) {
-      pt.error("to", "must differ from programmed_track.from: a leg needs two points");
+    c.track_arrival_radius_m = pt.number("arrival_radius_m", 500, Range::positive(), "m");
+    if (pt.has("waypoints")) {
+      if (pt.has("from") || pt.has("to")) pt.error("waypoints", "give either waypoints or from/to, not both");
+      int n = 0;
+      for (config::Section w : pt.sections("waypoints")) c.track_waypoints.push_back(waypoint(w, std::to_string(++n)));
+      if (c.track_waypoints.size() < 2) pt.error("waypoints", "a route needs at least two waypoints");
+    } else {
+      c.track_waypoints = {waypoint(pt.section("from"), "from"), waypoint(pt.section("to"), "to")};
+    }
+    for (std::size_t i = 1; i < c.track_waypoints.size(); ++i) {
+      const GeoPoint a = c.track_waypoints[i - 1].geo, b = c.track_waypoints[i].geo;
+      if (a.lat_deg == b.lat_deg && a.lon_deg == b.lon_deg) {
+        pt.error(pt.has("waypoints") ? "waypoints" : "to",
+                 "waypoint " + std::to_string(i + 1) + " is the same point as the one before: a leg needs two points");
+      }
     }
   } else {
-    for (const char* key : {"from", "to"}) {
+    for (const char* key : {"from", "to", "waypoints", "arrival_radius_m"}) {
       if (pt.has(key)) pt.error(key, "only with source: yaml");
     }
   }

@@ -8,6 +8,7 @@
 #include "common/config/common_sections.hpp"
 #include "services/sensor_bridge/core/own_ship.hpp"
 #include "services/sensor_bridge/core/plane.hpp"
+#include "services/sensor_bridge/core/route.hpp"
 #include "services/sensor_bridge/core/targets.hpp"
 
 namespace shipauto::sensor_bridge {
@@ -28,11 +29,13 @@ struct UdpSettings {
 
 struct SensorBridgeConfig {
   config::CommonSettings common;
-  config::TopicSettings own_ship_topic, target_topic;
+  config::TopicSettings own_ship_topic, target_topic, quality_topic, target_info_topic;
 
   std::string vessel_id = "own";
-  double draft_m = 4.0;            // OwnShipState.draft_m: the loading's mean draft (no sensor gives it)
-  double publish_rate_hz = 5.0;    // OwnShipState, when every configured quantity is fresh
+  double draft_m = 4.0;          // OwnShipState.draft_m: the loading's mean draft (no sensor gives it)
+  double publish_rate_hz = 5.0;  // OwnShipState (when every required quantity is valid) and its quality
+  // Quantities an OwnShipState cannot go out without; the others go out NaN when not valid.
+  std::array<bool, kQuantityCount> required{};
   std::optional<GeoPoint> origin;  // absent: the first good fix
   GpsdSettings gpsd;
   UdpSettings udp;
@@ -43,8 +46,9 @@ struct SensorBridgeConfig {
 
   config::TopicSettings track_topic;
   enum class TrackSource { kNone, kSentences, kYaml } track_source = TrackSource::kSentences;
-  GeoPoint track_from, track_to;  // kYaml: the leg
-  double track_period_s = 2.0;    // republished this often (and on change)
+  std::vector<WaypointRoute::Waypoint> track_waypoints;  // kYaml: two or more
+  double track_arrival_radius_m = 500.0;                 // kYaml: the next leg within this of a waypoint
+  double track_period_s = 2.0;                           // republished this often (and on change)
 };
 
 // Reads and validates a sensor-bridge file; throws config::ConfigError with every problem.

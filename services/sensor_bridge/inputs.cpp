@@ -98,6 +98,13 @@ AisInput from_gpsd(const struct ais_t& a) {
     s.mmsi = a.mmsi;
     s.name = text(a.type5.shipname);
     s.callsign = text(a.type5.callsign);
+    s.destination = text(a.type5.destination);
+    s.ship_type = static_cast<int>(a.type5.shiptype);
+    s.to_bow_m = static_cast<int>(a.type5.to_bow);
+    s.to_stern_m = static_cast<int>(a.type5.to_stern);
+    s.to_port_m = static_cast<int>(a.type5.to_port);
+    s.to_starboard_m = static_cast<int>(a.type5.to_starboard);
+    s.draught_m = a.type5.draught / 10.0;  // libgps keeps AIS's decimetres
     return {s};
   }
   if (type == 24) {
@@ -106,6 +113,15 @@ AisInput from_gpsd(const struct ais_t& a) {
     s.mmsi = a.mmsi;
     s.name = text(a.type24.shipname);
     s.callsign = text(a.type24.callsign);
+    if (a.type24.part != a.type24.part_a) {  // part B: type and dimensions (or a mothership's MMSI)
+      s.ship_type = static_cast<int>(a.type24.shiptype);
+      if (!(a.mmsi >= 980000000u && a.mmsi <= 989999999u)) {  // 98xxxxxxx: an auxiliary craft
+        s.to_bow_m = static_cast<int>(a.type24.dim.to_bow);
+        s.to_stern_m = static_cast<int>(a.type24.dim.to_stern);
+        s.to_port_m = static_cast<int>(a.type24.dim.to_port);
+        s.to_starboard_m = static_cast<int>(a.type24.dim.to_starboard);
+      }
+    }
     return {s};
   }
   return {nmea::ais::Other{type, a.mmsi}};

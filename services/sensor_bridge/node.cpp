@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <limits>
 
 namespace shipauto::sensor_bridge {
 
@@ -44,9 +45,14 @@ SensorBridgeNode::SensorBridgeNode(const SensorBridgeConfig& config, runtime::Ru
       own_writer_(participant_, config.own_ship_topic),
       target_writer_(participant_, config.target_topic),
       track_writer_(participant_, config.track_topic),
+      quality_writer_(participant_, config.quality_topic),
+      info_writer_(participant_, config.target_info_topic),
       queue_(100000, [&loop] { loop.wake(); }),
       fusion_(config.quantities),
       targets_(config.own_mmsi, config.missing_rate_of_turn) {
+  if (config_.track_source == SensorBridgeConfig::TrackSource::kYaml) {
+    yaml_route_.emplace(config_.track_waypoints, config_.track_arrival_radius_m);
+  }
   if (config_.origin) {
     plane_.emplace(*config_.origin);
     spdlog::info("plane origin {:.6f}, {:.6f} (configured)", config_.origin->lat_deg, config_.origin->lon_deg);
@@ -131,7 +137,10 @@ void SensorBridgeNode::on_ais(const nmea::ais::Report& r, bool own, Source sourc
   (void)source;
   if (const auto* s = std::get_if<nmea::ais::StaticData>(&r)) {
     ++ais_;
-    targets_.static_data(*s, own);
+    if (const Target* t = targets_.static_data(*s, own, now)) {
+      const auto missing = targets_.incomplete(*t);
+      publish_target_info(*t, t->track_published, missing ? missing->detail : "", now);
+    }
     return;
   }
   const auto* p = std::get_if<nmea::ais::Position>(&r);
@@ -156,6 +165,8 @@ void SensorBridgeNode::on_ais(const nmea::ais::Report& r, bool own, Source sourc
   if (auto missing = targets_.incomplete(target)) {
     ++targets_incomplete_;
     reject(*missing);
+    targets_.published(target.mmsi, false);
+    publish_target_info(target, false, missing->detail, now);
     return;
   }
   shipauto::TargetTrack out;
@@ -166,7 +177,51 @@ void SensorBridgeNode::on_ais(const nmea::ais::Report& r, bool own, Source sourc
   out.course_deg(wrap_360(*target.cog_deg));
   out.speed_mps(*target.sog_mps);
   out.rate_of_turn_dps(target.rot_dps.value_or(0.0));  // kStraight: the configured assumption
-  if (target_writer_.write(out)) ++targets_published_;
+  const bool published = target_writer_.write(out);
+  if (published) ++targets_published_;
+  targets_.published(target.mmsi, published);
+  publish_target_info(target, published,
+                      target.rot_dps ? "" : "rate of turn (sent as 0: missing_rate_of_turn straight)", now);
+}
+
+void SensorBridgeNode::publish_target_info(const Target& t, bool track_published, const std::string& missing,
+                                           std::int64_t now) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto num = [nan](const auto& v) { return v ? static_cast<double>(*v) : nan; };
+  const StaticInfo& s = t.info;
+  shipauto::TargetInfo out;
+  out.target_id(std::to_string(t.mmsi));
+  out.stamp_ns(wall_ns());
+  out.mmsi(t.mmsi);
+  const bool class_a = t.message_type >= 1 && t.message_type <= 3;
+  out.ais_class(class_a ? "A" : "B");
+  out.message_type(t.message_type);
+  out.nav_status(class_a ? t.nav_status : -1);
+  out.heading_deg(num(t.heading_deg));
+  out.rate_of_turn_dps(num(t.rot_dps));
+  out.position_age_s(static_cast<double>(now - t.heard_ns) * 1e-9);
+  out.static_age_s(s.heard_ns > 0 ? static_cast<double>(now - s.heard_ns) * 1e-9 : -1.0);
+  out.track_published(track_published);
+  std::string na = missing;
+  const auto note = [&na](bool absent, const char* what) {
+    if (absent) na += std::string(na.empty() ? "" : "; ") + what + " not available";
+  };
+  note(!t.heading_deg, "heading");
+  note(!s.name, "name");
+  note(!s.to_bow_m || !s.to_stern_m || !s.to_port_m || !s.to_starboard_m, "dimensions");
+  out.missing(na);
+  out.name(s.name.value_or(""));
+  out.call_sign(s.callsign.value_or(""));
+  out.destination(s.destination.value_or(""));
+  out.ship_type(s.ship_type.value_or(0));
+  out.to_bow_m(num(s.to_bow_m));
+  out.to_stern_m(num(s.to_stern_m));
+  out.to_port_m(num(s.to_port_m));
+  out.to_starboard_m(num(s.to_starboard_m));
+  out.length_m(s.to_bow_m && s.to_stern_m ? *s.to_bow_m + *s.to_stern_m : nan);
+  out.beam_m(s.to_port_m && s.to_starboard_m ? *s.to_port_m + *s.to_starboard_m : nan);
+  out.draught_m(num(s.draught_m));
+  if (info_writer_.write(out)) ++infos_published_;
 }
 
 void SensorBridgeNode::on_line(const std::string& line, Source source, std::int64_t now) {
@@ -204,12 +259,17 @@ void SensorBridgeNode::on_message(const nmea::Message& m, Source source, std::in
     fusion_.update(Quantity::kRateOfTurn, source, v->rate_dpm / 60.0, 0, now);
   } else if (const auto* v = std::get_if<nmea::Xdr>(&m)) {
     if (v->roll_deg) fusion_.update(Quantity::kHeel, source, *v->roll_deg, 0, now);
+    if (v->pitch_deg) fusion_.update(Quantity::kPitch, source, *v->pitch_deg, 0, now);
   } else if (const auto* v = std::get_if<nmea::Pashr>(&m)) {
     fusion_.update(Quantity::kHeel, source, v->roll_deg, 0, now);
+    fusion_.update(Quantity::kPitch, source, v->pitch_deg, 0, now);
   } else if (const auto* v = std::get_if<nmea::Rmc>(&m)) {
     if (!udp) return;  // from gpsd the fix comes as TPV
-    if (!udp_time_.accept(static_cast<std::int64_t>(v->utc_s * 1e9))) {
-      reject("time_step_back", fmt::format("UDP RMC time of day {} s is earlier than the last one", v->utc_s));
+    const auto t = udp_day_.unwrap(v->utc_s, v->date_ddmmyy);
+    if (!t)
+      return reject("out_of_range", fmt::format("UDP RMC time {} s / date {}", v->utc_s, v->date_ddmmyy.value_or(0)));
+    if (!udp_time_.accept(*t)) {
+      reject("time_step_back", fmt::format("UDP RMC time {} is earlier than the last fix's", utc_text(*t)));
       return;
     }
     if (!ensure_plane(v->lat_deg, v->lon_deg)) return;
@@ -219,8 +279,10 @@ void SensorBridgeNode::on_message(const nmea::Message& m, Source source, std::in
     if (v->cog_deg) fusion_.update(Quantity::kCourse, source, *v->cog_deg, 0, now);
   } else if (const auto* v = std::get_if<nmea::Gga>(&m)) {
     if (!udp) return;
-    if (!udp_time_.accept(static_cast<std::int64_t>(v->utc_s * 1e9))) {
-      reject("time_step_back", fmt::format("UDP GGA time of day {} s is earlier than the last one", v->utc_s));
+    const auto t = udp_day_.unwrap(v->utc_s);
+    if (!t) return reject("out_of_range", fmt::format("UDP GGA time of day {} s", v->utc_s));
+    if (!udp_time_.accept(*t)) {
+      reject("time_step_back", fmt::format("UDP GGA time of day {} s is earlier than the last fix's", v->utc_s));
       return;
     }
     if (!ensure_plane(v->lat_deg, v->lon_deg)) return;
@@ -255,60 +317,102 @@ void SensorBridgeNode::on_message(const nmea::Message& m, Source source, std::in
 }
 
 void SensorBridgeNode::publish_own_ship(std::int64_t now) {
-  std::optional<Value> v[kQuantityCount];
+  std::array<Assessment, kQuantityCount> a;
   bool complete = plane_.has_value();
+  std::string missing_required;
   for (int i = 0; i < kQuantityCount; ++i) {
-    const auto q = static_cast<Quantity>(i);
-    if (fusion_.rule(q).sources.empty()) continue;
-    v[i] = fusion_.select(q, now);
-    complete = complete && v[i].has_value();
+    a[i] = fusion_.assess(static_cast<Quantity>(i), now);
+    if (config_.required[i] && a[i].status != Status::kValid) {
+      complete = false;
+      missing_required += std::string(missing_required.empty() ? "" : ",") + quantity_name(static_cast<Quantity>(i));
+    }
   }
-  // Logged when the set of stale quantities changes (not on every tick as their ages grow).
+  // Logged when the set of quantities without a valid value changes (not on every tick as
+  // their ages grow).
   std::string stale_names;
   for (int i = 0; i < kQuantityCount; ++i) {
-    const auto q = static_cast<Quantity>(i);
-    if (!fusion_.rule(q).sources.empty() && !v[i])
-      stale_names += std::string(stale_names.empty() ? "" : ",") + quantity_name(q);
+    if (a[i].status == Status::kStale || a[i].status == Status::kMissing)
+      stale_names += std::string(stale_names.empty() ? "" : ",") + quantity_name(static_cast<Quantity>(i));
   }
   stale_text_.clear();
   for (const auto& s : fusion_.stale(now)) stale_text_ += (stale_text_.empty() ? "" : "; ") + s;
   if (stale_names != last_stale_) {
-    if (!stale_names.empty()) {
-      spdlog::warn("OwnShipState withheld, stale or missing: {}", stale_text_);
+    if (!complete) {
+      spdlog::warn("OwnShipState withheld ({} required, not valid); stale or missing: {}",
+                   missing_required.empty() ? std::string("no plane origin yet") : missing_required, stale_text_);
+    } else if (!stale_names.empty()) {
+      spdlog::warn("OwnShipState published with NaN for the stale or missing: {}", stale_text_);
     } else {
       spdlog::info("every own-ship input fresh: publishing OwnShipState");
     }
     last_stale_ = stale_names;
   }
-  // A quantity configured with no source (sources: []) is not published either: the IDL
-  // has no way to mark a field missing, so a sample goes out only when every field is real.
-  for (int i = 0; i < kQuantityCount; ++i) complete = complete && v[i].has_value();
-  if (!complete) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto get = [&](Quantity q, bool second = false) {
+    const auto& v = a[static_cast<int>(q)].value;
+    return v ? (second ? v->b : v->a) : nan;
+  };
+  const std::int64_t wall = wall_ns();
+  std::int64_t stamp = wall;
+  if (complete) {
+    shipauto::OwnShipState out;
+    out.vessel_id(config_.vessel_id);
+    stamp = wall - static_cast<std::int64_t>(a[static_cast<int>(Quantity::kPosition)].age_s * 1e9);  // the fix's
+    out.stamp_ns(stamp);
+    out.x_m(get(Quantity::kPosition));
+    out.y_m(get(Quantity::kPosition, true));
+    out.course_deg(get(Quantity::kCourse));
+    out.heading_deg(get(Quantity::kHeading));
+    out.speed_mps(get(Quantity::kSpeed));
+    out.rate_of_turn_dps(get(Quantity::kRateOfTurn));
+    out.heel_deg(get(Quantity::kHeel));
+    out.draft_m(config_.draft_m);
+    complete = own_writer_.write(out);
+    if (complete) ++own_published_;
+    if (complete && !stale_names.empty()) ++own_partial_;
+  } else {
     ++own_withheld_;
-    return;
   }
-  const auto get = [&](Quantity q) -> const Value& { return *v[static_cast<int>(q)]; };
-  shipauto::OwnShipState out;
-  out.vessel_id(config_.vessel_id);
-  const double age = get(Quantity::kPosition).age_s;
-  out.stamp_ns(wall_ns() - static_cast<std::int64_t>(age * 1e9));  // when the fix was received
-  out.x_m(get(Quantity::kPosition).a);
-  out.y_m(get(Quantity::kPosition).b);
-  out.course_deg(get(Quantity::kCourse).a);
-  out.heading_deg(get(Quantity::kHeading).a);
-  out.speed_mps(get(Quantity::kSpeed).a);
-  out.rate_of_turn_dps(get(Quantity::kRateOfTurn).a);
-  out.heel_deg(get(Quantity::kHeel).a);
-  out.draft_m(config_.draft_m);
-  if (own_writer_.write(out)) ++own_published_;
+  // The quality goes out on every tick, with the sample or without it.
+  shipauto::OwnShipStateQuality q;
+  q.vessel_id(config_.vessel_id);
+  q.stamp_ns(complete ? stamp : wall);
+  q.state_published(complete);
+  const auto quality = [&](Quantity which) {
+    const Assessment& x = a[static_cast<int>(which)];
+    shipauto::ValueQuality v;
+    switch (x.status) {
+      case Status::kValid: v.status(shipauto::VALUE_VALID); break;
+      case Status::kStale: v.status(shipauto::VALUE_STALE); break;
+      case Status::kMissing: v.status(shipauto::VALUE_MISSING); break;
+      case Status::kNotUsed: v.status(shipauto::VALUE_NOT_USED); break;
+    }
+    v.source(x.source ? source_name(*x.source) : "");
+    v.age_s(x.age_s);
+    return v;
+  };
+  q.position(quality(Quantity::kPosition));
+  q.course(quality(Quantity::kCourse));
+  q.speed(quality(Quantity::kSpeed));
+  q.heading(quality(Quantity::kHeading));
+  q.rate_of_turn(quality(Quantity::kRateOfTurn));
+  q.heel(quality(Quantity::kHeel));
+  q.pitch(quality(Quantity::kPitch));
+  q.pitch_deg(get(Quantity::kPitch));
+  q.stale(stale_text_);
+  if (quality_writer_.write(q)) ++quality_published_;
 }
 
 void SensorBridgeNode::publish_track(std::int64_t now) {
   if (!plane_ || config_.track_source == SensorBridgeConfig::TrackSource::kNone) return;
-  const std::optional<Leg> leg =
-      config_.track_source == SensorBridgeConfig::TrackSource::kYaml
-          ? std::optional<Leg>(leg_between(*plane_, config_.track_from, config_.track_to, "from", "to"))
-          : route_.leg(*plane_);
+  std::optional<Leg> leg;
+  if (yaml_route_) {
+    std::optional<PlanePoint> own;
+    if (auto p = fusion_.select(Quantity::kPosition, now)) own = PlanePoint{p->a, p->b};
+    leg = yaml_route_->leg(*plane_, own);
+  } else {
+    leg = route_.leg(*plane_);
+  }
   if (!leg) return;
   const bool changed = !last_leg_ || last_leg_->point.x_m != leg->point.x_m || last_leg_->point.y_m != leg->point.y_m ||
                        last_leg_->course_deg != leg->course_deg;
@@ -337,6 +441,9 @@ void SensorBridgeNode::on_tick() {
     shipauto::TargetTrack gone;
     gone.target_id(std::to_string(mmsi));
     if (target_writer_.dispose(gone)) ++targets_disposed_;
+    shipauto::TargetInfo info;
+    info.target_id(gone.target_id());
+    info_writer_.dispose(info);
     spdlog::info("target {} unheard for {} s: disposed", mmsi, config_.target_timeout_s);
   }
 }
@@ -350,10 +457,11 @@ std::string SensorBridgeNode::status() const {
                        gpsd_connects_, gpsd_disconnects_);
   }
   if (udp_) out += fmt::format("udp {} datagrams ({} IEC 61162-450) | ", udp_->datagrams(), udp_->datagrams_450());
-  out += fmt::format("sentences gpsd {} udp {} | reports tpv {} ais {} (own {}) | own ship published {} withheld {}",
-                     gpsd_n, udp_n, tpv_, ais_, own_ais_, own_published_, own_withheld_);
-  out += fmt::format(" | targets {} (published {}, incomplete {}, disposed {})", targets_.targets().size(),
-                     targets_published_, targets_incomplete_, targets_disposed_);
+  out += fmt::format(
+      "sentences gpsd {} udp {} | reports tpv {} ais {} (own {}) | own ship published {} (with NaN {}) withheld {}",
+      gpsd_n, udp_n, tpv_, ais_, own_ais_, own_published_, own_partial_, own_withheld_);
+  out += fmt::format(" | targets {} (published {}, incomplete {}, disposed {}; info {})", targets_.targets().size(),
+                     targets_published_, targets_incomplete_, targets_disposed_, infos_published_);
   if (config_.track_source != SensorBridgeConfig::TrackSource::kNone) {
     out += fmt::format(
         " | programmed track {} ({} published)",

@@ -19,13 +19,16 @@
 #include "services/sensor_bridge/core/targets.hpp"
 #include "services/sensor_bridge/inputs.hpp"
 #include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/OwnShipStateQualityPubSubTypes.h"
 #include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
+#include "shipauto_idl/TargetInfoPubSubTypes.h"
 #include "shipauto_idl/TargetTrackPubSubTypes.h"
 
 namespace shipauto::sensor_bridge {
 
-// gpsd and the UDP NMEA input -> OwnShipState (when every configured quantity is fresh)
-// and TargetTrack per AIS MMSI (disposed when unheard for targets.timeout_s).
+// gpsd and the UDP NMEA input -> OwnShipState (when every required quantity is valid; the
+// others NaN when not) with OwnShipStateQuality, and TargetTrack (when complete) with
+// TargetInfo per AIS MMSI (both disposed when unheard for targets.timeout_s).
 class SensorBridgeNode : public runtime::ServiceNode {
  public:
   SensorBridgeNode(const SensorBridgeConfig& config, runtime::RunLoop& loop);
@@ -46,6 +49,7 @@ class SensorBridgeNode : public runtime::ServiceNode {
   void reject(const nmea::Problem& p) { reject(nmea::reason_name(p.reason), p.detail); }
   bool ensure_plane(double lat_deg, double lon_deg);
   void publish_own_ship(std::int64_t now);
+  void publish_target_info(const Target& t, bool track_published, const std::string& missing, std::int64_t now);
   void publish_track(std::int64_t now);
 
   SensorBridgeConfig config_;
@@ -53,13 +57,17 @@ class SensorBridgeNode : public runtime::ServiceNode {
   dds::Writer<shipauto::OwnShipStatePubSubType> own_writer_;
   dds::Writer<shipauto::TargetTrackPubSubType> target_writer_;
   dds::Writer<shipauto::ProgrammedTrackPubSubType> track_writer_;
+  dds::Writer<shipauto::OwnShipStateQualityPubSubType> quality_writer_;
+  dds::Writer<shipauto::TargetInfoPubSubType> info_writer_;
   InputQueue queue_;
   std::optional<LocalPlane> plane_;
   OwnShipFusion fusion_;
   TargetTable targets_;
   nmea::ais::Assembler udp_ais_, gpsd_vdo_;
   MonotonicTime gpsd_time_{0}, udp_time_{0};
+  TimeOfDay udp_day_;  // the UDP fix's time of day across midnight
   RouteTracker route_;
+  std::optional<WaypointRoute> yaml_route_;
   std::optional<Leg> last_leg_;
   std::int64_t next_track_ns_ = 0;
   long long tracks_published_ = 0;
@@ -69,7 +77,8 @@ class SensorBridgeNode : public runtime::ServiceNode {
   std::map<std::string, long long> rejects_;    // per reason
   std::map<std::string, std::string> first_reject_;
   long long tpv_ = 0, ais_ = 0, own_ais_ = 0;
-  long long own_published_ = 0, own_withheld_ = 0;
+  long long own_published_ = 0, own_withheld_ = 0, own_partial_ = 0, quality_published_ = 0;
+  long long infos_published_ = 0;
   long long targets_published_ = 0, targets_disposed_ = 0, targets_incomplete_ = 0;
   long long gpsd_connects_ = 0, gpsd_disconnects_ = 0;
   std::string last_stale_;  // names of the stale quantities at the last tick

@@ -188,6 +188,18 @@ class Files {
     // shipauto-web's own keys.
     write_bytes(dir_ / "web_bad_address.yaml", "http:\n  address: localhost\n");
     write_bytes(dir_ / "web_bad_port.yaml", "http:\n  port: 70000\n");
+    // shipauto-sensor-bridge's own keys.
+    write_bytes(dir_ / "bridge_bad_quantities.yaml",
+                "own_ship: {draft_m: 4, require: [position, pitch, wind]}\n"
+                "quantities:\n  position: {negate: [gpsd]}\n  heel: {sources: [gpsd], negate: [udp]}\n");
+    write_bytes(dir_ / "bridge_one_waypoint.yaml",
+                "own_ship: {draft_m: 4}\n"
+                "programmed_track:\n  source: yaml\n  waypoints:\n    - {lat_deg: 54, lon_deg: 10}\n");
+    write_bytes(dir_ / "bridge_same_waypoint.yaml",
+                "own_ship: {draft_m: 4}\n"
+                "programmed_track:\n  source: yaml\n  arrival_radius_m: -5\n  waypoints:\n"
+                "    - {lat_deg: 54, lon_deg: 10}\n    - {id: B, lat_deg: 54, lon_deg: 10}\n"
+                "    - {id: C, lat_deg: 95, lon_deg: 10}\n");
     write_bytes(dir_ / "web_bad_stale.yaml", "web:\n  stale_after_s: {stability: -1}\n");
     write_bytes(dir_ / "web_bad_events.yaml", "http:\n  events_max_rate_hz: 1\n  events_period_s: 0.1\n");
     write_bytes(dir_ / "not_a_mapping.yaml", "- just\n- a list\n");
@@ -786,6 +798,19 @@ std::vector<Case> cases() {
                  {bin, "--config", "$S/config/demo.yaml", "--validate-config=maybe"},
                  {"--validate-config"}});
   }
+  // shipauto-sensor-bridge's own keys.
+  c.push_back({"SensorBridgeBadQuantities",
+               {"shipauto-sensor-bridge", "--validate-config", "--config", "$T/bridge_bad_quantities.yaml"},
+               {"own_ship.require: unknown quantity 'pitch'", "unknown quantity 'wind'",
+                "quantities.position.negate: only heel, pitch and rate_of_turn can be negated",
+                "quantities.heel.negate: source 'udp' is not one of this quantity's sources"}});
+  c.push_back({"SensorBridgeOneWaypoint",
+               {"shipauto-sensor-bridge", "--config", "$T/bridge_one_waypoint.yaml"},
+               {"programmed_track.waypoints: a route needs at least two waypoints"}});
+  c.push_back({"SensorBridgeSameWaypoint",
+               {"shipauto-sensor-bridge", "--validate-config", "--config", "$T/bridge_same_waypoint.yaml"},
+               {"programmed_track.arrival_radius_m: must be > 0 m, got -5",
+                "waypoint 2 is the same point as the one before", "programmed_track.waypoints[2].lat_deg"}});
   // shipauto-web's own keys: named with file, line and column.
   c.push_back({"WebAddressNotALiteral",
                {"shipauto-web", "--config", "$T/web_bad_address.yaml"},

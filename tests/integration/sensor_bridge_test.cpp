@@ -30,7 +30,10 @@
 #include "common/nmea/messages.hpp"
 #include "common/nmea/sentence.hpp"
 #include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/OwnShipStateQualityPubSubTypes.h"
 #include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
+#include "shipauto_idl/StabilityStatusPubSubTypes.h"
+#include "shipauto_idl/TargetInfoPubSubTypes.h"
 #include "shipauto_idl/TargetTrackPubSubTypes.h"
 #include "tests/integration/process.hpp"
 #include "tests/support/eventually.hpp"
@@ -44,7 +47,7 @@ namespace fdds = dds::fdds;
 constexpr double kOriginLat = 54.0, kOriginLon = 10.0;
 constexpr double kKnot = 1852.0 / 3600.0;
 const std::string kData = SHIPAUTO_TEST_DATA_DIR "/nmea/";
-const std::string kPositionStale = "OwnShipState withheld, stale or missing: position (gpsd ";
+const std::string kPositionStale = "required, not valid); stale or missing: position (gpsd ";
 
 // The oracle's plane point: geodesic distance and azimuth from the origin as polar coordinates.
 std::pair<double, double> oracle_xy(double lat, double lon) {
@@ -289,19 +292,24 @@ void write_bad_logs(const std::string& gnss_file, const std::string& ais_file) {
 
 class SensorBridge : public ::testing::Test {
  protected:
-  void start(int domain, bool gpsd, const std::string& log_level = "info", int gpsd_port = 0) {
+  // `extra`: more top-level YAML (keys the base file does not have: quantities, programmed_track).
+  // `own_extra`: more keys of own_ship ("require: [...]").
+  void start(int domain, bool gpsd, const std::string& log_level = "info", int gpsd_port = 0,
+             const std::string& extra = "", const std::string& own_extra = "") {
     dir_ = make_temp_dir("sensor-bridge-" + std::to_string(domain));
     gpsd_port_ = gpsd_port > 0 ? gpsd_port : free_tcp_port();
     udp_port_ = free_udp_port();
     std::ostringstream c;
     c << "service: {name: sensor-bridge, log_level: " << log_level << ", status_log_period_s: 0.2}\n"
       << "dds: {domain_id: " << domain << "}\n"
-      << "own_ship: {vessel_id: own, draft_m: 4.0, publish_rate_hz: 10}\n"
+      << "own_ship: {vessel_id: own, draft_m: 4.0, publish_rate_hz: 10" << (own_extra.empty() ? "" : ", ") << own_extra
+      << "}\n"
       << "origin: {lat_deg: " << kOriginLat << ", lon_deg: " << kOriginLon << "}\n"
       << "gpsd: {enabled: " << (gpsd ? "true" : "false") << ", port: " << gpsd_port_
       << ", reconnect_min_s: 0.1, reconnect_max_s: 0.5}\n"
       << "nmea_udp: {address: 127.0.0.1, port: " << udp_port_ << "}\n"
-      << "targets: {timeout_s: 3, missing_rate_of_turn: straight}\n";
+      << "targets: {timeout_s: 3, missing_rate_of_turn: straight}\n"
+      << extra;
     write_file(dir_ + "/bridge.yaml", c.str());
     config::DdsSettings dds;
     dds.domain_id = domain;
@@ -317,6 +325,12 @@ class SensorBridge : public ::testing::Test {
     track.name = "ProgrammedTrack";
     track.durability = config::Durability::kTransientLocal;
     track_reader_ = std::make_unique<dds::Reader<ProgrammedTrackPubSubType>>(*participant_, track, nullptr);
+    config::TopicSettings quality = own;
+    quality.name = "OwnShipStateQuality";
+    quality_reader_ = std::make_unique<dds::Reader<OwnShipStateQualityPubSubType>>(*participant_, quality, nullptr);
+    config::TopicSettings info = own;
+    info.name = "TargetInfo";
+    info_reader_ = std::make_unique<dds::Reader<TargetInfoPubSubType>>(*participant_, info, nullptr);
     bridge_ = std::make_unique<Process>(
         std::vector<std::string>{SHIPAUTO_BINARY_DIR "/bin/shipauto-sensor-bridge", "--config", dir_ + "/bridge.yaml"},
         dir_ + "/bridge.log");
@@ -339,6 +353,11 @@ class SensorBridge : public ::testing::Test {
   void poll() {
     own_reader_->take([&](const OwnShipState& s, const auto&) { own_.push_back(s); });
     track_reader_->take([&](const ProgrammedTrack& t, const auto&) { tracks_.push_back(t); });
+    quality_reader_->take([&](const OwnShipStateQuality& q, const auto&) { qualities_.push_back(q); });
+    info_reader_->take([&](const TargetInfo& t, const auto&) { infos_[t.target_id()] = t; },
+                       [&](const fdds::SampleInfo& info) {
+                         if (info.instance_state == fdds::NOT_ALIVE_DISPOSED_INSTANCE_STATE) ++infos_disposed_;
+                       });
     target_reader_->take(
         [&](const TargetTrack& t, const fdds::SampleInfo& info) {
           targets_.push_back(t);
@@ -372,7 +391,12 @@ class SensorBridge : public ::testing::Test {
   std::unique_ptr<dds::Reader<OwnShipStatePubSubType>> own_reader_;
   std::unique_ptr<dds::Reader<TargetTrackPubSubType>> target_reader_;
   std::unique_ptr<dds::Reader<ProgrammedTrackPubSubType>> track_reader_;
+  std::unique_ptr<dds::Reader<OwnShipStateQualityPubSubType>> quality_reader_;
+  std::unique_ptr<dds::Reader<TargetInfoPubSubType>> info_reader_;
   std::vector<ProgrammedTrack> tracks_;
+  std::vector<OwnShipStateQuality> qualities_;
+  std::map<std::string, TargetInfo> infos_;
+  int infos_disposed_ = 0;
   std::unique_ptr<Process> bridge_;
   std::vector<OwnShipState> own_;
   std::vector<TargetTrack> targets_;
@@ -380,8 +404,9 @@ class SensorBridge : public ::testing::Test {
   std::set<std::string> disposed_;
 };
 
+// The strict form (every value required): every OwnShipState has all its values from the log.
 TEST_F(SensorBridge, OwnShipAndTargetsFromGpsdAndTheGyroOnUdp) {
-  start(80, true);
+  start(80, true, "info", 0, "", "require: [position, course, speed, heading, rate_of_turn, heel]");
   Gyro gyro(udp_port_, 47.3, -3.0);
   // Looping logs (gpsd may miss the first lines of a pty while it sniffs it): until own ship
   // has been published and both targets heard; then gpsd goes away (killed with gpsfake) and
@@ -447,6 +472,192 @@ TEST_F(SensorBridge, OwnShipAndTargetsFromGpsdAndTheGyroOnUdp) {
   EXPECT_EQ(ids, (std::set<std::string>{"244000001", "244000002"}));  // never own ship's 211000001 (!AIVDO)
   EXPECT_EQ(disposed_, ids);
   EXPECT_LT(worst_target, 1.0);
+}
+
+// Each value with its source and age (OwnShipStateQuality); a value with no source is NaN in
+// OwnShipState and marked missing, one whose source went quiet marked stale; AIS static data
+// (TargetInfo); a route of three waypoints from the YAML whose active leg moves on.
+TEST_F(SensorBridge, MarksMissingAndStaleValuesAndCarriesAisStaticDataAndAYamlRoute) {
+  // Heel from a UDP motion sensor that never sends (the gyro below sends HDT and ROT only),
+  // pitch from gpsd's XDR/PASHR. The route: from south-west of the log's start, to a point
+  // about 95 m along own ship's course (45 deg, 5.1 m/s), then east.
+  start(86, true, "info", 0,
+        "quantities:\n"
+        "  heel: {sources: [udp], max_age_s: 1}\n"
+        "  pitch: {sources: [gpsd], max_age_s: 2}\n"
+        "programmed_track:\n"
+        "  source: yaml\n"
+        "  arrival_radius_m: 30\n"
+        "  waypoints:\n"
+        "    - {id: W1, lat_deg: 53.999, lon_deg: 9.9983}\n"
+        "    - {id: W2, lat_deg: 54.0006, lon_deg: 10.001}\n"
+        "    - {id: W3, lat_deg: 54.0006, lon_deg: 10.03}\n");
+  auto gyro = std::make_unique<Gyro>(udp_port_, 47.3, -3.0);
+  auto fake = gpsfake(false, "gpsfake");
+  const auto quality_named = [&](auto pred) {
+    for (const auto& q : qualities_)
+      if (pred(q)) return true;
+    return false;
+  };
+  const auto partial = [](const OwnShipStateQuality& q) {
+    return q.state_published() && q.position().status() == VALUE_VALID && q.heading().status() == VALUE_VALID &&
+           q.heel().status() == VALUE_MISSING && q.pitch().status() == VALUE_VALID;
+  };
+  ASSERT_TRUE(eventually(
+      [&] {
+        poll();
+        return own_.size() >= 10 && quality_named(partial) && infos_.count("244000001") &&
+               !infos_["244000001"].name().empty() && infos_.count("244000002") &&
+               !infos_["244000002"].name().empty() && bridge_->log().find("leg W2 -> W3") != std::string::npos;
+      },
+      120s))
+      << own_.size() << " own-ship samples, " << qualities_.size() << " quality samples, " << infos_.size()
+      << " target infos\n"
+      << bridge_->log();
+
+  // OwnShipState: heel NaN (no default), the rest from the sentences.
+  for (const auto& s : own_) {
+    EXPECT_TRUE(std::isnan(s.heel_deg())) << s.heel_deg();
+    EXPECT_DOUBLE_EQ(s.heading_deg(), 47.3);
+    EXPECT_NEAR(s.course_deg(), 45.0, 1e-6);
+  }
+  // The log's pitch: XDR "A,<pitch>,D,PITCH" and PASHR's fifth field.
+  std::vector<double> log_pitch;
+  for (const auto& l : lines_of(kData + "crossing_gnss.nmea")) {
+    std::smatch m;
+    if (std::regex_search(l, m, std::regex("A,(-?[0-9.]+),D,PITCH"))) log_pitch.push_back(std::stod(m[1]));
+    if (std::regex_search(l, m, std::regex("^\\$PASHR,[^,]*,[^,]*,[^,]*,[^,]*,(-?[0-9.]+),")))
+      log_pitch.push_back(std::stod(m[1]));
+  }
+  ASSERT_GT(log_pitch.size(), 60u);
+  int matched = 0;
+  for (const auto& q : qualities_) {
+    if (!partial(q)) continue;
+    EXPECT_EQ(q.vessel_id(), "own");
+    EXPECT_EQ(q.position().source(), "gpsd");
+    EXPECT_GE(q.position().age_s(), 0.0);
+    EXPECT_LE(q.position().age_s(), 2.0);
+    EXPECT_EQ(q.heading().source(), "udp");
+    EXPECT_LE(q.heading().age_s(), 1.0);
+    EXPECT_EQ(q.rate_of_turn().source(), "udp");
+    EXPECT_EQ(q.heel().source(), "");
+    EXPECT_EQ(q.heel().age_s(), -1.0);  // never received
+    EXPECT_EQ(q.pitch().source(), "gpsd");
+    double pitch_err = 1e9;  // the pitch of some line of the log
+    for (double p : log_pitch) pitch_err = std::min(pitch_err, std::abs(q.pitch_deg() - p));
+    EXPECT_LT(pitch_err, 1e-9) << q.pitch_deg();
+    EXPECT_NE(q.stale().find("heel (udp never)"), std::string::npos) << q.stale();
+    // The stamp is the OwnShipState's it describes.
+    for (const auto& s : own_) matched += s.stamp_ns() == q.stamp_ns();
+  }
+  EXPECT_GT(matched, 0) << "no OwnShipStateQuality stamp is an OwnShipState's";
+
+  // TargetInfo from messages 5 (class A) and 18/24 (class B, zero dimensions: not available).
+  const TargetInfo& a = infos_["244000001"];
+  EXPECT_EQ(a.mmsi(), 244000001u);
+  EXPECT_EQ(a.ais_class(), "A");
+  EXPECT_EQ(a.name(), "CROSSING A");
+  EXPECT_EQ(a.call_sign(), "DA1234");
+  EXPECT_EQ(a.destination(), "KIEL");
+  EXPECT_EQ(a.ship_type(), 70);
+  EXPECT_DOUBLE_EQ(a.length_m(), 100.0);  // 80 to the bow + 20 to the stern
+  EXPECT_DOUBLE_EQ(a.beam_m(), 13.0);
+  EXPECT_DOUBLE_EQ(a.draught_m(), 5.5);
+  EXPECT_DOUBLE_EQ(a.heading_deg(), 270.0);
+  EXPECT_DOUBLE_EQ(a.rate_of_turn_dps(), 0.0);
+  EXPECT_EQ(a.nav_status(), 0);
+  EXPECT_TRUE(a.track_published());
+  EXPECT_GE(a.static_age_s(), 0.0);
+  EXPECT_GE(a.position_age_s(), 0.0);
+  const TargetInfo& b = infos_["244000002"];
+  EXPECT_EQ(b.ais_class(), "B");
+  EXPECT_EQ(b.name(), "CROSSING B");
+  EXPECT_EQ(b.call_sign(), "DB5678");
+  EXPECT_EQ(b.nav_status(), -1);
+  EXPECT_TRUE(std::isnan(b.length_m()));
+  EXPECT_TRUE(std::isnan(b.rate_of_turn_dps()));  // class B sends none
+  EXPECT_DOUBLE_EQ(b.heading_deg(), 180.0);
+  EXPECT_NE(b.missing().find("dimensions not available"), std::string::npos) << b.missing();
+  EXPECT_NE(b.missing().find("rate of turn"), std::string::npos) << b.missing();
+
+  // The route: first W1 -> W2 (course about 45 deg), then W2 -> W3 (east).
+  ASSERT_TRUE(eventually([&] {
+    poll();
+    return !tracks_.empty() && std::abs(tracks_.back().course_deg() - 90.0) < 1.0;
+  })) << bridge_->log();
+  EXPECT_GT(tracks_.front().course_deg(), 20.0);
+  EXPECT_LT(tracks_.front().course_deg(), 60.0);
+  EXPECT_NE(bridge_->log().find("leg W1 -> W2"), std::string::npos);
+
+  // The gyro goes quiet: heading and rate of turn stale (udp, older than 1 s), OwnShipState
+  // still published (neither is required) with both NaN.
+  gyro.reset();
+  qualities_.clear();
+  own_.clear();
+  ASSERT_TRUE(eventually([&] {
+    poll();
+    return quality_named([](const OwnShipStateQuality& q) {
+             return q.state_published() && q.heading().status() == VALUE_STALE && q.heading().source() == "udp" &&
+                    q.heading().age_s() > 1.0 && q.rate_of_turn().status() == VALUE_STALE;
+           }) &&
+           !own_.empty() && std::isnan(own_.back().heading_deg()) && std::isnan(own_.back().rate_of_turn_dps());
+  })) << bridge_->log();
+  EXPECT_NE(bridge_->log().find("OwnShipState published with NaN for the stale or missing: heading (udp "),
+            std::string::npos)
+      << bridge_->log();
+
+  // gpsd goes: the targets' TargetInfo instances are disposed with their TargetTrack.
+  fake->kill_group();
+  ASSERT_TRUE(eventually([&] {
+    poll();
+    return infos_disposed_ >= 2;
+  })) << bridge_->log();
+}
+
+// A heel nobody sends reaches the stability monitor as NaN: it drops the sample, counted, and
+// its StabilityStatus names OwnShipState.heel_deg as the stale input; the planner's values
+// (position, course, speed) still go out. GNSS and gyro on UDP only (no gpsd).
+TEST_F(SensorBridge, AMissingHeelIsNamedByTheStabilityMonitor) {
+  start(87, false, "info", 0,
+        "topics: {own_ship_state: {deadline_ms: 500}}\n"  // what the monitor requests
+        "quantities:\n  position: {sources: [udp]}\n  course: {sources: [udp]}\n  speed: {sources: [udp]}\n"
+        "  heel: {sources: [udp], max_age_s: 1}\n");
+  std::string monitor_yaml = read_file(SHIPAUTO_SOURCE_DIR "/config/stability_monitor.yaml");
+  ASSERT_TRUE(replace_all(monitor_yaml, "domain_id: 42", "domain_id: 87"));
+  write_file(dir_ + "/monitor.yaml", monitor_yaml);
+  Process monitor({SHIPAUTO_BINARY_DIR "/bin/shipauto-stability-monitor", "--config", dir_ + "/monitor.yaml"},
+                  dir_ + "/monitor.log");
+  config::TopicSettings status;
+  status.name = "StabilityStatus";
+  status.durability = config::Durability::kTransientLocal;
+  status.depth = 1;
+  dds::Reader<StabilityStatusPubSubType> status_reader(*participant_, status, nullptr);
+  std::string feed;
+  for (const auto& l : lines_of(kData + "crossing_gnss.nmea"))
+    if (l.rfind("$GPRMC", 0) == 0) feed += l + "\n";
+  write_file(dir_ + "/rmc.nmea", feed);
+  Process sender({SHIPAUTO_BINARY_DIR "/bin/shipauto", "nmea", "send", dir_ + "/rmc.nmea", "--udp",
+                  "127.0.0.1:" + std::to_string(udp_port_), "--rate", "10", "--loop"},
+                 dir_ + "/send.log");
+  Gyro gyro(udp_port_, 47.3, -3.0);
+  std::string reason;
+  ASSERT_TRUE(eventually(
+      [&] {
+        poll();
+        status_reader.take([&](const StabilityStatus& s, const auto&) {
+          if (!s.inputs_fresh()) reason = s.reason();
+        });
+        return !own_.empty() && reason.find("OwnShipState.heel_deg not finite") != std::string::npos;
+      },
+      60s))
+      << "last reason: " << reason << "\n--- monitor ---\n"
+      << monitor.log() << "\n--- bridge ---\n"
+      << bridge_->log();
+  EXPECT_TRUE(std::isnan(own_.back().heel_deg()));
+  EXPECT_TRUE(std::isfinite(own_.back().x_m()) && std::isfinite(own_.back().course_deg()));
+  EXPECT_NE(monitor.log().find("dropped sample: OwnShipState.heel_deg not finite"), std::string::npos) << monitor.log();
+  std::cout << "StabilityStatus reason: " << reason << std::endl;
+  EXPECT_EQ(monitor.terminate(30s), std::optional<int>(0)) << monitor.log();
 }
 
 TEST_F(SensorBridge, ReconnectsAfterGpsdIsKilledAndRestarted) {

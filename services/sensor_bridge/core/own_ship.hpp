@@ -9,8 +9,9 @@
 namespace shipauto::sensor_bridge {
 
 // The own-ship quantities the bridge fills, each from its own sources.
-enum class Quantity { kPosition, kCourse, kSpeed, kHeading, kRateOfTurn, kHeel };
-inline constexpr int kQuantityCount = 6;
+// Pitch is not in OwnShipState: it goes out in OwnShipStateQuality only.
+enum class Quantity { kPosition, kCourse, kSpeed, kHeading, kRateOfTurn, kHeel, kPitch };
+inline constexpr int kQuantityCount = 7;
 const char* quantity_name(Quantity q);
 
 // Where a value came from: gpsd (TPV, or a sentence gpsd passed on) or the direct UDP input.
@@ -21,6 +22,9 @@ const char* source_name(Source s);
 struct QuantityRule {
   std::vector<Source> sources;  // in priority order; empty: the quantity is not used
   double max_age_s = 2.0;       // older than this: stale
+  // Sources whose sign is the opposite of ours (a motion sensor mounted or set up with roll
+  // positive to port): their values are negated on arrival.
+  std::array<bool, kSourceCount> negate{};
 };
 
 struct Value {
@@ -29,6 +33,16 @@ struct Value {
   Source source = Source::kGpsd;
   std::int64_t received_ns = 0;  // monotonic clock of the bridge
   double age_s = 0;              // at the time of select()
+};
+
+// What stands behind a quantity at one moment (OwnShipStateQuality).
+enum class Status { kValid, kStale, kMissing, kNotUsed };
+const char* status_name(Status s);
+struct Assessment {
+  Status status = Status::kMissing;
+  std::optional<Source> source;  // valid: the selected one; stale: the freshest configured one
+  double age_s = -1;             // of that value; -1 when no source ever gave one
+  std::optional<Value> value;    // valid only
 };
 
 // Keeps the latest value of every quantity from every source and picks, at publish time, the
@@ -43,6 +57,9 @@ class OwnShipFusion {
   // The source said its value is no longer valid (a fix lost): dropped now, not at max_age_s.
   void invalidate(Quantity q, Source s) { latest_[static_cast<int>(q)][static_cast<int>(s)].reset(); }
   std::optional<Value> select(Quantity q, std::int64_t now_ns) const;
+  // select() with the reason when there is no value: stale (something came, too long ago) or
+  // missing (nothing, or invalidated), or not used (no source configured).
+  Assessment assess(Quantity q, std::int64_t now_ns) const;
   // The configured quantities that have no fresh value now ("heading (udp 3.2 s, gpsd never)").
   std::vector<std::string> stale(std::int64_t now_ns) const;
   const QuantityRule& rule(Quantity q) const { return rules_[static_cast<int>(q)]; }
@@ -69,6 +86,20 @@ class MonotonicTime {
   int resync_;
   std::optional<std::int64_t> last_;
   int rejected_ = 0;
+};
+
+// Turns the UTC time of day of sentences (RMC, GGA: hhmmss.ss) into a time that keeps
+// increasing across midnight: with RMC's date the day is known; without one (GGA) a step back
+// of more than 12 h is the next day and a step forward of more than 12 h a late sentence of
+// the day before. Nanoseconds since 1970-01-01 with a date, since the first day seen without.
+class TimeOfDay {
+ public:
+  // date_ddmmyy: RMC's date field (two-digit years 80..99 are 19xx, 00..79 20xx).
+  std::optional<std::int64_t> unwrap(double seconds_of_day, std::optional<int> date_ddmmyy = std::nullopt);
+
+ private:
+  std::optional<std::int64_t> day_;  // days since 1970-01-01 (or since the first day seen)
+  double last_s_ = 0;
 };
 
 }  // namespace shipauto::sensor_bridge

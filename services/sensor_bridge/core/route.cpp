@@ -1,6 +1,7 @@
 #include "services/sensor_bridge/core/route.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace shipauto::sensor_bridge {
 
@@ -52,6 +53,24 @@ std::optional<Leg> RouteTracker::leg(const LocalPlane& plane) const {
     return Leg{plane.to_plane(dest->second), std::fmod(*apb_bearing_true_deg_, 360.0), origin, destination_id_};
   }
   return std::nullopt;
+}
+
+WaypointRoute::WaypointRoute(std::vector<Waypoint> waypoints, double arrival_radius_m)
+    : waypoints_(std::move(waypoints)), arrival_radius_m_(arrival_radius_m) {
+  if (waypoints_.size() < 2) throw std::invalid_argument("a route needs at least two waypoints");
+}
+
+Leg WaypointRoute::leg(const LocalPlane& plane, const std::optional<PlanePoint>& own) {
+  while (own && active_ + 1 < legs()) {  // the last leg stays
+    const PlanePoint a = plane.to_plane(waypoints_[active_].geo), b = plane.to_plane(waypoints_[active_ + 1].geo);
+    const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m, len = std::hypot(dx, dy);
+    const double along = len > 0 ? ((own->x_m - a.x_m) * dx + (own->y_m - a.y_m) * dy) / len : 0.0;
+    const bool arrived = std::hypot(own->x_m - b.x_m, own->y_m - b.y_m) <= arrival_radius_m_ || along >= len;
+    if (!arrived) break;
+    ++active_;
+  }
+  return leg_between(plane, waypoints_[active_].geo, waypoints_[active_ + 1].geo, waypoints_[active_].id,
+                     waypoints_[active_ + 1].id);
 }
 
 Leg leg_between(const LocalPlane& plane, GeoPoint from, GeoPoint to, const std::string& from_id,

@@ -40,6 +40,28 @@ class RouteTracker {
   std::optional<double> apb_bearing_true_deg_;
 };
 
+// A route of two or more waypoints from the configuration, for a ship whose navigator sends
+// no route. The active leg starts at the first one and moves on when own ship arrives at the
+// leg's destination: within `arrival_radius_m` of it, or past the line through it square to
+// the leg. It never goes back, and stays on the last leg after the route's end.
+class WaypointRoute {
+ public:
+  struct Waypoint {
+    std::string id;
+    GeoPoint geo;
+  };
+  WaypointRoute(std::vector<Waypoint> waypoints, double arrival_radius_m);
+  // The active leg, after moving on for own ship at `own` (none known yet: the current leg).
+  Leg leg(const LocalPlane& plane, const std::optional<PlanePoint>& own);
+  std::size_t active_leg() const { return active_; }  // 0: first to second waypoint
+  std::size_t legs() const { return waypoints_.size() - 1; }
+
+ private:
+  std::vector<Waypoint> waypoints_;
+  double arrival_radius_m_;
+  std::size_t active_ = 0;
+};
+
 // The leg from `from` to `to` in the plane (course of the straight line in the plane).
 Leg leg_between(const LocalPlane& plane, GeoPoint from, GeoPoint to, const std::string& from_id,
                 const std::string& to_id);

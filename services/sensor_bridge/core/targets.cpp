@@ -45,27 +45,45 @@ nmea::Parsed<const Target*> TargetTable::position(const nmea::ais::Position& p, 
   t.heading_deg = p.heading_deg ? std::optional<double>(*p.heading_deg) : std::nullopt;
   t.rot_dps = p.rot_dpm ? std::optional<double>(*p.rot_dpm / 60.0) : std::nullopt;
   t.message_type = p.type;
+  t.nav_status = p.nav_status;
   t.heard_ns = now_ns;
   ++t.reports;
-  if (p.name) names_[p.mmsi].first = p.name;
-  const auto n = names_.find(p.mmsi);
-  if (n != names_.end()) {
-    t.name = n->second.first;
-    t.callsign = n->second.second;
+  if (p.name) {  // type 19 carries the name
+    statics_[p.mmsi].name = p.name;
+    statics_[p.mmsi].heard_ns = now_ns;
   }
+  const auto n = statics_.find(p.mmsi);
+  if (n != statics_.end()) t.info = n->second;
   return &t;
 }
 
-void TargetTable::static_data(const nmea::ais::StaticData& s, bool own) {
+const Target* TargetTable::static_data(const nmea::ais::StaticData& s, bool own, std::int64_t now_ns) {
   if (own && !own_mmsi_) own_mmsi_ = s.mmsi;
-  auto& n = names_[s.mmsi];
-  if (s.name) n.first = s.name;
-  if (s.callsign) n.second = s.callsign;
+  if (own || (own_mmsi_ && s.mmsi == *own_mmsi_)) return nullptr;
+  if (statics_.size() >= kMaxStatics && statics_.count(s.mmsi) == 0) return nullptr;
+  StaticInfo& n = statics_[s.mmsi];
+  // A field this message does not carry (type 24 part A has no dimensions) keeps what an
+  // earlier one said; 0 is AIS's "not available" for the type, the dimensions and the draught.
+  const auto set = [](auto& field, const auto& value) {
+    if (value) field = value;
+  };
+  const auto set_positive = [](auto& field, const auto& value) {
+    if (value && *value > 0) field = value;
+  };
+  set(n.name, s.name);
+  set(n.callsign, s.callsign);
+  set(n.destination, s.destination);
+  set_positive(n.ship_type, s.ship_type);
+  set_positive(n.to_bow_m, s.to_bow_m);
+  set_positive(n.to_stern_m, s.to_stern_m);
+  set_positive(n.to_port_m, s.to_port_m);
+  set_positive(n.to_starboard_m, s.to_starboard_m);
+  set_positive(n.draught_m, s.draught_m);
+  n.heard_ns = now_ns;
   const auto t = targets_.find(s.mmsi);
-  if (t != targets_.end()) {
-    t->second.name = n.first;
-    t->second.callsign = n.second;
-  }
+  if (t == targets_.end()) return nullptr;
+  t->second.info = n;
+  return &t->second;
 }
 
 std::optional<nmea::Problem> TargetTable::incomplete(const Target& t) const {
@@ -82,10 +100,15 @@ std::vector<std::uint32_t> TargetTable::expire(std::int64_t now_ns, double timeo
   for (auto it = targets_.begin(); it != targets_.end();) {
     if (static_cast<double>(now_ns - it->second.heard_ns) * 1e-9 > timeout_s) {
       out.push_back(it->first);
+      statics_.erase(it->first);
       it = targets_.erase(it);
     } else {
       ++it;
     }
+  }
+  for (auto it = statics_.begin(); it != statics_.end();) {
+    const bool old = static_cast<double>(now_ns - it->second.heard_ns) * 1e-9 > timeout_s;
+    it = old && targets_.count(it->first) == 0 ? statics_.erase(it) : std::next(it);
   }
   return out;
 }

@@ -202,5 +202,155 @@ TEST(RouteTracker, LegFromWaypointsAndRmbOrApb) {
   EXPECT_DOUBLE_EQ(lone.leg(plane)->course_deg, 33.0);
 }
 
+TEST(OwnShipFusion, AssessSaysValidStaleMissingOrNotUsedWithSourceAndAge) {
+  auto r = rules();
+  r[static_cast<int>(Quantity::kPitch)] = QuantityRule{{}, 1.0};  // no source: not used
+  OwnShipFusion f(r);
+  auto a = f.assess(Quantity::kHeading, 0);
+  EXPECT_EQ(a.status, Status::kMissing);  // nothing ever came
+  EXPECT_FALSE(a.source.has_value());
+  EXPECT_EQ(a.age_s, -1.0);
+  EXPECT_EQ(f.assess(Quantity::kPitch, 0).status, Status::kNotUsed);
+  f.update(Quantity::kHeading, Source::kGpsd, 40.0, 0, 0);
+  f.update(Quantity::kHeading, Source::kUdp, 41.0, 0, kS);
+  a = f.assess(Quantity::kHeading, kS + kS / 2);  // udp 0.5 s: valid, first in priority
+  EXPECT_EQ(a.status, Status::kValid);
+  EXPECT_EQ(a.source, Source::kUdp);
+  EXPECT_DOUBLE_EQ(a.age_s, 0.5);
+  EXPECT_EQ(a.value->a, 41.0);
+  a = f.assess(Quantity::kHeading, 3 * kS);  // udp 2 s, gpsd 3 s, both > 1 s: stale, the freshest named
+  EXPECT_EQ(a.status, Status::kStale);
+  EXPECT_EQ(a.source, Source::kUdp);
+  EXPECT_DOUBLE_EQ(a.age_s, 2.0);
+  EXPECT_FALSE(a.value.has_value());  // no value: never the last one as if it were current
+  f.invalidate(Quantity::kHeading, Source::kUdp);
+  f.invalidate(Quantity::kHeading, Source::kGpsd);
+  EXPECT_EQ(f.assess(Quantity::kHeading, 3 * kS).status, Status::kMissing);
+}
+
+TEST(OwnShipFusion, NegatesTheSourcesConfiguredTheOtherWayRound) {
+  auto r = rules();
+  r[static_cast<int>(Quantity::kHeel)] = QuantityRule{{Source::kUdp, Source::kGpsd}, 1.0};
+  r[static_cast<int>(Quantity::kHeel)].negate[static_cast<int>(Source::kUdp)] = true;
+  OwnShipFusion f(r);
+  f.update(Quantity::kHeel, Source::kUdp, 3.5, 0, 0);  // this sensor: positive to port
+  EXPECT_EQ(f.select(Quantity::kHeel, 0)->a, -3.5);
+  f.update(Quantity::kHeel, Source::kGpsd, 2.0, 0, 2 * kS);
+  EXPECT_EQ(f.select(Quantity::kHeel, 2 * kS)->a, 2.0);  // gpsd's sign is ours
+}
+
+TEST(TimeOfDay, ContinuesAcrossMidnightWithAndWithoutADate) {
+  TimeOfDay gga;
+  const std::int64_t day = 86400 * kS;
+  EXPECT_EQ(gga.unwrap(86399.5).value(), 86399 * kS + kS / 2);
+  EXPECT_EQ(gga.unwrap(0.5).value(), day + kS / 2);                  // past midnight: the next day
+  EXPECT_EQ(gga.unwrap(86399.9).value(), 86399 * kS + 9 * kS / 10);  // a late one from before it
+  EXPECT_EQ(gga.unwrap(1.0).value(), day + kS);
+  EXPECT_EQ(gga.unwrap(43000.0).value(), day + 43000 * kS);  // less than 12 h on: the same day
+  EXPECT_FALSE(gga.unwrap(-1.0).has_value());
+  EXPECT_FALSE(gga.unwrap(86401.0).has_value());
+  EXPECT_FALSE(gga.unwrap(std::nan("")).has_value());
+
+  TimeOfDay rmc;                         // 2026-12-31 23:59:59 then 2027-01-01 00:00:00: days since 1970 from the date
+  const std::int64_t d20261231 = 20818;  // date -d 2026-12-31 +%s / 86400
+  EXPECT_EQ(rmc.unwrap(86399.0, 311226).value(), d20261231 * day + 86399 * kS);
+  EXPECT_EQ(rmc.unwrap(0.0, 10127).value(), (d20261231 + 1) * day);
+  EXPECT_EQ(rmc.unwrap(1.0).value(), (d20261231 + 1) * day + kS);  // a GGA after it: the same day
+  EXPECT_EQ(rmc.unwrap(0.0, 10180).value(), 3652 * day);           // 1980-01-01: two-digit years 80..99 are 19xx
+  EXPECT_FALSE(rmc.unwrap(0.0, 320126).has_value());               // day 32
+  EXPECT_FALSE(rmc.unwrap(0.0, 11326).has_value());                // month 13
+  MonotonicTime mono(0);
+  TimeOfDay t;
+  for (double s : {86398.0, 86399.0, 0.0, 1.0}) EXPECT_TRUE(mono.accept(*t.unwrap(s))) << s;
+}
+
+TEST(WaypointRoute, MovesOnAtEachArrivalNeverBackAndStaysOnTheLastLeg) {
+  const LocalPlane plane(GeoPoint{54.0, 10.0});
+  WaypointRoute route({{"A", {54.0, 10.0}}, {"B", {54.01, 10.0}}, {"C", {54.01, 10.02}}, {"D", {54.0, 10.02}}}, 100.0);
+  EXPECT_EQ(route.legs(), 3u);
+  const PlanePoint a = plane.to_plane({54.0, 10.0}), b = plane.to_plane({54.01, 10.0}),
+                   c = plane.to_plane({54.01, 10.02}), d = plane.to_plane({54.0, 10.02});
+  Leg l = route.leg(plane, std::nullopt);  // no position yet: the first leg
+  EXPECT_EQ(l.origin_id, "A");
+  EXPECT_EQ(l.destination_id, "B");
+  EXPECT_NEAR(std::remainder(l.course_deg, 360.0), 0.0, 1e-6);  // north (359.999999999994 in the plane)
+  l = route.leg(plane, PlanePoint{a.x_m + 50, b.y_m - 150});    // 150 m short, 158 m away: not yet
+  EXPECT_EQ(l.destination_id, "B");
+  l = route.leg(plane, PlanePoint{b.x_m + 60, b.y_m - 70});  // within 100 m of B: on to B -> C
+  EXPECT_EQ(l.origin_id, "B");
+  EXPECT_EQ(l.destination_id, "C");
+  EXPECT_NEAR(l.course_deg, std::atan2(c.x_m - b.x_m, c.y_m - b.y_m) * 180 / M_PI, 1e-9);
+  l = route.leg(plane, a);  // back at the start: the route does not go back
+  EXPECT_EQ(l.destination_id, "C");
+  l = route.leg(plane, PlanePoint{c.x_m + 500, c.y_m + 400});  // past the line through C square to B -> C, far off
+  EXPECT_EQ(l.destination_id, "D");
+  EXPECT_NEAR(l.point.x_m, d.x_m, 1e-9);
+  l = route.leg(plane, PlanePoint{d.x_m, d.y_m - 5000});  // beyond the end: the last leg stays
+  EXPECT_EQ(l.destination_id, "D");
+  EXPECT_EQ(route.active_leg(), 2u);
+  // A position far beyond several legs at once moves on over all of them in one call.
+  WaypointRoute jump({{"A", {54.0, 10.0}}, {"B", {54.01, 10.0}}, {"C", {54.02, 10.0}}, {"D", {54.03, 10.0}}}, 10.0);
+  EXPECT_EQ(jump.leg(plane, plane.to_plane({54.025, 10.0})).destination_id, "D");
+  EXPECT_THROW(WaypointRoute({{"A", {54.0, 10.0}}}, 10.0), std::invalid_argument);
+}
+
+TEST(TargetTable, KeepsStaticDataWithZeroAsNotAvailableAndForgetsItWithTheTarget) {
+  const LocalPlane plane(GeoPoint{54.0, 10.0});
+  TargetTable t(211000001, MissingRateOfTurn::kWithhold);
+  nmea::ais::StaticData s5;
+  s5.type = 5;
+  s5.mmsi = 244000001;
+  s5.name = "CROSSING A";
+  s5.callsign = "DA1234";
+  s5.destination = "KIEL";
+  s5.ship_type = 70;
+  s5.to_bow_m = 80, s5.to_stern_m = 20, s5.to_port_m = 6, s5.to_starboard_m = 7;
+  s5.draught_m = 5.5;
+  EXPECT_EQ(t.static_data(s5, false, 0), nullptr);  // no position yet: kept for later
+  auto a = t.position(report(244000001, 54.01, 10.0), false, plane, kS);
+  ASSERT_TRUE(a.ok());
+  const StaticInfo& info = a.value()->info;
+  EXPECT_EQ(info.name.value(), "CROSSING A");
+  EXPECT_EQ(info.callsign.value(), "DA1234");
+  EXPECT_EQ(info.destination.value(), "KIEL");
+  EXPECT_EQ(info.to_bow_m.value() + info.to_stern_m.value(), 100);
+  EXPECT_EQ(info.draught_m.value(), 5.5);
+  EXPECT_EQ(info.heard_ns, 0);
+  // Type 24 part B with zero dimensions (not available) keeps nothing of them; part A, the name.
+  nmea::ais::StaticData b;
+  b.type = 24;
+  b.mmsi = 244000002;
+  b.part = 1;
+  b.callsign = "DB5678";
+  b.ship_type = 37;
+  b.to_bow_m = 0, b.to_stern_m = 0, b.to_port_m = 0, b.to_starboard_m = 0;
+  b.draught_m = 0.0;
+  (void)t.static_data(b, false, 2 * kS);
+  auto bt = t.position(report(244000002, 54.0, 10.01), false, plane, 2 * kS);
+  ASSERT_TRUE(bt.ok());
+  EXPECT_FALSE(bt.value()->info.to_bow_m.has_value());
+  EXPECT_FALSE(bt.value()->info.draught_m.has_value());
+  EXPECT_EQ(bt.value()->info.ship_type.value(), 37);
+  nmea::ais::StaticData part_a;
+  part_a.type = 24;
+  part_a.mmsi = 244000002;
+  part_a.part = 0;
+  part_a.name = "CROSSING B";
+  const Target* updated = t.static_data(part_a, false, 3 * kS);
+  ASSERT_NE(updated, nullptr);  // it has a position: the updated target comes back
+  EXPECT_EQ(updated->info.name.value(), "CROSSING B");
+  EXPECT_EQ(updated->info.callsign.value(), "DB5678");  // part B's stays
+  EXPECT_EQ(t.static_data(s5, true, 3 * kS), nullptr);  // own ship's static data: never a target's
+  // Static data of an MMSI never heard with a position is forgotten after the timeout.
+  nmea::ais::StaticData lone = s5;
+  lone.mmsi = 244000077;
+  (void)t.static_data(lone, false, 3 * kS);
+  (void)t.expire(100 * kS, 10.0);  // everything gone
+  EXPECT_TRUE(t.targets().empty());
+  auto again = t.position(report(244000077, 54.0, 10.0), false, plane, 100 * kS);
+  ASSERT_TRUE(again.ok());
+  EXPECT_FALSE(again.value()->info.name.has_value());
+}
+
 }  // namespace
 }  // namespace shipauto::sensor_bridge
