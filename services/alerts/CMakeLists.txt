@@ -1,5 +1,5 @@
 # The alert core (core/alerts.hpp): pure, no DDS, no sockets.
-shipauto_core_library(alerts_core core/alerts.cpp)
+shipauto_core_library(alerts_core core/alerts.cpp core/bam.cpp)
 target_link_libraries(alerts_core PUBLIC shipauto_nmea)
 
 # The configuration alone (shipauto validate-config and the fuzz target link it).

@@ -61,6 +61,10 @@ AlertsConfig load_alerts_config(const std::string& path) {
   const std::string format = a.choice("format", "both", {"alr", "alf", "both"});
   s.format = format == "alr" ? Format::kAlr : format == "alf" ? Format::kAlf : Format::kBoth;
   s.repeat_s = a.number("repeat_s", 30, Range::closed(0.1, 3600), "s");
+  s.alc_period_s = a.number("alc_period_s", 30, Range::closed(0.1, 3600), "s");
+  s.heartbeat_s = a.number("heartbeat_s", 60, Range::closed(0, 999), "s");
+  if (s.heartbeat_s > 0 && s.heartbeat_s < 0.1)
+    a.error("heartbeat_s", "must be 0 (no heartbeat) or in [0.1, 999] s, got " + decimal_field(s.heartbeat_s));
   s.monitor_grace_s = a.number("monitor_grace_s", 10, Range::closed(0, 3600), "s");
   s.stability_alarm_number = static_cast<int>(a.integer("stability_alarm_number", 1, 1, 999));
   s.monitor_alarm_number = static_cast<int>(a.integer("monitor_alarm_number", 2, 1, 999));

@@ -39,10 +39,18 @@ AlertsNode::AlertsNode(const AlertsConfig& config, runtime::RunLoop& loop)
                        : config_.alerts.format == Format::kAlf ? "ALF"
                                                                : "ALR and ALF";
   spdlog::info(
-      "alerts of '{}': reading {} (liveliness lease {} ms); sending {} (talker {}, repeat every {} s while "
-      "unacknowledged{}) to {}; {}",
+      "alerts of '{}': reading {} (liveliness lease {} ms); sending {} (talker {}{}{}{}{}) to {}; {}",
       config_.vessel_id, config_.status_topic.name, config_.status_topic.liveliness_lease_ms, format,
-      config_.alerts.talker, config_.alerts.repeat_s, config_.iec_61162_450 ? ", IEC 61162-450 datagrams" : "", to,
+      config_.alerts.talker,
+      config_.alerts.format == Format::kAlf
+          ? std::string()
+          : ", ALR repeated every " + decimal_field(config_.alerts.repeat_s) + " s while unacknowledged",
+      config_.alerts.format == Format::kAlr
+          ? std::string()
+          : ", alert list ALC every " + decimal_field(config_.alerts.alc_period_s) + " s",
+      config_.alerts.heartbeat_s > 0 ? ", heartbeat HBT every " + decimal_field(config_.alerts.heartbeat_s) + " s"
+                                     : std::string(", no heartbeat"),
+      config_.iec_61162_450 ? ", IEC 61162-450 datagrams" : "", to,
       receiver_
           ? "acknowledgements (ACK, ACN) on UDP " + config_.listen_on.address + ":" + std::to_string(receiver_->port())
           : std::string("no acknowledgement input (input.listen not set)"));
@@ -93,7 +101,9 @@ void AlertsNode::receive() {
 
 void AlertsNode::send_due() {
   const double now = steady_s();
-  for (const std::string& sentence : manager_.due(now)) {
+  std::vector<std::string> sentences = manager_.due(now);
+  for (std::string& s : manager_.periodic(now)) sentences.push_back(std::move(s));
+  for (const std::string& sentence : sentences) {
     std::string datagram;
     if (config_.iec_61162_450) {
       line_count_ = line_count_ % 999 + 1;
@@ -108,7 +118,10 @@ void AlertsNode::send_due() {
       send_failures_ += static_cast<std::uint64_t>(failed);
       spdlog::warn("cannot send an alert sentence to {}", error);
     }
-    spdlog::info("sent {}", sentence.substr(0, sentence.size() - 2));
+    // The cyclic ones (ALC, HBT) at debug level: they would fill the log.
+    const bool cyclic = sentence.compare(3, 3, "ALC") == 0 || sentence.compare(3, 3, "HBT") == 0;
+    spdlog::log(cyclic ? spdlog::level::debug : spdlog::level::info, "sent {}",
+                sentence.substr(0, sentence.size() - 2));
   }
 }
 
@@ -143,8 +156,9 @@ std::string AlertsNode::status() const {
          state_of(manager_.monitor_lost()) + "; " + std::to_string(statuses_) + " StabilityStatus read, " +
          dropped_.summary() + "; " + std::to_string(c.sentences_sent) + " sentences sent (" +
          std::to_string(send_failures_) + " send failures); " + std::to_string(c.acks) + " acknowledged, " +
-         std::to_string(c.acks_unknown) + " ACK/ACN for no active alert, " + std::to_string(c.commands_other) +
-         " other commands; received lines rejected: " + (rejects.empty() ? "none" : rejects);
+         std::to_string(c.acks_unknown) + " ACK/ACN for no alert of ours, " + std::to_string(c.repeats) +
+         " repeats on request, " + std::to_string(c.refused) +
+         " commands refused (ARC); received lines rejected: " + (rejects.empty() ? "none" : rejects);
 }
 
 }  // namespace shipauto::alerts

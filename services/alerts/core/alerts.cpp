@@ -90,7 +90,8 @@ std::string field_text(const std::string& text, std::size_t max_chars) {
   return out;
 }
 
-AlertManager::AlertManager(AlertSettings settings, double start_s) : settings_(std::move(settings)), start_s_(start_s) {
+AlertManager::AlertManager(AlertSettings settings, double start_s)
+    : settings_(std::move(settings)), start_s_(start_s), next_alc_s_(start_s), next_hbt_s_(start_s) {
   stability_.key = "stability";
   stability_.alarm_number = settings_.stability_alarm_number;
   stability_.alert_id = settings_.stability_alert_id;
@@ -106,6 +107,7 @@ void AlertManager::change(Alert& a, double now_s, std::int64_t utc_ms) {
   a.changed_s = now_s;
   a.changed_utc_ms = utc_ms;
   a.next_send_s = now_s;  // at once
+  a.alf_pending = true;
 }
 
 void AlertManager::set_level(Level level, const std::string& reason, double now_s, std::int64_t utc_ms) {
@@ -113,7 +115,6 @@ void AlertManager::set_level(Level level, const std::string& reason, double now_
   if (level == Level::kNormal) {
     if (!a.active) return;
     a.active = false;
-    a.rectified_pending = true;
     a.text = field_text("STABILITY NORMAL again", kAlrTextChars);
     change(a, now_s, utc_ms);
     return;
@@ -128,7 +129,6 @@ void AlertManager::set_level(Level level, const std::string& reason, double now_
   // Raised, or a new priority: a rise needs a new acknowledgement, a fall keeps it.
   if (!a.active || level > a.priority) a.acknowledged = false;
   a.active = true;
-  a.rectified_pending = false;
   a.priority = level;
   a.text = text;
   a.short_text = field_text(std::string("STAB ") + level_name(level), kAlfTextChars);
@@ -142,12 +142,10 @@ void AlertManager::set_monitor_alive(bool alive, double now_s, std::int64_t utc_
   if (!alive && monitor_seen_ && !a.active) {
     a.active = true;
     a.acknowledged = false;
-    a.rectified_pending = false;
     a.text = field_text("STABILITY MONITOR LOST: no live writer", kAlrTextChars);
     change(a, now_s, utc_ms);
   } else if (alive && a.active) {
     a.active = false;
-    a.rectified_pending = true;
     a.text = field_text("STABILITY MONITOR back", kAlrTextChars);
     change(a, now_s, utc_ms);
   }
@@ -190,60 +188,108 @@ std::string AlertManager::on_sentence(const nmea::Sentence& s, double now_s, std
     }
     const auto id = parse_int(s.fields[2]);
     const std::string& mfr = s.fields[1];
+    const std::string& instance = s.fields[3];
     const std::string& command = s.fields[4];
-    for (Alert* a : alerts) {
-      if (!id || *id != a->alert_id || (!mfr.empty() && mfr != settings_.manufacturer)) continue;
-      if (command == "A") {
-        if (!a->active || a->acknowledged) break;
-        acknowledge(*a, now_s, utc_ms);
-        return "alert " + std::to_string(a->alert_id) + " (" + a->key + ") acknowledged by " + s.text;
-      }
-      ++counters_.commands_other;
-      if (command == "Q") {
-        if (a->active) a->next_send_s = now_s;
-        return "alert " + std::to_string(a->alert_id) + ": repeat requested by " + s.text;
-      }
-      return "alert " + std::to_string(a->alert_id) + ": command " + command + " not supported (" + s.text + ")";
+    Alert* a = nullptr;
+    for (Alert* candidate : alerts)
+      if (id && *id == candidate->alert_id && (mfr.empty() || mfr == settings_.manufacturer) &&
+          (instance.empty() || instance == "1"))
+        a = candidate;
+    if (a == nullptr) {
+      ++counters_.acks_unknown;
+      return "ignored " + s.text + ": not one of our alerts (manufacturer, identifier, instance)";
     }
+    const std::string which = "alert " + std::to_string(a->alert_id) + " (" + a->key + ")";
+    if (command == "A") {
+      if (a->active && !a->acknowledged) {
+        acknowledge(*a, now_s, utc_ms);
+        return which + " acknowledged by " + s.text;
+      }
+      return which + ": acknowledgement refused, not active-unacknowledged (" + s.text + "), " +
+             refuse(*a, 'A', utc_ms);
+    }
+    if (command == "Q") {
+      if (!a->active) return which + ": repeat refused, not active (" + s.text + "), " + refuse(*a, 'Q', utc_ms);
+      ++counters_.repeats;
+      a->next_send_s = now_s;
+      a->alf_pending = true;
+      return which + ": repeat requested by " + s.text;
+    }
+    if (command == "S" || command == "O")
+      return which + ": command " + command + " not supported (" + s.text + "), " + refuse(*a, command[0], utc_ms);
     ++counters_.acks_unknown;
-    return "ignored " + s.text + ": no active, unacknowledged alert with that identifier";
+    return "ignored " + s.text + ": alert command '" + command + "' is not one of A, Q, O, S";
   }
   ++counters_.inputs_ignored;
   return std::string();
 }
 
-std::vector<std::string> AlertManager::sentences_of(const Alert& a) {
-  std::vector<std::string> out;
-  const std::string time = utc_hhmmss(a.changed_utc_ms);
-  if (settings_.format != Format::kAlf) {
-    out.push_back(nmea::encode_sentence(
-        settings_.talker + "ALR",
-        {time, three_digits(a.alarm_number), a.active ? "A" : "V", a.acknowledged ? "A" : "V", a.text}));
-  }
-  if (settings_.format != Format::kAlr) {
-    const std::string state = !a.active ? "N" : (a.acknowledged ? "A" : "V");
-    out.push_back(nmea::encode_sentence(
-        settings_.talker + "ALF",
-        {"1", "1", std::to_string(alf_sequence_), time, "B", priority_letter(a.priority), state, settings_.manufacturer,
-         std::to_string(a.alert_id), "1", std::to_string(a.revision), "0", a.short_text}));
-    alf_sequence_ = (alf_sequence_ + 1) % 10;
-  }
-  return out;
+std::string AlertManager::refuse(const Alert& a, char command, std::int64_t utc_ms) {
+  ++counters_.refused;
+  arcs_.push_back(arc_sentence(settings_.talker, utc_ms, settings_.manufacturer, a.alert_id, 1, command));
+  return "answered with ARC";
 }
 
 std::vector<std::string> AlertManager::due(double now_s) {
   std::vector<std::string> out;
   for (Alert* a : {&stability_, &monitor_}) {
     if (a->next_send_s < 0 || now_s < a->next_send_s) continue;
-    for (std::string& s : sentences_of(*a)) out.push_back(std::move(s));
-    if (a->rectified_pending) {
-      a->rectified_pending = false;
-      a->next_send_s = -1;
-    } else if (a->active && !a->acknowledged) {
-      a->next_send_s = now_s + settings_.repeat_s;
-    } else {
-      a->next_send_s = -1;
+    const std::string time = utc_hhmmss(a->changed_utc_ms);
+    if (alr_form()) {
+      out.push_back(nmea::encode_sentence(
+          settings_.talker + "ALR",
+          {time, three_digits(a->alarm_number), a->active ? "A" : "V", a->acknowledged ? "A" : "V", a->text}));
     }
+    if (alf_form() && a->alf_pending) {
+      const std::string state = !a->active ? "N" : (a->acknowledged ? "A" : "V");
+      out.push_back(nmea::encode_sentence(
+          settings_.talker + "ALF",
+          {"1", "1", std::to_string(alf_sequence_), time, "B", priority_letter(a->priority), state,
+           settings_.manufacturer, std::to_string(a->alert_id), "1", std::to_string(a->revision), "0", a->short_text}));
+      alf_sequence_ = (alf_sequence_ + 1) % 10;
+    }
+    a->alf_pending = false;
+    // Only the ALR is repeated; the ALF form has the cyclic list instead.
+    a->next_send_s = alr_form() && a->active && !a->acknowledged ? now_s + settings_.repeat_s : -1;
+  }
+  for (std::string& arc : arcs_) out.push_back(std::move(arc));
+  arcs_.clear();
+  counters_.sentences_sent += out.size();
+  return out;
+}
+
+std::vector<AlcEntry> AlertManager::alc_entries() const {
+  std::vector<AlcEntry> out;
+  for (const Alert* a : {&stability_, &monitor_})
+    if (a->active) out.push_back({settings_.manufacturer, a->alert_id, 1, a->revision});
+  return out;
+}
+
+namespace {
+
+// The next time of a periodic sentence: one period after the time it was due (so the loop's
+// tick does not stretch the period), or after now when it is more than a period late (a
+// stall: no burst to catch up).
+double next_period(double due_s, double period_s, double now_s) {
+  const double next = due_s + period_s;
+  return next > now_s ? next : now_s + period_s;
+}
+
+}  // namespace
+
+std::vector<std::string> AlertManager::periodic(double now_s) {
+  std::vector<std::string> out;
+  if (alf_form() && now_s >= next_alc_s_) {
+    out = alc_sentences(settings_.talker, alc_sequence_, alc_entries());
+    alc_sequence_ = (alc_sequence_ + 1) % 100;
+    next_alc_s_ = next_period(next_alc_s_, settings_.alc_period_s, now_s);
+  }
+  if (settings_.heartbeat_s > 0 && now_s >= next_hbt_s_) {
+    // Status A while the service runs: what it can tell about its input is the monitor-lost
+    // alert; a dead or hung service is seen by the absence of HBT (docs/ALERTS.md).
+    out.push_back(hbt_sentence(settings_.talker, settings_.heartbeat_s, true, hbt_sequence_));
+    hbt_sequence_ = (hbt_sequence_ + 1) % 10;
+    next_hbt_s_ = next_period(next_hbt_s_, settings_.heartbeat_s, now_s);
   }
   counters_.sentences_sent += out.size();
   return out;

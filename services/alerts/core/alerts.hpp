@@ -8,10 +8,15 @@
 // - as `$--ALR,hhmmss.ss,nnn,A|V,A|V,text` (alarm condition, then acknowledge state) and/or
 // - as `$--ALF,1,1,s,hhmmss.ss,cat,prio,state,mfr,id,inst,rev,esc,text` (bridge alert
 //   management form),
-// at once on every change (raised, priority changed, acknowledged, rectified), and again
-// every `repeat_s` while it is active and not acknowledged. An acknowledgement (`$--ACK,nnn`
+// at once on every change (raised, priority changed, acknowledged, rectified). The ALR is sent
+// again every `repeat_s` while the alert is active and not acknowledged; the ALF is not: in the
+// ALF form the cyclic alert list `$--ALC` (every `alc_period_s`) carries the presence of every
+// active alert, and an ACN with command Q sends the ALF again. An acknowledgement (`$--ACK,nnn`
 // with the alarm number, or `$--ACN,...,mfr,id,inst,A,C` with the alert identifier) is sent
-// back once as acknowledged and then not repeated; a rise in priority needs a new one.
+// back once as acknowledged and then not repeated; a rise in priority needs a new one. An ACN
+// command that cannot be done (S, O, A for an alert that is not active-unacknowledged, Q for
+// an inactive one) is answered with `$--ARC`. A `$--HBT` heartbeat goes out every
+// `heartbeat_s` (core/bam.hpp has the sentence layouts of HBT, ALC and ARC).
 
 #include <cstdint>
 #include <optional>
@@ -19,6 +24,7 @@
 #include <vector>
 
 #include "common/nmea/sentence.hpp"
+#include "services/alerts/core/bam.hpp"
 
 namespace shipauto::alerts {
 
@@ -28,7 +34,9 @@ struct AlertSettings {
   std::string talker = "II";         // two characters, the sentences' talker identifier
   std::string manufacturer = "SHA";  // ALF/ACN manufacturer mnemonic code (three characters)
   Format format = Format::kBoth;
-  double repeat_s = 30;            // repetition of an active, unacknowledged alert
+  double repeat_s = 30;            // ALR repetition of an active, unacknowledged alert
+  double alc_period_s = 30;        // the cyclic alert list (ALF form only)
+  double heartbeat_s = 60;         // HBT period; 0: no heartbeat
   double monitor_grace_s = 10;     // no StabilityStatus writer this long after start: "monitor lost"
   int stability_alarm_number = 1;  // ALR/ACK alarm numbers (1..999)
   int monitor_alarm_number = 2;
@@ -52,16 +60,17 @@ struct Alert {
   int revision = 0;                  // ALF revision counter 1..99, +1 on every change
   double changed_s = 0;              // time of the last change (steady seconds)
   std::int64_t changed_utc_ms = 0;   // the same, UTC, for the hhmmss.ss field
-  double next_send_s = -1;           // when to send it next; < 0: nothing due
-  bool rectified_pending = false;    // cleared, the "not active" sentence not yet sent
+  double next_send_s = -1;           // when to send it next (ALR and/or ALF); < 0: nothing due
+  bool alf_pending = false;          // the ALF goes with the next sending (a change, or Q)
 };
 
 // Counters for the status line.
 struct AlertCounters {
   std::uint64_t sentences_sent = 0;
   std::uint64_t acks = 0;            // ACK/ACN that acknowledged an alert
-  std::uint64_t acks_unknown = 0;    // for an alarm number / alert we do not have, or inactive
-  std::uint64_t commands_other = 0;  // ACN silence / repeat / transfer: counted (Q resends)
+  std::uint64_t acks_unknown = 0;    // ACK for no active, unacknowledged alarm; ACN for no alert of ours
+  std::uint64_t repeats = 0;         // ACN Q done (the alert sent again)
+  std::uint64_t refused = 0;         // ACN commands refused (ARC sent)
   std::uint64_t inputs_ignored = 0;  // sentences received that are neither ACK nor ACN
 };
 
@@ -76,30 +85,42 @@ class AlertManager {
   // Checks the start-up grace time (no writer ever seen).
   void tick(double now_s, std::int64_t utc_ms);
 
-  // A received sentence: ACK or ACN acknowledges; returns a line for the log, empty if none.
+  // A received sentence: ACK or ACN acknowledges, ACN Q repeats, a refused ACN command
+  // queues an ARC; returns a line for the log, empty if none.
   std::string on_sentence(const nmea::Sentence& s, double now_s, std::int64_t utc_ms);
 
-  // The sentences due now (each with checksum and CR LF), in alert order; schedules the
-  // next repetition.
+  // The alert sentences due now (each with checksum and CR LF), in alert order (ALR before
+  // ALF), then the ARCs queued; schedules the next repetition.
   std::vector<std::string> due(double now_s);
+  // The periodic sentences due now: the ALC (ALF form) then the HBT; the first ones at the
+  // start time, then every period. Call after due() so the list has the latest revisions.
+  std::vector<std::string> periodic(double now_s);
+  // The entries of the cyclic alert list: every active alert, acknowledged or not.
+  std::vector<AlcEntry> alc_entries() const;
 
   const Alert& stability() const { return stability_; }
   const Alert& monitor_lost() const { return monitor_; }
   const AlertCounters& counters() const { return counters_; }
-  // When the next sentence is due (steady seconds), if any.
+  // When the next alert sentence is due (steady seconds), if any (not ARC, ALC, HBT).
   std::optional<double> next_due() const;
 
  private:
   void change(Alert& a, double now_s, std::int64_t utc_ms);
   void acknowledge(Alert& a, double now_s, std::int64_t utc_ms);
-  std::vector<std::string> sentences_of(const Alert& a);
+  std::string refuse(const Alert& a, char command, std::int64_t utc_ms);
+  bool alr_form() const { return settings_.format != Format::kAlf; }
+  bool alf_form() const { return settings_.format != Format::kAlr; }
 
   AlertSettings settings_;
   double start_s_;
   bool monitor_seen_ = false;
   bool monitor_alive_ = false;
   Alert stability_, monitor_;
-  int alf_sequence_ = 0;
+  int alf_sequence_ = 0;  // ALF sequential message identifier 0..9
+  int alc_sequence_ = 0;  // ALC 00..99
+  int hbt_sequence_ = 0;  // HBT 0..9
+  double next_alc_s_, next_hbt_s_;
+  std::vector<std::string> arcs_;  // ARC sentences not yet sent
   AlertCounters counters_;
 };
 
