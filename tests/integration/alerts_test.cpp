@@ -1,7 +1,9 @@
 // shipauto-alerts against the real stability monitor over Fast DDS (domain 90): a UDP listener
 // of the test gets the IEC 61162-1 sentences, checks each checksum itself, acknowledges with
 // $--ACK and sees the repetition stop; a killed monitor raises "monitor lost" through
-// liveliness; a monitor with another loading condition changes the level.
+// liveliness; a monitor with another loading condition changes the level. Beside them the
+// bridge alert management sentences: the HBT heartbeat, the ALC cyclic alert list following
+// the active alerts, and an ARC refusing an ACN silence.
 
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
@@ -9,9 +11,13 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
+#include <iostream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -97,6 +103,14 @@ class Listener {
     std::lock_guard<std::mutex> lock(mutex_);
     return got_;
   }
+  // Valid sentences of formatter `address` (e.g. "IIHBT"), received after index `from`.
+  std::vector<Received> of(const std::string& address, std::size_t from = 0) const {
+    std::vector<Received> out;
+    const auto all = got();
+    for (std::size_t i = from; i < all.size(); ++i)
+      if (all[i].valid && all[i].fields[0] == address) out.push_back(all[i]);
+    return out;
+  }
   // ALR sentences with alarm number `number`, received after index `from`.
   std::vector<Received> alr(const std::string& number, std::size_t from = 0) const {
     std::vector<Received> out;
@@ -134,6 +148,26 @@ std::string with_checksum(const std::string& body) {
   return "$" + body + "*" + hex + "\r\n";
 }
 
+// The alert identifiers an ALC lists, if it is a whole message in one sentence.
+std::optional<std::vector<std::string>> alc_ids(const Received& r) {
+  const auto& f = r.fields;
+  if (f.size() < 5 || f[0] != "IIALC" || f[1] != "01" || f[2] != "01") return std::nullopt;
+  const std::size_t n = static_cast<std::size_t>(std::atoi(f[4].c_str()));
+  if (f.size() != 5 + 4 * n) return std::nullopt;
+  std::vector<std::string> ids;
+  for (std::size_t i = 0; i < n; ++i) ids.push_back(f[5 + 4 * i + 1]);
+  return ids;
+}
+
+// Whether an ALC listing exactly `ids` arrived after index `from`.
+bool alc_listing(const Listener& bridge, const std::vector<std::string>& ids, std::size_t from = 0) {
+  for (const auto& r : bridge.of("IIALC", from)) {
+    const auto listed = alc_ids(r);
+    if (listed && *listed == ids) return true;
+  }
+  return false;
+}
+
 // The port the service says it listens on ("... on UDP 127.0.0.1:NNNNN").
 int listen_port_of(const std::string& log) {
   const auto at = log.find("on UDP 127.0.0.1:");
@@ -154,7 +188,7 @@ TEST(Alerts, LevelChangesBecomeAlrSentencesThatStopRepeatingAfterAck) {
              "dds: {domain_id: " +
                  std::to_string(kDomain) +
                  "}\n"
-                 "alerts: {repeat_s: 0.5, monitor_grace_s: 60, format: both}\n"
+                 "alerts: {repeat_s: 0.5, monitor_grace_s: 60, format: both, alc_period_s: 0.5, heartbeat_s: 1}\n"
                  "output:\n  destinations: [{address: 127.0.0.1, port: " +
                  std::to_string(bridge.port()) +
                  "}]\n"
@@ -163,6 +197,23 @@ TEST(Alerts, LevelChangesBecomeAlrSentencesThatStopRepeatingAfterAck) {
   ASSERT_TRUE(eventually([&] { return listen_port_of(alerts.log()) > 0 || !alerts.running(); })) << alerts.log();
   const int ack_port = listen_port_of(alerts.log());
   ASSERT_GT(ack_port, 0) << alerts.log();
+
+  // 0. Before any alert: the heartbeat with the configured interval (1 s), status A, its
+  // sequence counting on; the cyclic list, empty.
+  ASSERT_TRUE(eventually([&] { return bridge.of("IIHBT").size() >= 3; })) << alerts.log();
+  {
+    const auto hbt = bridge.of("IIHBT");
+    for (std::size_t i = 0; i < hbt.size(); ++i) {
+      ASSERT_EQ(hbt[i].fields.size(), 4u) << hbt[i].text;
+      EXPECT_EQ(hbt[i].fields[1], "1") << hbt[i].text;
+      EXPECT_EQ(hbt[i].fields[2], "A") << hbt[i].text;
+      EXPECT_EQ(hbt[i].fields[3], std::to_string(i % 10)) << hbt[i].text;
+    }
+    std::cout << "ALERTS heartbeat " << hbt[1].text.substr(0, hbt[1].text.size() - 2) << ", next after "
+              << std::chrono::duration<double, std::milli>(hbt[2].at - hbt[1].at).count() << " ms (heartbeat_s 1)"
+              << std::endl;
+  }
+  EXPECT_TRUE(alc_listing(bridge, {})) << "no empty ALC before the first alert";
 
   // 1. The monitor starts without inputs: CAUTION (stale inputs), raised at once, unacknowledged.
   auto monitor = std::make_unique<Process>(
@@ -181,6 +232,26 @@ TEST(Alerts, LevelChangesBecomeAlrSentencesThatStopRepeatingAfterAck) {
   const double gap_ms = std::chrono::duration<double, std::milli>(alr[2].at - alr[1].at).count();
   std::cout << "ALERTS first " << alr[0].text.substr(0, alr[0].text.size() - 2) << ", repeated after " << gap_ms
             << " ms (repeat_s 0.5)" << std::endl;
+
+  // The cyclic list names the stability alert.
+  ASSERT_TRUE(eventually([&] { return alc_listing(bridge, {"3001"}); })) << alerts.log();
+
+  // ACN silence: not supported, answered with ARC; the alert stays unacknowledged and repeated.
+  send_to(ack_port, with_checksum("INACN,,SHA,3001,1,S,C"));
+  ASSERT_TRUE(eventually([&] {
+    for (const auto& r : bridge.of("IIARC"))
+      if (r.fields.size() == 6 && r.fields[2] == "SHA" && r.fields[3] == "3001" && r.fields[4] == "1" &&
+          r.fields[5] == "S")
+        return true;
+    return false;
+  })) << alerts.log();
+  {
+    const std::size_t arc_at = bridge.got().size();
+    ASSERT_TRUE(eventually([&] { return !bridge.alr("001", arc_at).empty(); })) << alerts.log();
+    EXPECT_EQ(bridge.alr("001", arc_at).front().fields[4], "V") << "a silence is no acknowledgement";
+    std::cout << "ALERTS " << bridge.of("IIARC").front().text.substr(0, bridge.of("IIARC").front().text.size() - 2)
+              << " after the ACN S" << std::endl;
+  }
 
   // 2. ACK 001: one ALR acknowledged, then no more repetitions of the unacknowledged form.
   send_to(ack_port, with_checksum("INACK,001"));
@@ -206,6 +277,8 @@ TEST(Alerts, LevelChangesBecomeAlrSentencesThatStopRepeatingAfterAck) {
     return false;
   })) << alerts.log();
   EXPECT_NE(bridge.alr("002").front().fields[5].find("LOST"), std::string::npos);
+  // Both alerts active: both in the cyclic list (the acknowledged one too).
+  ASSERT_TRUE(eventually([&] { return alc_listing(bridge, {"3001", "3002"}); })) << alerts.log();
   // Between the ACK and the monitor-lost alert (at least the 2 s lease, four repeat intervals:
   // before the ACK it came every 0.5 s) alarm 001 was not sent again.
   {
@@ -238,6 +311,17 @@ TEST(Alerts, LevelChangesBecomeAlrSentencesThatStopRepeatingAfterAck) {
       if (r.fields[3] == "V") return true;
     return false;
   })) << alerts.log();
+  // The monitor-lost alert rectified: gone from the cyclic list.
+  {
+    std::size_t rectified_at = 0;
+    const auto all = bridge.got();
+    for (std::size_t i = before; i < all.size() && rectified_at == 0; ++i)
+      if (all[i].valid && all[i].fields.size() == 6 && all[i].fields[0] == "IIALR" && all[i].fields[2] == "002" &&
+          all[i].fields[3] == "V")
+        rectified_at = i;
+    ASSERT_GT(rectified_at, 0u);
+    ASSERT_TRUE(eventually([&] { return alc_listing(bridge, {"3001"}, rectified_at); })) << alerts.log();
+  }
   // The ALF form beside it: priority A (alarm), state V.
   bool alf = false;
   for (const auto& r : bridge.got())
