@@ -182,6 +182,12 @@ class Files {
     write_bytes(dir_ / "alerts_bad_fields.yaml",
                 "alerts: {talker: ii, manufacturer: TOOLONG, repeat_s: 0, monitor_alarm_number: 1}\n"
                 "output:\n  destinations: [{address: 300.1.1.1, port: 70000}]\n");
+    write_bytes(dir_ / "alerts_bad_periods.yaml",
+                "alerts:\n  heartbeat_s: -1\n  alc_period_s: often\n"
+                "output: {destinations: [{address: 127.0.0.1, port: 10110}]}\n");
+    write_bytes(dir_ / "alerts_short_heartbeat.yaml",
+                "alerts: {heartbeat_s: 0.05, alc_period_s: 0}\n"
+                "output: {destinations: [{address: 127.0.0.1, port: 10110}]}\n");
     write_bytes(dir_ / "alerts_no_lease.yaml",
                 "topics: {stability_status: {liveliness_lease_ms: 0}}\n"
                 "output: {destinations: [{address: 127.0.0.1, port: 10110}]}\n");
@@ -735,6 +741,15 @@ std::vector<Case> cases() {
                {"shipauto-alerts", "--validate-config", "--config", "$T/alerts_bad_fields.yaml"},
                {"alerts.talker: must be two upper-case letters", "alerts.manufacturer: must be three",
                 "alerts.repeat_s", "alerts.monitor_alarm_number: must differ", "300.1.1.1", "70000"}});
+  c.push_back({"AlertsBadPeriods",
+               {"shipauto-alerts", "--config", "$T/alerts_bad_periods.yaml"},
+               {"$T/alerts_bad_periods.yaml:2:16: alerts.heartbeat_s: must be", "got -1",
+                "$T/alerts_bad_periods.yaml:3:17: alerts.alc_period_s: expected a number", "got 'often'"}});
+  c.push_back({"AlertsShortHeartbeat",
+               {"shipauto-alerts", "--validate-config", "--config", "$T/alerts_short_heartbeat.yaml"},
+               {"$T/alerts_short_heartbeat.yaml:1:23: alerts.heartbeat_s: must be 0 (no heartbeat) or in [0.1, 999] s, "
+                "got 0.05",
+                "alerts.alc_period_s: must be"}});
   c.push_back({"AlertsNoLease",
                {"shipauto-alerts", "--config", "$T/alerts_no_lease.yaml"},
                {"liveliness_lease_ms must be > 0"}});
