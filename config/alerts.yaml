@@ -11,7 +11,9 @@ alerts:
   talker: II                  # IEC 61162-1 talker identifier of the sentences
   manufacturer: SHA           # ALF / ACN manufacturer mnemonic code
   format: both                # alr, alf or both
-  repeat_s: 30                # an active, unacknowledged alert is sent again this often
+  repeat_s: 30                # ALR: an active, unacknowledged alert is sent again this often
+  alc_period_s: 30            # ALF form: the cyclic alert list (ALC) of the active alerts, this often
+  heartbeat_s: 60             # HBT heartbeat this often (0: none); no HBT means the service is gone
   monitor_grace_s: 10         # no StabilityStatus writer this long after start: "monitor lost"
   stability_alarm_number: 1   # ALR / ACK alarm numbers
   monitor_alarm_number: 2
