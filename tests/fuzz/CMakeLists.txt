@@ -98,6 +98,7 @@ shipauto_fuzzer(config_wave_estimator SOURCES fuzz_config_wave_estimator.cpp LIB
 shipauto_fuzzer(config_stability_monitor SOURCES fuzz_config_stability_monitor.cpp LIBS stability_monitor_lib)
 shipauto_fuzzer(config_return_planner SOURCES fuzz_config_return_planner.cpp LIBS return_planner_lib)
 shipauto_fuzzer(config_alerts SOURCES fuzz_config_alerts.cpp LIBS alerts_config)
+shipauto_fuzzer(config_sensor_bridge SOURCES fuzz_config_sensor_bridge.cpp LIBS sensor_bridge_config)
 shipauto_fuzzer(config_recorder SOURCES fuzz_config_recorder.cpp LIBS recorder_lib)
 shipauto_fuzzer(launch_file SOURCES fuzz_launch_file.cpp LIBS cli_lib)
 shipauto_fuzzer(plan_scenario SOURCES fuzz_plan_scenario.cpp LIBS cli_lib)

@@ -1,0 +1,3 @@
+service: {name: stability-monitor
+ship:
+  length_m: 100
