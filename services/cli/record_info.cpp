@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -79,11 +80,17 @@ int record_info_command(const std::string& file, bool json) {
     std::cout << out.dump(2) << std::endl;
     return runtime::kExitOk;
   }
-  std::cout << fmt::format("{}\n{:<18} {:<28} {:>9} {:>10} {:>9} {:>8} {:>6}\n", file, "topic", "type", "samples",
-                           "duration s", "rate Hz", "writers", "gaps");
+  // Columns as wide as the longest topic and type name (at least 18 and 28 characters).
+  std::size_t name_w = 18, type_w = 28;
   for (const auto& t : info.value().topics) {
-    std::cout << fmt::format("{:<18} {:<28} {:>9} {:>10.1f} {:>9.2f} {:>8} {:>6}\n", t.name, t.type, t.count,
-                             (t.last_ns - t.first_ns) * 1e-9, t.rate_hz(), t.writers,
+    name_w = std::max(name_w, t.name.size());
+    type_w = std::max(type_w, t.type.size());
+  }
+  std::cout << fmt::format("{}\n{:<{}} {:<{}} {:>9} {:>10} {:>9} {:>8} {:>6}\n", file, "topic", name_w, "type", type_w,
+                           "samples", "duration s", "rate Hz", "writers", "gaps");
+  for (const auto& t : info.value().topics) {
+    std::cout << fmt::format("{:<{}} {:<{}} {:>9} {:>10.1f} {:>9.2f} {:>8} {:>6}\n", t.name, name_w, t.type, type_w,
+                             t.count, (t.last_ns - t.first_ns) * 1e-9, t.rate_hz(), t.writers,
                              t.gaps >= 0 ? std::to_string(t.gaps) : "-");
   }
   return runtime::kExitOk;

@@ -481,7 +481,7 @@ TEST_F(SensorBridge, MarksMissingAndStaleValuesAndCarriesAisStaticDataAndAYamlRo
   // Heel from a UDP motion sensor that never sends (the gyro below sends HDT and ROT only),
   // pitch from gpsd's XDR/PASHR. The route: from south-west of the log's start, to a point
   // about 95 m along own ship's course (45 deg, 5.1 m/s), then east.
-  start(86, true, "info", 0,
+  start(88, true, "info", 0,
         "quantities:\n"
         "  heel: {sources: [udp], max_age_s: 1}\n"
         "  pitch: {sources: [gpsd], max_age_s: 2}\n"
