@@ -19,7 +19,9 @@ own_ship:
 # origin: {lat_deg: 54.0, lon_deg: 10.0}   # absent: the first good fix is the plane's origin
 gpsd: {enabled: true, host: 127.0.0.1, port: 2947, reconnect_min_s: 0.5, reconnect_max_s: 8}
 nmea_udp: {enabled: true, address: 0.0.0.0, port: 10110}
-quantities:                 # sources in priority order; older than max_age_s: stale
+# nmea_serial: {device: /dev/ttyUSB0, baud: 38400}   # a gyro or motion sensor on a serial line (source: serial)
+# nmea_tcp: {host: 192.168.1.20, port: 10110}        # a multiplexer or device server (source: tcp)
+quantities:                 # sources (gpsd, udp, serial, tcp) in priority order; older than max_age_s: stale
   position: {sources: [gpsd, udp], max_age_s: 2}
   course: {sources: [gpsd, udp], max_age_s: 2}
   speed: {sources: [gpsd, udp], max_age_s: 2}

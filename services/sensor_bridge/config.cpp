@@ -15,15 +15,16 @@ std::vector<Source> parse_sources(config::Section& s, const std::string& key,
   std::vector<Source> out;
   std::set<std::string> seen;
   for (const std::string& name : s.strings(key, fallback)) {
-    if (name != "gpsd" && name != "udp") {
-      s.error(key, "unknown source '" + name + "' (known: gpsd, udp)");
+    const auto source = source_from_name(name);
+    if (!source) {
+      s.error(key, "unknown source '" + name + "' (known: gpsd, udp, serial, tcp)");
       continue;
     }
     if (!seen.insert(name).second) {
       s.error(key, "source '" + name + "' listed twice");
       continue;
     }
-    out.push_back(name == "gpsd" ? Source::kGpsd : Source::kUdp);
+    out.push_back(*source);
   }
   return out;
 }
@@ -46,6 +47,12 @@ QuantityRule parse_rule(config::Section s, const std::vector<std::string>& defau
 }
 
 }  // namespace
+
+bool serial_baud_supported(int baud) {
+  for (int b : {4800, 9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600})
+    if (b == baud) return true;
+  return false;
+}
 
 SensorBridgeConfig load_sensor_bridge_config(const std::string& path) {
   auto doc = config::Document::load(path);
@@ -104,7 +111,37 @@ SensorBridgeConfig load_sensor_bridge_config(const std::string& path) {
   if (inet_pton(AF_INET, c.udp.address.c_str(), &a) != 1)
     u.error("address", "'" + c.udp.address + "' is not an IPv4 address");
   c.udp.port = static_cast<int>(u.integer("port", 10110, 1, 65535));
-  if (!c.gpsd.enabled && !c.udp.enabled) root.error("gpsd", "no input: enable gpsd or nmea_udp");
+  c.udp.interface = u.string("interface", "0.0.0.0");
+  in_addr ifa{};
+  if (inet_pton(AF_INET, c.udp.interface.c_str(), &ifa) != 1) {
+    u.error("interface", "'" + c.udp.interface + "' is not an IPv4 address");
+  } else if (u.has("interface") && (ntohl(a.s_addr) >> 28) != 0xe) {
+    u.error("interface", "only with a multicast group as nmea_udp.address (224.0.0.0 to 239.255.255.255)");
+  }
+  const auto backoff = [](config::Section& x, double& min_s, double& max_s) {
+    min_s = x.number("reconnect_min_s", 0.5, Range::closed(0.01, 60), "s");
+    max_s = x.number("reconnect_max_s", 8, Range::closed(0.01, 600), "s");
+    if (max_s < min_s) x.error("reconnect_max_s", "must be >= reconnect_min_s");
+  };
+  auto se = root.section("nmea_serial");
+  c.serial.enabled = se.boolean("enabled", root.has("nmea_serial"));
+  c.serial.device = c.serial.enabled ? se.required_string("device") : se.string("device", "");
+  if (c.serial.enabled && se.has("device") && c.serial.device.empty()) se.error("device", "must not be empty");
+  c.serial.baud = static_cast<int>(se.integer("baud", 4800, 1, 4000000));
+  if (!serial_baud_supported(c.serial.baud)) {
+    se.error("baud", std::to_string(c.serial.baud) +
+                         " is not a standard rate (4800, 9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600)");
+  }
+  backoff(se, c.serial.reconnect_min_s, c.serial.reconnect_max_s);
+  auto tc = root.section("nmea_tcp");
+  c.tcp.enabled = tc.boolean("enabled", root.has("nmea_tcp"));
+  c.tcp.host = c.tcp.enabled ? tc.required_string("host") : tc.string("host", "");
+  if (c.tcp.enabled && tc.has("host") && c.tcp.host.empty()) tc.error("host", "must not be empty");
+  c.tcp.port = static_cast<int>(tc.integer("port", 10110, 1, 65535));
+  backoff(tc, c.tcp.reconnect_min_s, c.tcp.reconnect_max_s);
+  if (!c.gpsd.enabled && !c.udp.enabled && !c.serial.enabled && !c.tcp.enabled) {
+    root.error("gpsd", "no input: enable gpsd, nmea_udp, nmea_serial or nmea_tcp");
+  }
 
   auto q = root.section("quantities");
   const auto rule = [&](Quantity which, std::vector<std::string> sources, double age, bool signed_value) {

@@ -23,8 +23,24 @@ struct GpsdSettings {
 
 struct UdpSettings {
   bool enabled = false;
-  std::string address = "0.0.0.0";  // IPv4 address to bind
+  std::string address = "0.0.0.0";  // IPv4 address to bind, or an IPv4 multicast group to join
   int port = 10110;
+  std::string interface = "0.0.0.0";  // multicast: the interface's address to join on (0.0.0.0: the kernel's choice)
+};
+
+// A byte stream of NMEA lines: a serial device (RS-232/422 through a UART or USB adapter) or
+// a TCP server the bridge connects to (a multiplexer, a Moxa-style device server).
+struct SerialSettings {
+  bool enabled = false;
+  std::string device;  // e.g. /dev/ttyUSB0
+  int baud = 4800;     // IEC 61162-1: 4800; IEC 61162-2 (and gyros, AIS): 38400
+  double reconnect_min_s = 0.5, reconnect_max_s = 8.0;
+};
+struct TcpSettings {
+  bool enabled = false;
+  std::string host;
+  int port = 10110;
+  double reconnect_min_s = 0.5, reconnect_max_s = 8.0;
 };
 
 struct SensorBridgeConfig {
@@ -39,6 +55,8 @@ struct SensorBridgeConfig {
   std::optional<GeoPoint> origin;  // absent: the first good fix
   GpsdSettings gpsd;
   UdpSettings udp;
+  SerialSettings serial;
+  TcpSettings tcp;
   std::array<QuantityRule, kQuantityCount> quantities;
   double target_timeout_s = 360.0;  // unheard this long: disposed
   std::optional<std::uint32_t> own_mmsi;
@@ -50,6 +68,9 @@ struct SensorBridgeConfig {
   double track_arrival_radius_m = 500.0;                 // kYaml: the next leg within this of a waypoint
   double track_period_s = 2.0;                           // republished this often (and on change)
 };
+
+// The serial rates the bridge can set (termios B4800 .. B921600).
+bool serial_baud_supported(int baud);
 
 // Reads and validates a sensor-bridge file; throws config::ConfigError with every problem.
 SensorBridgeConfig load_sensor_bridge_config(const std::string& path);

@@ -8,6 +8,7 @@
 #include <poll.h>
 #include <spdlog/spdlog.h>
 #include <sys/socket.h>
+#include <termios.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -266,11 +267,26 @@ void GpsdClient::run() {
 UdpInput::UdpInput(const UdpSettings& settings, InputQueue& queue) : queue_(queue) {
   fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   if (fd_ < 0) throw std::runtime_error(std::string("nmea_udp: socket: ") + std::strerror(errno));
-  // No SO_REUSEADDR: a second process on the port is an error at start, not a silent split.
   sockaddr_in addr{};
   addr.sin_family = AF_INET;
   addr.sin_port = htons(static_cast<std::uint16_t>(settings.port));
   ::inet_pton(AF_INET, settings.address.c_str(), &addr.sin_addr);
+  // Unicast: no SO_REUSEADDR, a second process on the port is an error at start, not a silent
+  // split. A multicast group (IEC 61162-450) is shared by every listener of the network: the
+  // socket is bound to the group and port with SO_REUSEADDR and joins the group.
+  if ((ntohl(addr.sin_addr.s_addr) >> 28) == 0xe) {
+    const int one = 1;
+    ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+    ip_mreq m{};
+    m.imr_multiaddr = addr.sin_addr;
+    ::inet_pton(AF_INET, settings.interface.c_str(), &m.imr_interface);
+    if (::setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &m, sizeof m) != 0) {
+      const std::string error = std::strerror(errno);
+      ::close(fd_);
+      throw std::runtime_error("nmea_udp: cannot join multicast group " + settings.address + " on interface " +
+                               settings.interface + ": " + error);
+    }
+  }
   if (::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
     const std::string error = std::strerror(errno);
     ::close(fd_);
@@ -301,6 +317,183 @@ void UdpInput::run() {
     const auto d = nmea::split_datagram(std::string_view(buf.data(), static_cast<std::size_t>(n)));
     if (d.iec_61162_450) ++datagrams_450_;
     for (const std::string& line : d.lines) queue_.push(Input{Source::kUdp, now, LineInput{line}});
+  }
+}
+
+namespace {
+
+speed_t termios_speed(int baud) {
+  switch (baud) {
+    case 4800: return B4800;
+    case 9600: return B9600;
+    case 19200: return B19200;
+    case 38400: return B38400;
+    case 57600: return B57600;
+    case 115200: return B115200;
+    case 230400: return B230400;
+    case 460800: return B460800;
+    default: return B921600;  // the config admits only the rates above
+  }
+}
+
+// A TCP connection to host:port within `limit_s` (non-blocking connect, looking at `stop`).
+int connect_tcp(const std::string& host, int port, const std::atomic<bool>& stop, double limit_s, std::string& error) {
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_STREAM;
+  addrinfo* list = nullptr;
+  if (const int rc = ::getaddrinfo(host.c_str(), std::to_string(port).c_str(), &hints, &list); rc != 0) {
+    error = std::string("cannot resolve: ") + gai_strerror(rc);
+    return -1;
+  }
+  int fd = -1;
+  for (addrinfo* a = list; a != nullptr && fd < 0 && !stop; a = a->ai_next) {
+    fd = ::socket(a->ai_family, a->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC, a->ai_protocol);
+    if (fd < 0) continue;
+    if (::connect(fd, a->ai_addr, a->ai_addrlen) != 0 && errno != EINPROGRESS) {
+      error = std::strerror(errno);
+      ::close(fd), fd = -1;
+      continue;
+    }
+    bool done = false;
+    for (double waited = 0; !done && !stop && waited < limit_s; waited += 0.2) {
+      pollfd p{fd, POLLOUT, 0};
+      done = ::poll(&p, 1, 200) > 0;
+    }
+    int so_error = done ? 0 : ETIMEDOUT;
+    socklen_t len = sizeof so_error;
+    if (done) ::getsockopt(fd, SOL_SOCKET, SO_ERROR, &so_error, &len);
+    if (so_error != 0) {
+      error = std::strerror(so_error);
+      ::close(fd), fd = -1;
+    }
+  }
+  ::freeaddrinfo(list);
+  return fd;
+}
+
+}  // namespace
+
+StreamInput::StreamInput(const SerialSettings& serial, InputQueue& queue)
+    : source_(Source::kSerial),
+      name_("serial " + serial.device),
+      serial_(serial),
+      reconnect_min_s_(serial.reconnect_min_s),
+      reconnect_max_s_(serial.reconnect_max_s),
+      queue_(queue) {
+  thread_ = std::thread([this] { run(); });
+}
+
+StreamInput::StreamInput(const TcpSettings& tcp, InputQueue& queue)
+    : source_(Source::kTcp),
+      name_("tcp " + tcp.host + ":" + std::to_string(tcp.port)),
+      tcp_(tcp),
+      reconnect_min_s_(tcp.reconnect_min_s),
+      reconnect_max_s_(tcp.reconnect_max_s),
+      queue_(queue) {
+  thread_ = std::thread([this] { run(); });
+}
+
+StreamInput::~StreamInput() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  thread_.join();
+}
+
+bool StreamInput::wait_or_stop(double seconds) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return cv_.wait_for(lock, std::chrono::duration<double>(seconds), [this] { return stop_.load(); });
+}
+
+int StreamInput::open_stream(std::string& error) {
+  if (source_ == Source::kTcp) return connect_tcp(tcp_.host, tcp_.port, stop_, 5.0, error);
+  const int fd = ::open(serial_.device.c_str(), O_RDONLY | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    error = std::strerror(errno);
+    return -1;
+  }
+  termios t{};
+  if (::tcgetattr(fd, &t) != 0) {
+    error = std::string("not a serial device (tcgetattr: ") + std::strerror(errno) + ")";
+    ::close(fd);
+    return -1;
+  }
+  ::cfmakeraw(&t);  // 8 data bits, no parity, no echo, no line editing
+  t.c_cflag |= CLOCAL | CREAD;
+  t.c_cflag &= ~(CSTOPB | CRTSCTS);
+  ::cfsetispeed(&t, termios_speed(serial_.baud));
+  ::cfsetospeed(&t, termios_speed(serial_.baud));
+  if (::tcsetattr(fd, TCSANOW, &t) != 0) {
+    error = std::string("cannot set ") + std::to_string(serial_.baud) + " 8N1: " + std::strerror(errno);
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+void StreamInput::run() {
+  constexpr std::size_t kMaxLine = 4096;
+  double backoff = reconnect_min_s_;
+  std::string last_error;
+  while (!stop_) {
+    std::string error;
+    const int fd = open_stream(error);
+    if (stop_) {
+      if (fd >= 0) ::close(fd);
+      break;
+    }
+    if (fd < 0) {
+      if (error != last_error)
+        spdlog::warn("cannot open {}: {}; retrying every {}..{} s", name_, error, reconnect_min_s_, reconnect_max_s_);
+      last_error = error;
+      if (wait_or_stop(backoff)) break;
+      backoff = std::min(backoff * 2.0, reconnect_max_s_);
+      continue;
+    }
+    connected_ = true;
+    ++connects_;
+    last_error.clear();
+    spdlog::info("reading NMEA from {}", name_);
+    bool good = false;
+    std::string reason = source_ == Source::kTcp ? "the peer closed the connection" : "end of the device";
+    std::string line;
+    char buf[4096];
+    while (!stop_) {
+      pollfd p{fd, POLLIN, 0};
+      const int r = ::poll(&p, 1, 200);
+      if (r == 0) continue;
+      if (r < 0 && errno == EINTR) continue;
+      const ssize_t n = r > 0 ? ::read(fd, buf, sizeof buf) : -1;
+      if (n < 0 && (errno == EAGAIN || errno == EINTR)) continue;
+      if (n <= 0) {
+        if (n < 0) reason = std::strerror(errno);
+        break;
+      }
+      good = true;
+      bytes_ += static_cast<std::uint64_t>(n);
+      const std::int64_t now = monotonic_ns();
+      for (ssize_t i = 0; i < n; ++i) {
+        const char c = buf[i];
+        if (c == '\n' || line.size() >= kMaxLine) {
+          if (!line.empty() && line.back() == '\r') line.pop_back();
+          if (!line.empty()) queue_.push(Input{source_, now, LineInput{line}});
+          line.clear();
+          if (c == '\n') continue;
+        }
+        line += c;
+      }
+    }
+    ::close(fd);
+    connected_ = false;
+    if (stop_) break;
+    ++losses_;
+    spdlog::warn("{} lost ({}); reopening", name_, reason);
+    if (good) backoff = reconnect_min_s_;
+    if (wait_or_stop(backoff)) break;
+    backoff = std::min(backoff * 2.0, reconnect_max_s_);
   }
 }
 

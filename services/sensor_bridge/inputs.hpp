@@ -110,4 +110,40 @@ class UdpInput {
   std::thread thread_;
 };
 
+// A thread reading NMEA lines from a byte stream: a serial device (raw 8N1 at the configured
+// rate) or a TCP server it connects to. It reopens the device or reconnects with back-off
+// (reconnect_min_s doubling up to reconnect_max_s) when the stream ends or fails, and never
+// blocks the loop. A line longer than 4096 bytes without a line end is cut there and passed on,
+// to be rejected as too long by the framing.
+class StreamInput {
+ public:
+  StreamInput(const SerialSettings& serial, InputQueue& queue);
+  StreamInput(const TcpSettings& tcp, InputQueue& queue);
+  ~StreamInput();
+  StreamInput(const StreamInput&) = delete;
+  StreamInput& operator=(const StreamInput&) = delete;
+  bool connected() const { return connected_.load(); }
+  std::uint64_t connects() const { return connects_.load(); }
+  std::uint64_t losses() const { return losses_.load(); }
+  std::uint64_t bytes() const { return bytes_.load(); }
+  Source source() const { return source_; }
+  const std::string& name() const { return name_; }  // "serial /dev/ttyUSB0", "tcp 10.0.0.5:10110"
+
+ private:
+  int open_stream(std::string& error);  // the fd, or -1 with `error` set
+  void run();
+  bool wait_or_stop(double seconds);
+  Source source_;
+  std::string name_;
+  SerialSettings serial_;
+  TcpSettings tcp_;
+  double reconnect_min_s_, reconnect_max_s_;
+  InputQueue& queue_;
+  std::atomic<bool> stop_{false}, connected_{false};
+  std::atomic<std::uint64_t> connects_{0}, losses_{0}, bytes_{0};
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::thread thread_;
+};
+
 }  // namespace shipauto::sensor_bridge

@@ -59,13 +59,27 @@ SensorBridgeNode::SensorBridgeNode(const SensorBridgeConfig& config, runtime::Ru
   }
   if (config_.udp.enabled) {
     udp_ = std::make_unique<UdpInput>(config_.udp, queue_);
-    spdlog::info("NMEA UDP input on {}:{}", config_.udp.address, udp_->port());
+    spdlog::info("NMEA UDP input on {}:{}{}", config_.udp.address, udp_->port(),
+                 config_.udp.interface != "0.0.0.0" ? " (multicast, interface " + config_.udp.interface + ")" : "");
   }
+  if (config_.serial.enabled) streams_.push_back(std::make_unique<StreamInput>(config_.serial, queue_));
+  if (config_.tcp.enabled) streams_.push_back(std::make_unique<StreamInput>(config_.tcp, queue_));
   if (config_.gpsd.enabled) gpsd_ = std::make_unique<GpsdClient>(config_.gpsd, queue_);
+  const bool enabled[kSourceCount] = {config_.gpsd.enabled, config_.udp.enabled, config_.serial.enabled,
+                                      config_.tcp.enabled};
+  for (int i = 0; i < kQuantityCount; ++i) {
+    for (Source s : config_.quantities[i].sources) {
+      if (!enabled[static_cast<int>(s)]) {
+        spdlog::warn("quantities.{}.sources names {}, which is not enabled: that source never gives a value",
+                     quantity_name(static_cast<Quantity>(i)), source_name(s));
+      }
+    }
+  }
 }
 
 SensorBridgeNode::~SensorBridgeNode() {
   gpsd_.reset();
+  streams_.clear();
   udp_.reset();
 }
 
@@ -250,7 +264,9 @@ void SensorBridgeNode::on_line(const std::string& line, Source source, std::int6
 }
 
 void SensorBridgeNode::on_message(const nmea::Message& m, Source source, std::int64_t now) {
-  const bool udp = source == Source::kUdp;
+  const bool direct = source != Source::kGpsd;  // UDP, serial, TCP: the bridge decodes everything itself
+  const char* from = source_name(source);
+  const int si = static_cast<int>(source);
   if (const auto* v = std::get_if<nmea::Hdt>(&m)) {
     fusion_.update(Quantity::kHeading, source, v->heading_deg, 0, now);
   } else if (const auto* v = std::get_if<nmea::Ths>(&m)) {
@@ -264,12 +280,14 @@ void SensorBridgeNode::on_message(const nmea::Message& m, Source source, std::in
     fusion_.update(Quantity::kHeel, source, v->roll_deg, 0, now);
     fusion_.update(Quantity::kPitch, source, v->pitch_deg, 0, now);
   } else if (const auto* v = std::get_if<nmea::Rmc>(&m)) {
-    if (!udp) return;  // from gpsd the fix comes as TPV
-    const auto t = udp_day_.unwrap(v->utc_s, v->date_ddmmyy);
-    if (!t)
-      return reject("out_of_range", fmt::format("UDP RMC time {} s / date {}", v->utc_s, v->date_ddmmyy.value_or(0)));
-    if (!udp_time_.accept(*t)) {
-      reject("time_step_back", fmt::format("UDP RMC time {} is earlier than the last fix's", utc_text(*t)));
+    if (!direct) return;  // from gpsd the fix comes as TPV
+    const auto t = fix_day_[si].unwrap(v->utc_s, v->date_ddmmyy);
+    if (!t) {
+      return reject("out_of_range",
+                    fmt::format("{} RMC time {} s / date {}", from, v->utc_s, v->date_ddmmyy.value_or(0)));
+    }
+    if (!fix_time_[si].accept(*t)) {
+      reject("time_step_back", fmt::format("{} RMC time {} is earlier than the last fix's", from, utc_text(*t)));
       return;
     }
     if (!ensure_plane(v->lat_deg, v->lon_deg)) return;
@@ -278,25 +296,25 @@ void SensorBridgeNode::on_message(const nmea::Message& m, Source source, std::in
     fusion_.update(Quantity::kSpeed, source, v->sog_kn * kKnot, 0, now);
     if (v->cog_deg) fusion_.update(Quantity::kCourse, source, *v->cog_deg, 0, now);
   } else if (const auto* v = std::get_if<nmea::Gga>(&m)) {
-    if (!udp) return;
-    const auto t = udp_day_.unwrap(v->utc_s);
-    if (!t) return reject("out_of_range", fmt::format("UDP GGA time of day {} s", v->utc_s));
-    if (!udp_time_.accept(*t)) {
-      reject("time_step_back", fmt::format("UDP GGA time of day {} s is earlier than the last fix's", v->utc_s));
+    if (!direct) return;
+    const auto t = fix_day_[si].unwrap(v->utc_s);
+    if (!t) return reject("out_of_range", fmt::format("{} GGA time of day {} s", from, v->utc_s));
+    if (!fix_time_[si].accept(*t)) {
+      reject("time_step_back", fmt::format("{} GGA time of day {} s is earlier than the last fix's", from, v->utc_s));
       return;
     }
     if (!ensure_plane(v->lat_deg, v->lon_deg)) return;
     const PlanePoint p = plane_->to_plane(GeoPoint{v->lat_deg, v->lon_deg});
     fusion_.update(Quantity::kPosition, source, p.x_m, p.y_m, now);
   } else if (const auto* v = std::get_if<nmea::Vtg>(&m)) {
-    if (!udp) return;
+    if (!direct) return;
     fusion_.update(Quantity::kSpeed, source, v->sog_kn * kKnot, 0, now);
     if (v->cog_true_deg) fusion_.update(Quantity::kCourse, source, *v->cog_true_deg, 0, now);
   } else if (const auto* v = std::get_if<nmea::Vdm>(&m)) {
     // From gpsd only !xxVDO matters here (it names own ship; gpsd's AIS report has no own flag);
     // gpsd's JSON AIS reports carry the targets. On UDP, shipauto decodes AIS itself.
-    if (!udp && !v->own_ship) return;
-    auto whole = (udp ? udp_ais_ : gpsd_vdo_).add(*v);
+    if (!direct && !v->own_ship) return;
+    auto whole = assemblers_[si].add(*v);
     if (!whole) {
       reject(whole.problem());
       return;
@@ -449,17 +467,28 @@ void SensorBridgeNode::on_tick() {
 }
 
 std::string SensorBridgeNode::status() const {
-  long long gpsd_n = 0, udp_n = 0;
-  for (const auto& [k, n] : sentences_) (k.rfind("gpsd:", 0) == 0 ? gpsd_n : udp_n) += n;
+  long long gpsd_n = 0, udp_n = 0, serial_n = 0, tcp_n = 0;
+  for (const auto& [k, n] : sentences_) {
+    (k.rfind("gpsd:", 0) == 0     ? gpsd_n
+     : k.rfind("serial:", 0) == 0 ? serial_n
+     : k.rfind("tcp:", 0) == 0    ? tcp_n
+                                  : udp_n) += n;
+  }
   std::string out;
   if (gpsd_) {
     out += fmt::format("gpsd {} ({} connects, {} lost) | ", gpsd_->connected() ? "connected" : "DISCONNECTED",
                        gpsd_connects_, gpsd_disconnects_);
   }
   if (udp_) out += fmt::format("udp {} datagrams ({} IEC 61162-450) | ", udp_->datagrams(), udp_->datagrams_450());
-  out += fmt::format(
-      "sentences gpsd {} udp {} | reports tpv {} ais {} (own {}) | own ship published {} (with NaN {}) withheld {}",
-      gpsd_n, udp_n, tpv_, ais_, own_ais_, own_published_, own_partial_, own_withheld_);
+  for (const auto& st : streams_) {
+    out += fmt::format("{} {} ({} opened, {} lost, {} bytes) | ", st->name(), st->connected() ? "open" : "CLOSED",
+                       st->connects(), st->losses(), st->bytes());
+  }
+  out += fmt::format("sentences gpsd {} udp {}", gpsd_n, udp_n);
+  if (config_.serial.enabled) out += fmt::format(" serial {}", serial_n);
+  if (config_.tcp.enabled) out += fmt::format(" tcp {}", tcp_n);
+  out += fmt::format(" | reports tpv {} ais {} (own {}) | own ship published {} (with NaN {}) withheld {}", tpv_, ais_,
+                     own_ais_, own_published_, own_partial_, own_withheld_);
   out += fmt::format(" | targets {} (published {}, incomplete {}, disposed {}; info {})", targets_.targets().size(),
                      targets_published_, targets_incomplete_, targets_disposed_, infos_published_);
   if (config_.track_source != SensorBridgeConfig::TrackSource::kNone) {

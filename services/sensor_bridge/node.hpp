@@ -1,10 +1,12 @@
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/dds/participant.hpp"
 #include "common/dds/writer.hpp"
@@ -63,9 +65,12 @@ class SensorBridgeNode : public runtime::ServiceNode {
   std::optional<LocalPlane> plane_;
   OwnShipFusion fusion_;
   TargetTable targets_;
-  nmea::ais::Assembler udp_ais_, gpsd_vdo_;
-  MonotonicTime gpsd_time_{0}, udp_time_{0};
-  TimeOfDay udp_day_;  // the UDP fix's time of day across midnight
+  // Per source: AIS fragments (gpsd: own ship's VDO only), the direct inputs' RMC/GGA time
+  // guard and their time of day across midnight.
+  std::array<nmea::ais::Assembler, kSourceCount> assemblers_;
+  MonotonicTime gpsd_time_{0};
+  std::array<MonotonicTime, kSourceCount> fix_time_;
+  std::array<TimeOfDay, kSourceCount> fix_day_;
   RouteTracker route_;
   std::optional<WaypointRoute> yaml_route_;
   std::optional<Leg> last_leg_;
@@ -86,6 +91,7 @@ class SensorBridgeNode : public runtime::ServiceNode {
 
   // Last: the threads push into queue_ and are joined first on destruction.
   std::unique_ptr<UdpInput> udp_;
+  std::vector<std::unique_ptr<StreamInput>> streams_;  // serial, tcp
   std::unique_ptr<GpsdClient> gpsd_;
 };
 

@@ -198,6 +198,9 @@ class Files {
     write_bytes(dir_ / "bridge_bad_quantities.yaml",
                 "own_ship: {draft_m: 4, require: [position, pitch, wind]}\n"
                 "quantities:\n  position: {negate: [gpsd]}\n  heel: {sources: [gpsd], negate: [udp]}\n");
+    write_bytes(dir_ / "bridge_bad_streams.yaml",
+                "own_ship: {draft_m: 4}\nnmea_serial: {baud: 12345}\nnmea_tcp: {port: 0, reconnect_min_s: 5, "
+                "reconnect_max_s: 1}\nnmea_udp: {address: 127.0.0.1, interface: 10.0.0.1}\n");
     write_bytes(dir_ / "bridge_one_waypoint.yaml",
                 "own_ship: {draft_m: 4}\n"
                 "programmed_track:\n  source: yaml\n  waypoints:\n    - {lat_deg: 54, lon_deg: 10}\n");
@@ -819,6 +822,13 @@ std::vector<Case> cases() {
                {"own_ship.require: unknown quantity 'pitch'", "unknown quantity 'wind'",
                 "quantities.position.negate: only heel, pitch and rate_of_turn can be negated",
                 "quantities.heel.negate: source 'udp' is not one of this quantity's sources"}});
+  c.push_back({"SensorBridgeBadStreams",
+               {"shipauto-sensor-bridge", "--validate-config", "--config", "$T/bridge_bad_streams.yaml"},
+               {"$T/bridge_bad_streams.yaml:2:14: nmea_serial.device: required string missing",
+                "nmea_serial.baud: 12345 is not a standard rate", "nmea_tcp.host: required string missing",
+                "nmea_tcp.port: must be an integer in [1, 65535], got 0",
+                "nmea_tcp.reconnect_max_s: must be >= reconnect_min_s",
+                "nmea_udp.interface: only with a multicast group as nmea_udp.address"}});
   c.push_back({"SensorBridgeOneWaypoint",
                {"shipauto-sensor-bridge", "--config", "$T/bridge_one_waypoint.yaml"},
                {"programmed_track.waypoints: a route needs at least two waypoints"}});

@@ -4,11 +4,13 @@
 // expected value comes from the sentences themselves: positions are projected with Vincenty's
 // inverse on WGS-84 (tests/support/geodesic_oracle), not with the bridge's plane. The tests
 // wait on conditions (samples received, status lines logged), never for a fixed time.
+#include <arpa/inet.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <signal.h>
+#include <stdlib.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,6 +18,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -307,7 +310,7 @@ class SensorBridge : public ::testing::Test {
       << "origin: {lat_deg: " << kOriginLat << ", lon_deg: " << kOriginLon << "}\n"
       << "gpsd: {enabled: " << (gpsd ? "true" : "false") << ", port: " << gpsd_port_
       << ", reconnect_min_s: 0.1, reconnect_max_s: 0.5}\n"
-      << "nmea_udp: {address: 127.0.0.1, port: " << udp_port_ << "}\n"
+      << "nmea_udp: {address: " << udp_address_ << ", port: " << udp_port_ << udp_extra_ << "}\n"
       << "targets: {timeout_s: 3, missing_rate_of_turn: straight}\n"
       << extra;
     write_file(dir_ + "/bridge.yaml", c.str());
@@ -386,6 +389,7 @@ class SensorBridge : public ::testing::Test {
   }
 
   std::string dir_;
+  std::string udp_address_ = "127.0.0.1", udp_extra_;  // set before start() for another UDP input
   int gpsd_port_ = 0, udp_port_ = 0;
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::Reader<OwnShipStatePubSubType>> own_reader_;
@@ -658,6 +662,130 @@ TEST_F(SensorBridge, AMissingHeelIsNamedByTheStabilityMonitor) {
   EXPECT_NE(monitor.log().find("dropped sample: OwnShipState.heel_deg not finite"), std::string::npos) << monitor.log();
   std::cout << "StabilityStatus reason: " << reason << std::endl;
   EXPECT_EQ(monitor.terminate(30s), std::optional<int>(0)) << monitor.log();
+}
+
+// The direct stream inputs: the gyro's HDT and a motion sensor's XDR roll (set up positive to
+// port, so negated) on a serial device (a pseudo-terminal here, set to 38400 8N1 by the
+// bridge), the GNSS RMC from a TCP server the bridge connects to; the TCP server closes the
+// connection and the bridge connects again.
+TEST_F(SensorBridge, SerialAndTcpInputsFeedTheirQuantitiesAndReconnect) {
+  const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
+  ASSERT_GE(master, 0) << std::strerror(errno);
+  ASSERT_EQ(::grantpt(master), 0);
+  ASSERT_EQ(::unlockpt(master), 0);
+  const std::string pts = ::ptsname(master);
+  ::fcntl(master, F_SETFL, O_NONBLOCK);
+  const int server = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(server, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  ASSERT_EQ(::listen(server, 4), 0);
+  socklen_t len = sizeof a;
+  ::getsockname(server, reinterpret_cast<sockaddr*>(&a), &len);
+  const int tcp_port = ntohs(a.sin_port);
+  start(89, false, "info", 0,
+        "nmea_serial: {device: " + pts + ", baud: 38400, reconnect_min_s: 0.1, reconnect_max_s: 0.5}\n" +
+            "nmea_tcp: {host: 127.0.0.1, port: " + std::to_string(tcp_port) +
+            ", reconnect_min_s: 0.1, reconnect_max_s: 0.5}\n"
+            "quantities:\n  position: {sources: [tcp]}\n  course: {sources: [tcp]}\n  speed: {sources: [tcp]}\n"
+            "  heading: {sources: [serial]}\n  rate_of_turn: {sources: []}\n"
+            "  heel: {sources: [serial], negate: [serial]}\n  pitch: {sources: [serial]}\n");
+  int client = -1, accepted = 0, t = 0;
+  const auto feed = [&] {  // one second of each sensor per call: never waits
+    if (client < 0) {
+      client = ::accept4(server, nullptr, nullptr, SOCK_CLOEXEC);
+      if (client >= 0) ++accepted;
+    }
+    char hms[16];
+    std::snprintf(hms, sizeof hms, "12%02d%02d.00", (t / 60) % 60, t % 60);
+    ++t;
+    const std::string rmc = nmea::encode_sentence(
+        "GPRMC", {hms, "A", "5400.0000", "N", "01000.0000", "E", "10.0", "45.0", "201226", "", "", "A"});
+    if (client >= 0) (void)::send(client, rmc.data(), rmc.size(), MSG_NOSIGNAL);
+    const std::string serial = nmea::encode_sentence("HEHDT", {"123.4", "T"}) +
+                               nmea::encode_sentence("IIXDR", {"A", "3.0", "D", "ROLL", "A", "-1.5", "D", "PITCH"});
+    (void)::write(master, serial.data(), serial.size());
+  };
+  const auto quality_ok = [&] {
+    for (const auto& q : qualities_) {
+      if (q.state_published() && q.position().source() == "tcp" && q.heading().source() == "serial" &&
+          q.heel().source() == "serial" && q.heel().status() == VALUE_VALID &&
+          q.rate_of_turn().status() == VALUE_NOT_USED)
+        return true;
+    }
+    return false;
+  };
+  ASSERT_TRUE(eventually([&] {
+    feed();
+    poll();
+    return !own_.empty() && quality_ok();
+  })) << bridge_->log();
+  const OwnShipState s = own_.back();
+  EXPECT_DOUBLE_EQ(s.heading_deg(), 123.4);
+  EXPECT_DOUBLE_EQ(s.heel_deg(), -3.0);  // positive to port on that sensor: negated
+  EXPECT_NEAR(s.x_m(), 0.0, 1e-6);
+  EXPECT_NEAR(s.speed_mps(), 10.0 * kKnot, 1e-9);
+  EXPECT_TRUE(std::isnan(s.rate_of_turn_dps()));  // not used: NaN, never 0
+  bool pitch = false;
+  for (const auto& q : qualities_) pitch = pitch || q.pitch_deg() == -1.5;
+  EXPECT_TRUE(pitch);
+  EXPECT_NE(bridge_->log().find("reading NMEA from serial " + pts), std::string::npos) << bridge_->log();
+
+  // The TCP server drops the connection: the bridge says so and connects again.
+  ::close(client);
+  client = -1;
+  ASSERT_TRUE(eventually([&] {
+    feed();
+    return accepted >= 2 && occurrences(bridge_->log(), "reading NMEA from tcp 127.0.0.1:") >= 2;
+  })) << bridge_->log();
+  EXPECT_NE(bridge_->log().find("tcp 127.0.0.1:" + std::to_string(tcp_port) + " lost (the peer closed the connection)"),
+            std::string::npos)
+      << bridge_->log();
+  ASSERT_TRUE(eventually([&] {
+    feed();
+    return bridge_->log().find("tcp 127.0.0.1:" + std::to_string(tcp_port) + " open (2 opened, 1 lost") !=
+           std::string::npos;
+  })) << bridge_->log();
+  if (client >= 0) ::close(client);
+  ::close(server);
+  ::close(master);
+}
+
+// IEC 61162-450: the UDP input joins a multicast group (on the loopback interface here, the
+// datagrams sent with TTL 0 so they never leave this computer) and reads the UdPbC datagrams
+// of the gyro sent to the group.
+TEST_F(SensorBridge, JoinsAnIec61162_450MulticastGroup) {
+  udp_address_ = "239.192.0.64";
+  udp_extra_ = ", interface: 127.0.0.1";
+  start(79, false);  // heading: udp first (the default); no fix is sent, the quality goes out anyway
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  const unsigned char ttl = 0;
+  ::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof ttl);
+  in_addr lo{};
+  lo.s_addr = htonl(INADDR_LOOPBACK);
+  ::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_IF, &lo, sizeof lo);
+  sockaddr_in group{};
+  group.sin_family = AF_INET;
+  group.sin_port = htons(static_cast<std::uint16_t>(udp_port_));
+  ::inet_pton(AF_INET, "239.192.0.64", &group.sin_addr);
+  const std::string datagram = std::string(nmea::kUdPbCHeader) + nmea::encode_tag_block({{'s', "HE0001"}, {'n', "1"}}) +
+                               nmea::encode_sentence("HEHDT", {"211.5", "T"});
+  ASSERT_TRUE(eventually([&] {
+    ::sendto(fd, datagram.data(), datagram.size(), 0, reinterpret_cast<sockaddr*>(&group), sizeof group);
+    poll();
+    for (const auto& q : qualities_)
+      if (q.heading().status() == VALUE_VALID && q.heading().source() == "udp") return true;
+    return false;
+  })) << bridge_->log();
+  ::close(fd);
+  EXPECT_NE(bridge_->log().find("NMEA UDP input on 239.192.0.64:" + std::to_string(udp_port_) +
+                                " (multicast, interface 127.0.0.1)"),
+            std::string::npos)
+      << bridge_->log();
+  EXPECT_TRUE(eventually([&] {  // counted as IEC 61162-450 datagrams in the status line
+    return std::regex_search(bridge_->log(), std::regex("udp [1-9][0-9]* datagrams \\([1-9][0-9]* IEC 61162-450\\)"));
+  })) << bridge_->log();
 }
 
 TEST_F(SensorBridge, ReconnectsAfterGpsdIsKilledAndRestarted) {

@@ -18,7 +18,21 @@ const char* quantity_name(Quantity q) {
   return "?";
 }
 
-const char* source_name(Source s) { return s == Source::kGpsd ? "gpsd" : "udp"; }
+const char* source_name(Source s) {
+  switch (s) {
+    case Source::kGpsd: return "gpsd";
+    case Source::kUdp: return "udp";
+    case Source::kSerial: return "serial";
+    case Source::kTcp: return "tcp";
+  }
+  return "?";
+}
+
+std::optional<Source> source_from_name(const std::string& name) {
+  for (Source s : {Source::kGpsd, Source::kUdp, Source::kSerial, Source::kTcp})
+    if (name == source_name(s)) return s;
+  return std::nullopt;
+}
 
 const char* status_name(Status s) {
   switch (s) {

@@ -14,10 +14,13 @@ enum class Quantity { kPosition, kCourse, kSpeed, kHeading, kRateOfTurn, kHeel, 
 inline constexpr int kQuantityCount = 7;
 const char* quantity_name(Quantity q);
 
-// Where a value came from: gpsd (TPV, or a sentence gpsd passed on) or the direct UDP input.
-enum class Source { kGpsd, kUdp };
-inline constexpr int kSourceCount = 2;
+// Where a value came from: gpsd (TPV, or a sentence gpsd passed on) or one of the direct
+// NMEA inputs: UDP datagrams, a serial device, a TCP connection.
+enum class Source { kGpsd, kUdp, kSerial, kTcp };
+inline constexpr int kSourceCount = 4;
 const char* source_name(Source s);
+// "gpsd", "udp", "serial", "tcp" -> the source; nullopt for another name.
+std::optional<Source> source_from_name(const std::string& name);
 
 struct QuantityRule {
   std::vector<Source> sources;  // in priority order; empty: the quantity is not used
