@@ -15,11 +15,15 @@ topics:
   programmed_track: {name: ProgrammedTrack, reliability: reliable, durability: transient_local, depth: 1}
   own_ship_state: {name: OwnShipState, reliability: reliable, depth: 1}
   target_track: {name: TargetTrack, reliability: reliable, depth: 1}
+  # From the sensor bridge only (the simulator publishes neither): each own-ship value's
+  # status, source and age; each AIS target's name, call sign, dimensions, heading and ages.
+  own_ship_quality: {name: OwnShipStateQuality, reliability: reliable, depth: 1}
+  target_info: {name: TargetInfo, reliability: reliable, depth: 1}
 web:
   vessel_id: own
   # An input is shown as stale when its latest sample is older than this (s; 0: never by
   # age), or at once when its writer is lost.
-  stale_after_s: {stability: 3, wave: 3, plan: 5, own_ship: 2, track: 0, criteria: 10, targets: 10}
+  stale_after_s: {stability: 3, wave: 3, plan: 5, own_ship: 2, track: 0, criteria: 10, own_ship_quality: 2, targets: 10}
   history_s: 120            # the heel / M_x plot
   history_period_s: 0.5
   max_targets: 64

@@ -45,6 +45,10 @@ WebConfig load_web_config(const std::string& path) {
   c.own_ship_topic = config::parse_topic(topics, "own_ship_state", t);
   t.name = "TargetTrack";
   c.target_topic = config::parse_topic(topics, "target_track", t);
+  t.name = "OwnShipStateQuality";
+  c.own_ship_quality_topic = config::parse_topic(topics, "own_ship_quality", t);
+  t.name = "TargetInfo";
+  c.target_info_topic = config::parse_topic(topics, "target_info", t);
 
   auto w = root.section("web");
   c.display.vessel_id = w.string("vessel_id", "own");

@@ -41,6 +41,9 @@ struct WebConfig {
   config::CommonSettings common;
   config::TopicSettings stability_topic, wave_topic, plan_topic, own_ship_topic, target_topic, track_topic,
       criteria_topic;
+  // Published by the sensor bridge only (not the simulator): each own-ship value's status,
+  // source and age; the AIS identity and static data of each target.
+  config::TopicSettings own_ship_quality_topic, target_info_topic;
   DisplaySettings display;
   StoreLimits store;
   double max_target_age_s = 60;  // targets not heard of for longer are forgotten

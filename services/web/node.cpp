@@ -32,6 +32,21 @@ bool all_finite(const json& j) {
   return true;
 }
 
+// True when no number in `j` is infinite. For the types whose writers mark a value that is
+// not available as NaN (OwnShipState, OwnShipStateQuality, TargetInfo: the sensor bridge's
+// "missing values are never defaulted"), a NaN goes out as JSON null (nlohmann::json dumps
+// every non-finite number as null); an infinity is no such mark, and drops the sample.
+bool no_infinity(const json& j) {
+  if (j.is_number_float()) return !std::isinf(j.get<double>());
+  if (j.is_structured()) {
+    for (const auto& v : j)
+      if (!no_infinity(v)) return false;
+  }
+  return true;
+}
+
+std::string dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
+
 json to_json(const shipauto::StabilityStatus& s) {
   return {{"vessel_id", s.vessel_id()},
           {"stamp_ns", s.stamp_ns()},
@@ -92,6 +107,61 @@ json to_json(const shipauto::OwnShipState& s) {
           {"rate_of_turn_dps", s.rate_of_turn_dps()},
           {"heel_deg", s.heel_deg()},
           {"draft_m", s.draft_m()}};
+}
+
+const char* value_status_name(shipauto::ValueStatus s) {
+  switch (s) {
+    case shipauto::VALUE_VALID: return "VALID";
+    case shipauto::VALUE_STALE: return "STALE";
+    case shipauto::VALUE_MISSING: return "MISSING";
+    case shipauto::VALUE_NOT_USED: return "NOT_USED";
+  }
+  return "UNKNOWN";
+}
+
+json to_json(const shipauto::ValueQuality& q) {
+  return {{"status", value_status_name(q.status())}, {"source", q.source()}, {"age_s", q.age_s()}};
+}
+
+json to_json(const shipauto::OwnShipStateQuality& s) {
+  return {{"vessel_id", s.vessel_id()},
+          {"stamp_ns", s.stamp_ns()},
+          {"state_published", s.state_published()},
+          {"position", to_json(s.position())},
+          {"course", to_json(s.course())},
+          {"speed", to_json(s.speed())},
+          {"heading", to_json(s.heading())},
+          {"rate_of_turn", to_json(s.rate_of_turn())},
+          {"heel", to_json(s.heel())},
+          {"pitch", to_json(s.pitch())},
+          {"pitch_deg", s.pitch_deg()},
+          {"stale", s.stale()}};
+}
+
+json to_json(const shipauto::TargetInfo& s) {
+  return {{"target_id", s.target_id()},
+          {"stamp_ns", s.stamp_ns()},
+          {"mmsi", s.mmsi()},
+          {"ais_class", s.ais_class()},
+          {"message_type", s.message_type()},
+          {"nav_status", s.nav_status()},
+          {"heading_deg", s.heading_deg()},
+          {"rate_of_turn_dps", s.rate_of_turn_dps()},
+          {"position_age_s", s.position_age_s()},
+          {"static_age_s", s.static_age_s()},
+          {"track_published", s.track_published()},
+          {"missing", s.missing()},
+          {"name", s.name()},
+          {"call_sign", s.call_sign()},
+          {"destination", s.destination()},
+          {"ship_type", s.ship_type()},
+          {"to_bow_m", s.to_bow_m()},
+          {"to_stern_m", s.to_stern_m()},
+          {"to_port_m", s.to_port_m()},
+          {"to_starboard_m", s.to_starboard_m()},
+          {"length_m", s.length_m()},
+          {"beam_m", s.beam_m()},
+          {"draught_m", s.draught_m()}};
 }
 
 json to_json(const shipauto::TargetTrack& s) {
@@ -156,10 +226,13 @@ WebNode::WebNode(const WebConfig& config, runtime::RunLoop& loop)
       own_reader_(participant_, config.own_ship_topic, [&loop] { loop.wake(); }),
       target_reader_(participant_, config.target_topic, [&loop] { loop.wake(); }),
       track_reader_(participant_, config.track_topic, [&loop] { loop.wake(); }),
-      criteria_reader_(participant_, config.criteria_topic, [&loop] { loop.wake(); }) {
-  spdlog::info("reading {}, {}, {}, {}, {}, {}, {} for vessel '{}'", config.stability_topic.name,
+      criteria_reader_(participant_, config.criteria_topic, [&loop] { loop.wake(); }),
+      quality_reader_(participant_, config.own_ship_quality_topic, [&loop] { loop.wake(); }),
+      info_reader_(participant_, config.target_info_topic, [&loop] { loop.wake(); }) {
+  spdlog::info("reading {}, {}, {}, {}, {}, {}, {}, {}, {} for vessel '{}'", config.stability_topic.name,
                config.wave_topic.name, config.plan_topic.name, config.own_ship_topic.name, config.target_topic.name,
-               config.track_topic.name, config.criteria_topic.name, config.display.vessel_id);
+               config.track_topic.name, config.criteria_topic.name, config.own_ship_quality_topic.name,
+               config.target_info_topic.name, config.display.vessel_id);
   http_ = std::make_unique<HttpServer>(config.http, config.display, store_);
   spdlog::info("bridge display on {} (GET only; at most {} /events clients)", http_->url(),
                config.http.max_event_clients);
@@ -169,10 +242,10 @@ WebNode::~WebNode() {
   if (http_) http_->stop();
 }
 
-bool WebNode::accept(const std::string& topic, const std::string& json_text) {
+bool WebNode::accept(const std::string& topic, const std::string& json_text, const std::string& reason) {
   if (json_text.empty()) {
-    if (dropped_.count(topic + " with a non-finite number")) {
-      spdlog::warn("dropped a {} sample with a non-finite number ({} dropped in all)", topic, dropped_.total());
+    if (dropped_.count(topic + " " + reason)) {
+      spdlog::warn("dropped a {} sample {} ({} dropped in all)", topic, reason, dropped_.total());
     }
     return false;
   }
@@ -183,9 +256,7 @@ void WebNode::on_wake() {
   const SteadyNs now = steady_now();
   const std::string& vessel = config_.display.vessel_id;
   // Serialises `j`, or "" when a number in it is not finite (the sample is dropped).
-  const auto text = [](const json& j) {
-    return all_finite(j) ? j.dump(-1, ' ', false, json::error_handler_t::replace) : std::string();
-  };
+  const auto text = [](const json& j) { return all_finite(j) ? dump(j) : std::string(); };
   stability_reader_.take([&](const shipauto::StabilityStatus& s, const auto&) {
     if (s.vessel_id() != vessel) return void(++other_vessel_);
     const std::string t = text(to_json(s));
@@ -206,21 +277,69 @@ void WebNode::on_wake() {
     const std::string t = text(to_json(s));
     if (accept("ReturnPlan", t)) store_.put(Role::kPlan, t, now);
   });
+  // NaN marks a value that is not available: null in the JSON (the page shows it so), never
+  // a default nor the last value. Position is always required: without it, no sample.
+  const auto text_nan_as_null = [](const json& j) { return no_infinity(j) ? dump(j) : std::string(); };
   own_reader_.take([&](const shipauto::OwnShipState& s, const auto&) {
     if (s.vessel_id() != vessel) return void(++other_vessel_);
-    const std::string t = text(to_json(s));
-    if (!accept("OwnShipState", t)) return;
+    if (std::isnan(s.x_m()) || std::isnan(s.y_m())) {
+      return void(accept("OwnShipState", "", "without a position (x_m or y_m NaN)"));  // dropped, counted
+    }
+    const std::string t = text_nan_as_null(to_json(s));
+    if (!accept("OwnShipState", t, "with an infinite number")) return;
     store_.put(Role::kOwnShip, t, now);
     own_ = s;
   });
-  target_reader_.take([&](const shipauto::TargetTrack& s, const auto&) {
-    const std::string t = text(to_json(s));
-    if (!accept("TargetTrack", t)) return;
-    if (!store_.put_target(s.target_id(), t, now) && dropped_.count("TargetTrack beyond web.max_targets")) {
-      spdlog::warn("dropped TargetTrack '{}': {} targets shown already (web.max_targets)", s.target_id(),
-                   config_.store.max_targets);
-    }
+  quality_reader_.take([&](const shipauto::OwnShipStateQuality& s, const auto&) {
+    if (s.vessel_id() != vessel) return void(++other_vessel_);
+    const std::string t = text_nan_as_null(to_json(s));
+    if (accept("OwnShipStateQuality", t, "with an infinite number")) store_.put(Role::kOwnShipQuality, t, now);
   });
+  const auto is_disposed = [](const eprosima::fastdds::dds::SampleInfo& info) {
+    return info.instance_state == eprosima::fastdds::dds::NOT_ALIVE_DISPOSED_INSTANCE_STATE;
+  };
+  target_reader_.take(
+      [&](const shipauto::TargetTrack& s, const eprosima::fastdds::dds::SampleInfo& info) {
+        const std::string t = text(to_json(s));
+        if (!accept("TargetTrack", t)) return;
+        if (!store_.put_target(s.target_id(), t, now)) {
+          if (dropped_.count("TargetTrack beyond web.max_targets")) {
+            spdlog::warn("dropped TargetTrack '{}': {} targets shown already (web.max_targets)", s.target_id(),
+                         config_.store.max_targets);
+          }
+          return;
+        }
+        target_handles_[info.instance_handle] = s.target_id();
+      },
+      [&](const eprosima::fastdds::dds::SampleInfo& info) {
+        // A disposed target goes away with its TargetInfo (the bridge disposes both); one
+        // whose writer is gone stays, shown stale.
+        if (!is_disposed(info)) return;
+        const auto it = target_handles_.find(info.instance_handle);
+        if (it == target_handles_.end()) return;
+        if (store_.erase_target(it->second)) spdlog::info("target '{}' disposed: no longer shown", it->second);
+        target_handles_.erase(it);
+      });
+  info_reader_.take(
+      [&](const shipauto::TargetInfo& s, const eprosima::fastdds::dds::SampleInfo& info) {
+        const std::string t = text_nan_as_null(to_json(s));
+        if (!accept("TargetInfo", t, "with an infinite number")) return;
+        if (!store_.put_target_info(s.target_id(), t, now)) {
+          if (dropped_.count("TargetInfo beyond web.max_targets")) {
+            spdlog::warn("dropped TargetInfo '{}': {} target infos kept already (web.max_targets)", s.target_id(),
+                         config_.store.max_targets);
+          }
+          return;
+        }
+        info_handles_[info.instance_handle] = s.target_id();
+      },
+      [&](const eprosima::fastdds::dds::SampleInfo& info) {
+        if (!is_disposed(info)) return;
+        const auto it = info_handles_.find(info.instance_handle);
+        if (it == info_handles_.end()) return;
+        store_.erase_target_info(it->second);
+        info_handles_.erase(it);
+      });
   track_reader_.take([&](const shipauto::ProgrammedTrack& s, const auto&) {
     if (s.vessel_id() != vessel) return void(++other_vessel_);  // a target's own track
     const std::string t = text(to_json(s));
@@ -239,7 +358,14 @@ void WebNode::on_wake() {
 void WebNode::update_polar() {
   if (!criteria_) return;
   json j = to_json(*criteria_);
-  if (config_.polar.length_m > 0 && criteria_->guidance_valid() && wave_ && own_) {
+  const bool own_known = own_ && std::isfinite(own_->heading_deg()) && std::isfinite(own_->speed_mps());
+  if (config_.polar.length_m > 0 && criteria_->guidance_valid() && wave_ && own_ && !own_known) {
+    // The bridge sends NaN for a heading or speed that is not valid: no polar, and why.
+    j["polar_error"] = std::string("own ship's ") + (std::isfinite(own_->heading_deg()) ? "speed" : "heading") +
+                       " is not available (OwnShipState " +
+                       (std::isfinite(own_->heading_deg()) ? "speed_mps" : "heading_deg") + " NaN)";
+  }
+  if (config_.polar.length_m > 0 && criteria_->guidance_valid() && wave_ && own_known) {
     stability::GuidanceInput g;
     g.length_m = config_.polar.length_m;
     g.heading_deg = wrap_360(own_->heading_deg());
@@ -269,7 +395,7 @@ void WebNode::update_polar() {
       j["polar_error"] = grid.error();
     }
   }
-  const std::string t = all_finite(j) ? j.dump(-1, ' ', false, json::error_handler_t::replace) : std::string();
+  const std::string t = all_finite(j) ? dump(j) : std::string();
   if (accept("StabilityCriteria", t)) {
     store_.put(Role::kCriteria, t, steady_now());
   }
@@ -292,8 +418,18 @@ void WebNode::on_tick() {
   store_.set_writer_alive(Role::kTargets, writer_alive(target_reader_, config_.target_topic));
   store_.set_writer_alive(Role::kTrack, writer_alive(track_reader_, config_.track_topic));
   store_.set_writer_alive(Role::kCriteria, writer_alive(criteria_reader_, config_.criteria_topic));
+  store_.set_writer_alive(Role::kOwnShipQuality, writer_alive(quality_reader_, config_.own_ship_quality_topic));
   if (const std::size_t n = store_.drop_targets_older_than(config_.max_target_age_s, steady_now())) {
     spdlog::info("{} target(s) forgotten: no TargetTrack for {} s (web.max_target_age_s)", n, config_.max_target_age_s);
+  }
+  forget_stale_handles();
+}
+
+void WebNode::forget_stale_handles() {
+  for (auto* handles : {&target_handles_, &info_handles_}) {
+    for (auto it = handles->begin(); it != handles->end();) {
+      it = store_.knows_target(it->second) ? std::next(it) : handles->erase(it);
+    }
   }
 }
 
@@ -310,9 +446,10 @@ std::string WebNode::status() const {
         role == Role::kTargets ? !s.targets.empty() : s.latest[static_cast<std::size_t>(role)].has_value();
     if (present) have += std::string(have.empty() ? "" : ",") + role_key(role);
   }
-  return fmt::format("serving {}; have {}; {} target(s); {}; {} sample(s) of other vessels ignored; {}", http_->url(),
-                     have.empty() ? "nothing yet" : have, s.targets.size(), http_->status(), other_vessel_,
-                     dropped_.summary());
+  return fmt::format(
+      "serving {}; have {}; {} target(s), {} with TargetInfo; {}; {} sample(s) of other vessels ignored; {}",
+      http_->url(), have.empty() ? "nothing yet" : have, s.targets.size(), s.target_info.size(), http_->status(),
+      other_vessel_, dropped_.summary());
 }
 
 }  // namespace shipauto::web

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <fastdds/rtps/common/InstanceHandle.h>
+
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -12,10 +15,12 @@
 #include "services/web/core/store.hpp"
 #include "services/web/http_server.hpp"
 #include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/OwnShipStateQualityPubSubTypes.h"
 #include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
 #include "shipauto_idl/ReturnPlanPubSubTypes.h"
 #include "shipauto_idl/StabilityCriteriaPubSubTypes.h"
 #include "shipauto_idl/StabilityStatusPubSubTypes.h"
+#include "shipauto_idl/TargetInfoPubSubTypes.h"
 #include "shipauto_idl/TargetTrackPubSubTypes.h"
 #include "shipauto_idl/WaveEstimatePubSubTypes.h"
 
@@ -36,8 +41,13 @@ class WebNode : public runtime::ServiceNode {
   std::string status() const override;
 
  private:
-  // False (counted, logged at a bounded rate) when the sample had a non-finite number.
-  bool accept(const std::string& topic, const std::string& json_text);
+  // False (counted as `reason`, logged at a bounded rate) when `json_text` is empty: the
+  // sample had a number it may not have (see node.cpp).
+  bool accept(const std::string& topic, const std::string& json_text,
+              const std::string& reason = "with a non-finite number");
+  // A TargetTrack or TargetInfo instance disposed (or its id forgotten): handles of the
+  // targets known, so that a dispose (which carries only the handle) finds its target_id.
+  void forget_stale_handles();
   void on_criteria(const shipauto::StabilityCriteria& s);
   void update_polar();
 
@@ -51,6 +61,9 @@ class WebNode : public runtime::ServiceNode {
   dds::Reader<shipauto::TargetTrackPubSubType> target_reader_;
   dds::Reader<shipauto::ProgrammedTrackPubSubType> track_reader_;
   dds::Reader<shipauto::StabilityCriteriaPubSubType> criteria_reader_;
+  dds::Reader<shipauto::OwnShipStateQualityPubSubType> quality_reader_;
+  dds::Reader<shipauto::TargetInfoPubSubType> info_reader_;
+  std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::string> target_handles_, info_handles_;
   runtime::DropCounter dropped_;
   std::uint64_t other_vessel_ = 0;
   std::optional<shipauto::WaveEstimate> wave_;

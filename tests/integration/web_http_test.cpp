@@ -1,7 +1,8 @@
 // shipauto-web's HTTP side against the real service process (issue 15): the paths, the
 // read-only methods, the request size limits, the state written over real DDS, and many
-// /events clients (some stuck) with bounded memory. Domains 62..64 (web_browser_test: 61,
-// bench_web: 65).
+// /events clients (some stuck) with bounded memory; the sensor bridge's NaN, quality and
+// TargetInfo. Domains 62..64 and 68 (web_browser_test: 61 and 67, bench_web: 65,
+// systemd_notify_test: 66).
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -13,7 +14,13 @@
 #include "common/dds/participant.hpp"
 #include "common/dds/writer.hpp"
 #include "services/web/assets.hpp"
+#include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/OwnShipStateQualityPubSubTypes.h"
+#include "shipauto_idl/StabilityCriteriaPubSubTypes.h"
 #include "shipauto_idl/StabilityStatusPubSubTypes.h"
+#include "shipauto_idl/TargetInfoPubSubTypes.h"
+#include "shipauto_idl/TargetTrackPubSubTypes.h"
+#include "shipauto_idl/WaveEstimatePubSubTypes.h"
 #include "tests/integration/web_support.hpp"
 
 namespace shipauto::test {
@@ -155,6 +162,219 @@ TEST(WebHttp, StateAndEventsShowTheSampleWrittenOverDds) {
     return !k.is_discarded() && k["stability"].is_object() && k["stability"]["stale"].get<bool>() &&
            !k["stability"]["writer_alive"].get<bool>();
   })) << body_of(get(web.port(), "/api/state"));
+  EXPECT_EQ(web.process().terminate(20s).value_or(-1), 0) << web.process().log();
+}
+
+config::TopicSettings topic(const std::string& name, bool transient_local = false) {
+  config::TopicSettings t;
+  t.name = name;
+  t.durability = transient_local ? config::Durability::kTransientLocal : config::Durability::kVolatile;
+  return t;
+}
+
+ValueQuality quality(ValueStatus status, const std::string& source, double age_s) {
+  ValueQuality q;
+  q.status(status);
+  q.source(source);
+  q.age_s(age_s);
+  return q;
+}
+
+// What the sensor bridge publishes when its motion sensor failed and its gyro is stale:
+// OwnShipState with NaN heel, heading and rate of turn, OwnShipStateQuality saying why, and an
+// AIS target with its TargetInfo. The NaN fields are null in /api/state (the sample is kept);
+// a NaN position or an infinity drops the sample; with no heading no polar, and the criteria
+// say why; a disposed TargetTrack takes its TargetInfo away.
+TEST(WebHttp, SensorBridgeNaNQualityAndTargetInfo) {
+  const int kDomain = 68;
+  WebService web("web-http-bridge", yaml(kDomain) + "web: {polar: {length_m: 100}}\n");
+  ASSERT_GT(web.port(), 0) << web.process().log();
+  config::DdsSettings dds;
+  dds.domain_id = kDomain;
+  dds::Participant participant(dds, "web-http-bridge-test");
+  dds::Writer<OwnShipStatePubSubType> own_writer(participant, topic("OwnShipState"));
+  dds::Writer<OwnShipStateQualityPubSubType> quality_writer(participant, topic("OwnShipStateQuality"));
+  dds::Writer<TargetTrackPubSubType> target_writer(participant, topic("TargetTrack"));
+  dds::Writer<TargetInfoPubSubType> info_writer(participant, topic("TargetInfo"));
+  dds::Writer<WaveEstimatePubSubType> wave_writer(participant, topic("WaveEstimate", true));
+  dds::Writer<StabilityCriteriaPubSubType> criteria_writer(participant, topic("StabilityCriteria", true));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+
+  OwnShipState own;
+  own.vessel_id("own");
+  own.stamp_ns(utc_now_ns());
+  own.x_m(100);
+  own.y_m(-200);
+  own.course_deg(30);
+  own.speed_mps(5);
+  own.heading_deg(nan);
+  own.rate_of_turn_dps(nan);
+  own.heel_deg(nan);
+  own.draft_m(4);
+  OwnShipStateQuality q;
+  q.vessel_id("own");
+  q.stamp_ns(own.stamp_ns());
+  q.state_published(true);
+  q.position(quality(VALUE_VALID, "gpsd", 0.25));
+  q.course(quality(VALUE_VALID, "gpsd", 0.25));
+  q.speed(quality(VALUE_VALID, "gpsd", 0.25));
+  q.heading(quality(VALUE_STALE, "udp", 3.5));
+  q.rate_of_turn(quality(VALUE_NOT_USED, "", -1));
+  q.heel(quality(VALUE_MISSING, "", -1));
+  q.pitch(quality(VALUE_MISSING, "", -1));
+  q.pitch_deg(nan);
+  q.stale("heading (udp 3.5 s), heel (udp never)");
+  TargetTrack track;
+  track.target_id("211000001");
+  track.stamp_ns(utc_now_ns());
+  track.x_m(2000);
+  track.y_m(1500);
+  track.course_deg(250);
+  track.speed_mps(6);
+  TargetInfo info;
+  info.target_id("211000001");
+  info.stamp_ns(utc_now_ns());
+  info.mmsi(211000001);
+  info.ais_class("A");
+  info.nav_status(0);
+  info.name("MV SHIPAUTO TEST");
+  info.call_sign("DABC1");
+  info.heading_deg(248);
+  info.rate_of_turn_dps(nan);
+  info.length_m(120);
+  info.beam_m(nan);
+  info.position_age_s(0.5);
+  info.static_age_s(12);
+  info.track_published(true);
+  info.missing("rate of turn");
+  TargetInfo untracked = info;
+  untracked.target_id("211000009");
+  untracked.mmsi(211000009);
+  untracked.name("");
+  untracked.track_published(false);
+  untracked.missing("course, speed");
+  WaveEstimate w;
+  w.vessel_id("own");
+  w.amplitude_m(1.5);
+  w.wavelength_m(100);
+  w.wave_period_s(8);
+  w.encounter_period_s(6);
+  w.relative_heading_deg(30);
+  w.quality(1);
+  w.status(WAVE_TRACKING);
+  StabilityCriteria c;
+  c.vessel_id("own");
+  c.guidance_valid(true);
+  c.roll_period_s(10);
+  c.encounter_period_s(6);
+
+  const auto state = [&] { return json::parse(body_of(get(web.port(), "/api/state")), nullptr, false); };
+  const auto write_all = [&] {
+    own_writer.write(own);
+    quality_writer.write(q);
+    target_writer.write(track);
+    info_writer.write(info);
+    info_writer.write(untracked);
+    wave_writer.write(w);
+    criteria_writer.write(c);
+  };
+  json j;
+  ASSERT_TRUE(eventually([&] {
+    write_all();
+    j = state();
+    return !j.is_discarded() && j["own_ship"].is_object() && j["own_ship_quality"].is_object() &&
+           !j["own_ship_quality"]["stale"].get<bool>() && j["targets"].contains("211000001") &&
+           j["targets"]["211000001"]["info"].is_object() && j["untracked_targets"].contains("211000009") &&
+           j["criteria"].is_object() && j["criteria"]["sample"].contains("polar_error");
+  })) << j.dump(1)
+      << "\n"
+      << web.process().log();
+  // The NaN fields are null, the others as written.
+  const json& o = j["own_ship"]["sample"];
+  EXPECT_TRUE(o["heel_deg"].is_null()) << o;
+  EXPECT_TRUE(o["heading_deg"].is_null()) << o;
+  EXPECT_TRUE(o["rate_of_turn_dps"].is_null()) << o;
+  EXPECT_EQ(o["x_m"], 100);
+  EXPECT_EQ(o["y_m"], -200);
+  EXPECT_EQ(o["course_deg"], 30);
+  EXPECT_EQ(o["speed_mps"], 5);
+  EXPECT_EQ(o["draft_m"], 4);
+  // The quality, per value.
+  const json& qs = j["own_ship_quality"]["sample"];
+  EXPECT_EQ(qs["heel"]["status"], "MISSING");
+  EXPECT_EQ(qs["heel"]["source"], "");
+  EXPECT_EQ(qs["heel"]["age_s"], -1);
+  EXPECT_EQ(qs["heading"]["status"], "STALE");
+  EXPECT_EQ(qs["heading"]["source"], "udp");
+  EXPECT_EQ(qs["heading"]["age_s"], 3.5);
+  EXPECT_EQ(qs["position"]["status"], "VALID");
+  EXPECT_EQ(qs["rate_of_turn"]["status"], "NOT_USED");
+  EXPECT_TRUE(qs["pitch_deg"].is_null());
+  EXPECT_EQ(qs["stale"], "heading (udp 3.5 s), heel (udp never)");
+  EXPECT_FALSE(j["own_ship_quality"]["stale"].get<bool>());
+  // The target with its info; the info of a target without a track apart.
+  const json& t = j["targets"]["211000001"];
+  EXPECT_EQ(t["sample"]["x_m"], 2000);
+  EXPECT_EQ(t["info"]["sample"]["name"], "MV SHIPAUTO TEST");
+  EXPECT_EQ(t["info"]["sample"]["call_sign"], "DABC1");
+  EXPECT_EQ(t["info"]["sample"]["length_m"], 120);
+  EXPECT_TRUE(t["info"]["sample"]["beam_m"].is_null());
+  EXPECT_EQ(t["info"]["sample"]["heading_deg"], 248);
+  EXPECT_EQ(t["info"]["sample"]["ais_class"], "A");
+  EXPECT_EQ(t["info"]["sample"]["static_age_s"], 12);
+  EXPECT_EQ(j["untracked_targets"]["211000009"]["sample"]["missing"], "course, speed");
+  // No heading: no polar, and the criteria say why.
+  EXPECT_FALSE(j["criteria"]["sample"].contains("polar"));
+  EXPECT_NE(j["criteria"]["sample"]["polar_error"].get<std::string>().find("heading"), std::string::npos)
+      << j["criteria"]["sample"];
+  EXPECT_EQ(j["missing"], json::array({"stability", "plan", "track"}));
+
+  // A heading again: the polar is drawn (the guard was the heading, nothing else).
+  own.heading_deg(31);
+  ASSERT_TRUE(eventually([&] {
+    own_writer.write(own);
+    criteria_writer.write(c);
+    j = state();
+    return !j.is_discarded() && j["criteria"]["sample"].contains("polar");
+  })) << j["criteria"].dump()
+      << "\n"
+      << web.process().log();
+  EXPECT_EQ(j["criteria"]["sample"]["polar"]["own_heading_deg"], 31);
+  EXPECT_EQ(j["own_ship"]["sample"]["heading_deg"], 31);
+
+  // A NaN position or an infinity drops the sample (counted, logged); the last one stays.
+  OwnShipState no_position = own;
+  no_position.x_m(nan);
+  no_position.heel_deg(10);
+  OwnShipState infinite = own;
+  infinite.heel_deg(std::numeric_limits<double>::infinity());
+  ASSERT_TRUE(eventually([&] {
+    own_writer.write(no_position);
+    own_writer.write(infinite);
+    const std::string log = web.process().log();
+    // The status line (every 2 s) counts each reason (the warnings are rate-limited).
+    return log.find("OwnShipState without a position (x_m or y_m NaN): ") != std::string::npos &&
+           log.find("OwnShipState with an infinite number: ") != std::string::npos;
+  })) << web.process().log();
+  j = state();
+  EXPECT_EQ(j["own_ship"]["sample"]["x_m"], 100);
+  EXPECT_TRUE(j["own_ship"]["sample"]["heel_deg"].is_null());
+
+  // The TargetTrack disposed: the target and its TargetInfo go away; the untracked one stays.
+  ASSERT_TRUE(target_writer.dispose(track));
+  ASSERT_TRUE(eventually([&] {
+    j = state();
+    return !j.is_discarded() && j["targets"].empty();
+  })) << j["targets"].dump();
+  EXPECT_FALSE(j["untracked_targets"].contains("211000001")) << j["untracked_targets"];
+  EXPECT_TRUE(j["untracked_targets"].contains("211000009")) << j["untracked_targets"];
+  // Its TargetInfo disposed too: nothing left.
+  ASSERT_TRUE(info_writer.dispose(untracked));
+  ASSERT_TRUE(eventually([&] {
+    j = state();
+    return !j.is_discarded() && j["untracked_targets"].empty();
+  })) << j["untracked_targets"].dump();
+  EXPECT_NE(web.process().log().find("target '211000001' disposed"), std::string::npos);
   EXPECT_EQ(web.process().terminate(20s).value_or(-1), 0) << web.process().log();
 }
 

@@ -10,6 +10,7 @@ let lastMessageAt = 0;    // performance.now() of the last message
 let connected = false;
 const CONNECTION_LOST_S = 4;  // no message for this long: everything shown as stale
 
+function isNum(v) { return typeof v === "number" && isFinite(v); }
 function fmt(v, digits) { return (typeof v === "number" && isFinite(v)) ? v.toFixed(digits) : "–"; }
 function fmtExp(v) { return (typeof v === "number" && isFinite(v)) ? v.toExponential(3) : "–"; }
 function fmtAge(e) { return e ? (e.stale ? "stale, " : "") + fmt(e.age_s, 1) + " s ago" : "none"; }
@@ -95,20 +96,147 @@ function render(state) {
     const p = $("polar");
     const ctx = setupCanvas(p);
     ctx.fillStyle = "#7d8b99";
-    ctx.fillText(c ? "no polar: guidance not valid or web.polar.length_m not set" : "no StabilityCriteria", 8, 20);
+    ctx.fillText(!c ? "no StabilityCriteria"
+                    : c.sample.polar_error ? "no polar: " + c.sample.polar_error
+                                           : "no polar: guidance not valid or web.polar.length_m not set", 8, 20);
   }
 
-  // Plan view.
+  // Plan view, own ship's values and the target list.
   $("plan").classList.toggle("stale", isStale(state, "plan") || isStale(state, "own_ship"));
   text("plan-age", "plan " + fmtAge(state.plan) + " · own ship " + fmtAge(state.own_ship));
-  const planDrawn = drawPlan(state);
-  renderPlanText(state.plan);
+  const plan = drawPlan(state);
+  const planDrawn = plan.drawn;
+  renderPlanText(state.plan, plan.why);
+  const own = renderOwn(state);
+  renderTargetList(state);
 
   const staleSummary = staleList.length ? staleList.join(",") : "none";
   console.log("display: level=" + (st ? level : "none") + " stale=" + staleSummary + " plan=" +
               (planDrawn ? "drawn" : "none") + " targets=" + Object.keys(state.targets).length + " wave=" +
               (w ? w.sample.status : "none") + " criteria=" + criteriaSummary + " polar=" + polarSummary +
-              " version=" + state.version);
+              " own_na=" + (own.na.length ? own.na.join(",") : "none") +
+              " own_marked=" + (own.marked.length ? own.marked.join(",") : "none") +
+              " labels=" + encodeURIComponent(plan.labels.join("|")) + " version=" + state.version);
+}
+
+// Own ship's values as OwnShipState gives them, each with what OwnShipStateQuality says of it
+// when one is published (the sensor bridge; the simulator publishes none). A value that is
+// not available (null here: NaN in the sample) is shown "—" and marked, never as 0 nor as its
+// last value; a value whose quality is STALE or MISSING is marked red.
+const KN = 0.514444;
+const OWN_VALUES = [
+  ["position", "position", (o) => isNum(o.x_m) && isNum(o.y_m) ? fmt(o.x_m, 0) + ", " + fmt(o.y_m, 0) + " m" : null],
+  ["course", "course", (o) => isNum(o.course_deg) ? fmt(o.course_deg, 1) + "°" : null],
+  ["speed", "speed", (o) => isNum(o.speed_mps) ? fmt(o.speed_mps / KN, 1) + " kn" : null],
+  ["heading", "heading", (o) => isNum(o.heading_deg) ? fmt(o.heading_deg, 1) + "°" : null],
+  ["rate_of_turn", "rate of turn", (o) => isNum(o.rate_of_turn_dps) ? fmt(o.rate_of_turn_dps, 2) + "°/s" : null],
+  ["heel", "heel", (o) => isNum(o.heel_deg) ? fmt(o.heel_deg, 1) + "°" : null],
+  ["pitch", "pitch", (o, q) => q && isNum(q.pitch_deg) ? fmt(q.pitch_deg, 1) + "°" : null],  // only in the quality
+  ["draft", "draft", (o) => isNum(o.draft_m) ? fmt(o.draft_m, 2) + " m" : null],
+];
+
+function qualityText(v) {
+  if (v.status === "NOT_USED") return "not used";
+  return v.status + (v.source ? " " + v.source : "") + (isNum(v.age_s) && v.age_s >= 0 ? " " + fmt(v.age_s, 1) + " s" : " never");
+}
+
+function renderOwn(state) {
+  const out = { na: [], marked: [] };
+  const div = $("own-values");
+  div.innerHTML = "";
+  const entry = state.own_ship;
+  const qe = state.own_ship_quality;
+  const q = qe ? qe.sample : null;
+  text("own-age", fmtAge(entry) + (qe ? " · quality " + fmtAge(qe) : ""));
+  if (!entry) {
+    div.textContent = "no OwnShipState yet";
+  } else {
+    const o = entry.sample;
+    for (const [key, label, value] of OWN_VALUES) {
+      if (key === "pitch" && !q) continue;  // OwnShipState has no pitch: only with a quality sample
+      const v = value(o, q);
+      const vq = q && key !== "draft" ? q[key] : null;
+      const cell = document.createElement("div");
+      cell.id = "own-" + key;
+      cell.className = "ov";
+      const k = document.createElement("span");
+      k.className = "k";
+      k.textContent = label;
+      cell.appendChild(k);
+      const val = document.createElement("span");
+      val.className = "v";
+      val.textContent = v === null ? "—" : v;
+      cell.appendChild(val);
+      if (v === null) {
+        cell.classList.add("na");
+        const mark = document.createElement("span");
+        mark.className = "mark";
+        mark.textContent = "not available";
+        cell.appendChild(mark);
+        out.na.push(key);
+      }
+      if (vq) {
+        const line = document.createElement("span");
+        line.className = "q";
+        line.textContent = qualityText(vq);
+        cell.appendChild(line);
+        if (vq.status === "STALE" || vq.status === "MISSING") {
+          cell.classList.add("bad");
+          out.marked.push(key);
+        }
+      }
+      div.appendChild(cell);
+    }
+  }
+  const qt = $("own-quality-text");
+  qt.className = "small" + (q && (q.stale || isStale(state, "own_ship_quality")) ? " bad" : "");
+  qt.textContent = !q ? "" : isStale(state, "own_ship_quality") ? "sensor quality STALE: the marks below may be out of date"
+                           : q.stale ? "not valid: " + q.stale : "every sensor value valid";
+  return out;
+}
+
+// A target's label: its AIS name, else its id (the MMSI).
+function targetLabel(id, info) {
+  const name = info && info.sample.name ? info.sample.name.trim() : "";
+  return name || id;
+}
+
+function renderTargetList(state) {
+  const div = $("target-list");
+  div.innerHTML = "";
+  const rows = [];
+  for (const [id, t] of Object.entries(state.targets)) rows.push([id, t.info, t]);
+  for (const [id, info] of Object.entries(state.untracked_targets || {})) rows.push([id, info, null]);
+  if (!rows.length) return;
+  const table = document.createElement("table");
+  table.className = "tl";
+  const head = document.createElement("tr");
+  for (const h of ["target", "call sign", "L × B", "heading", "AIS", "position", "static"]) {
+    const th = document.createElement("th");
+    th.textContent = h;
+    head.appendChild(th);
+  }
+  table.appendChild(head);
+  for (const [id, info, track] of rows) {
+    const s = info ? info.sample : null;
+    const tr = document.createElement("tr");
+    tr.className = "target";
+    tr.title = id + (s && s.destination ? " → " + s.destination : "") + (s && s.missing ? " · not available: " + s.missing : "");
+    const dims = s ? (isNum(s.length_m) ? fmt(s.length_m, 0) : "—") + " × " + (isNum(s.beam_m) ? fmt(s.beam_m, 0) : "—") + " m" : "—";
+    const age = (v) => isNum(v) && v >= 0 ? fmt(v, 0) + " s" : "—";
+    const cells = [targetLabel(id, info), s && s.call_sign ? s.call_sign : "—", dims,
+                   s && isNum(s.heading_deg) ? fmt(s.heading_deg, 0) + "°" : "—", s ? s.ais_class || "—" : "—",
+                   track ? fmtAge(track) : "no track" + (s && s.missing ? ": " + s.missing : ""),
+                   s ? age(s.static_age_s) : "—"];
+    for (const c of cells) {
+      const td = document.createElement("td");
+      td.textContent = c;
+      tr.appendChild(td);
+    }
+    if (!track || track.stale) tr.classList.add("bad");
+    table.appendChild(tr);
+  }
+  div.appendChild(table);
 }
 
 function drawSeries(ctx, xs, ys, x0, x1, y0, y1, box, colour) {
@@ -287,11 +415,11 @@ function drawPolar(s) {
   return true;
 }
 
-function renderPlanText(plan) {
+function renderPlanText(plan, why) {
   if (!plan) { text("plan-text", "no ReturnPlan yet"); return; }
   const p = plan.sample;
   if (!p.admissible) { text("plan-text", "no admissible return: " + p.reason); return; }
-  text("plan-text", "type " + p.trajectory_type + " · K_b " + fmt(p.return_course_deg, 1) + "° · t_bn " +
+  text("plan-text", (why ? "return not drawn: " + why + " · " : "") + "type " + p.trajectory_type + " · K_b " + fmt(p.return_course_deg, 1) + "° · t_bn " +
        fmt(p.t_bn_s, 0) + " s · t_bk " + fmt(p.t_bk_s, 0) + " s · t_kn " + fmt(p.t_kn_s, 0) + " s · t_kk " +
        fmt(p.t_kk_s, 0) + " s · min L " + fmt(p.min_distance_m, 0) + " m (L_d " + fmt(p.safe_distance_m, 0) +
        " m) · cross-track " + fmt(p.cross_track_m, 0) + " m" + (p.situation ? " · " + p.situation + " " + p.paired_maneuver : ""));
@@ -325,13 +453,17 @@ function drawPlan(state) {
   const own = state.own_ship ? state.own_ship.sample : null;
   const track = state.track ? state.track.sample : null;
   const plan = state.plan ? state.plan.sample : null;
-  const targets = Object.values(state.targets).map((t) => t.sample);
+  const targets = Object.entries(state.targets).map(([id, t]) => Object.assign({ label: targetLabel(id, t.info) }, t.sample));
+  const labels = [];
   if (!own) {
     ctx.fillStyle = "#7d8b99";
     ctx.fillText("no OwnShipState yet", 10, 20);
-    return false;
+    return { drawn: false, why: "", labels };
   }
-  const path = plan && plan.admissible ? planPath(own, plan, track) : null;
+  // The return starts from own ship's course and speed: not drawn without them.
+  const motion = isNum(own.course_deg) && isNum(own.speed_mps);
+  const why = plan && plan.admissible && !motion ? "own ship's course or speed not available" : "";
+  const path = plan && plan.admissible && motion ? planPath(own, plan, track) : null;
   // Fit every point (own ship, targets and their 10-minute vectors, the route) with a margin.
   const pts = [[own.x_m, own.y_m]];
   const dir = (deg) => [Math.sin(deg * Math.PI / 180), Math.cos(deg * Math.PI / 180)];
@@ -394,19 +526,26 @@ function drawPlan(state) {
     ctx.fillStyle = "#ff9f43";
     ctx.beginPath(); ctx.moveTo(X(t.x_m), Y(t.y_m)); ctx.lineTo(X(t.x_m + d[0] * t.speed_mps * 600), Y(t.y_m + d[1] * t.speed_mps * 600)); ctx.stroke();
     ctx.beginPath(); ctx.arc(X(t.x_m), Y(t.y_m), 5, 0, 2 * Math.PI); ctx.fill();
-    ctx.fillText(t.target_id, X(t.x_m) + 8, Y(t.y_m) + 4);
+    ctx.fillText(t.label, X(t.x_m) + 8, Y(t.y_m) + 4);
+    labels.push(t.label);
   }
-  // Own ship: a hull shape along the heading.
-  const h = own.heading_deg * Math.PI / 180;
-  ctx.save();
-  ctx.translate(X(own.x_m), Y(own.y_m));
-  ctx.rotate(h);
+  // Own ship: a hull shape along the heading; without a heading a ring (no direction shown).
   ctx.fillStyle = "#6cc4ff";
-  ctx.beginPath(); ctx.moveTo(0, -12); ctx.lineTo(6, 6); ctx.lineTo(-6, 6); ctx.closePath(); ctx.fill();
-  ctx.restore();
-  ctx.fillStyle = "#6cc4ff";
-  ctx.fillText("own " + fmt(own.course_deg, 0) + "° " + fmt(own.speed_mps / 0.514444, 1) + " kn", X(own.x_m) + 10, Y(own.y_m) + 16);
-  return !!path;
+  ctx.strokeStyle = "#6cc4ff";
+  if (isNum(own.heading_deg)) {
+    ctx.save();
+    ctx.translate(X(own.x_m), Y(own.y_m));
+    ctx.rotate(own.heading_deg * Math.PI / 180);
+    ctx.beginPath(); ctx.moveTo(0, -12); ctx.lineTo(6, 6); ctx.lineTo(-6, 6); ctx.closePath(); ctx.fill();
+    ctx.restore();
+  } else {
+    ctx.lineWidth = 2;
+    ctx.beginPath(); ctx.arc(X(own.x_m), Y(own.y_m), 7, 0, 2 * Math.PI); ctx.stroke();
+    ctx.lineWidth = 1;
+  }
+  ctx.fillText("own " + fmt(own.course_deg, 0) + "° " + fmt(own.speed_mps / KN, 1) + " kn" +
+               (isNum(own.heading_deg) ? "" : " · heading n/a"), X(own.x_m) + 10, Y(own.y_m) + 16);
+  return { drawn: !!path, why, labels };
 }
 
 function onState(ev) {

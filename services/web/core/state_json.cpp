@@ -54,12 +54,14 @@ RoleState role_state(const std::optional<Latest>& latest, bool writer_alive, dou
 
 namespace {
 
-std::string entry(const Latest& latest, const RoleState& state, bool writer_alive) {
+// `extra` (",\"key\":value..." or "") goes after the sample.
+std::string entry(const Latest& latest, const RoleState& state, bool writer_alive, const std::string& extra = "") {
   std::string out = "{\"age_s\":" + json_number(std::round(state.age_s * 1000) / 1000) +
                     ",\"stale\":" + (state.stale ? "true" : "false") +
                     ",\"writer_alive\":" + (writer_alive ? "true" : "false") +
                     ",\"count\":" + std::to_string(latest.count) + ",\"sample\":";
   out += latest.json ? *latest.json : std::string("null");
+  out += extra;
   out += '}';
   return out;
 }
@@ -88,15 +90,29 @@ std::string render_state(const Snapshot& snapshot, const DisplaySettings& settin
     roles += ",\"" + std::string(role_key(role)) + "\":";
     if (role == Role::kTargets) {
       // Targets: each its own age; the role is stale when any target is, missing when none.
+      // Each with its TargetInfo ("info", null when none came); infos of ids without a
+      // TargetTrack (the bridge withholds an incomplete target's track) as untracked_targets.
+      const auto info_entry = [&](const Latest& info) {
+        return entry(info, role_state(info, true, settings.stale_after_s[i], now_ns), true);
+      };
       std::string targets = "{";
       bool any_stale = false;
       for (const auto& [id, latest] : snapshot.targets) {
         const RoleState st = role_state(latest, alive, settings.stale_after_s[i], now_ns);
         any_stale = any_stale || st.stale;
-        targets += (targets.size() > 1 ? "," : "") + json_string(id) + ":" + entry(latest, st, alive);
+        const auto info = snapshot.target_info.find(id);
+        const std::string extra =
+            ",\"info\":" + (info == snapshot.target_info.end() ? std::string("null") : info_entry(info->second));
+        targets += (targets.size() > 1 ? "," : "") + json_string(id) + ":" + entry(latest, st, alive, extra);
       }
       targets += '}';
-      roles += targets;
+      std::string untracked = "{";
+      for (const auto& [id, info] : snapshot.target_info) {
+        if (snapshot.targets.count(id) > 0) continue;
+        untracked += (untracked.size() > 1 ? "," : "") + json_string(id) + ":" + info_entry(info);
+      }
+      untracked += '}';
+      roles += targets + ",\"untracked_targets\":" + untracked;
       if (snapshot.targets.empty()) mark(missing, role);
       if (any_stale) mark(stale, role);
       continue;
@@ -105,7 +121,7 @@ std::string render_state(const Snapshot& snapshot, const DisplaySettings& settin
     const RoleState st = role_state(latest, alive, settings.stale_after_s[i], now_ns);
     if (!st.present) {
       roles += "null";
-      mark(missing, role);
+      if (!role_optional(role)) mark(missing, role);
       continue;
     }
     roles += entry(*latest, st, alive);

@@ -10,10 +10,13 @@ const char* role_key(Role role) {
     case Role::kOwnShip: return "own_ship";
     case Role::kTrack: return "track";
     case Role::kCriteria: return "criteria";
+    case Role::kOwnShipQuality: return "own_ship_quality";
     case Role::kTargets: return "targets";
   }
   return "unknown";
 }
+
+bool role_optional(Role role) { return role == Role::kOwnShipQuality; }
 
 namespace {
 std::size_t index(Role role) { return static_cast<std::size_t>(role); }
@@ -46,18 +49,53 @@ bool Store::put_target(const std::string& id, std::string json, SteadyNs now_ns)
   return true;
 }
 
-std::size_t Store::drop_targets_older_than(double age_s, SteadyNs now_ns) {
+bool Store::put_target_info(const std::string& id, std::string json, SteadyNs now_ns) {
+  auto text = std::make_shared<const std::string>(std::move(json));
   std::lock_guard<std::mutex> lock(mutex_);
+  auto it = target_info_.find(id);
+  if (it == target_info_.end()) {
+    if (target_info_.size() >= limits_.max_targets) return false;
+    it = target_info_.emplace(id, Latest{}).first;
+  }
+  it->second = Latest{std::move(text), now_ns, it->second.count + 1};
+  changed();
+  return true;
+}
+
+bool Store::erase_target(const std::string& id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const bool erased = (targets_.erase(id) + target_info_.erase(id)) > 0;
+  if (erased) changed();
+  return erased;
+}
+
+bool Store::erase_target_info(const std::string& id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const bool erased = target_info_.erase(id) > 0;
+  if (erased) changed();
+  return erased;
+}
+
+namespace {
+std::size_t erase_older(std::map<std::string, Latest>& m, double age_s, SteadyNs now_ns) {
   std::size_t n = 0;
-  for (auto it = targets_.begin(); it != targets_.end();) {
+  for (auto it = m.begin(); it != m.end();) {
     if (static_cast<double>(now_ns - it->second.received_ns) * 1e-9 > age_s) {
-      it = targets_.erase(it);
+      it = m.erase(it);
       ++n;
     } else {
       ++it;
     }
   }
-  if (n > 0) changed();
+  return n;
+}
+}  // namespace
+
+std::size_t Store::drop_targets_older_than(double age_s, SteadyNs now_ns) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::size_t n = erase_older(targets_, age_s, now_ns);
+  const std::size_t info = erase_older(target_info_, age_s, now_ns);
+  if (n + info > 0) changed();
   return n;
 }
 
@@ -89,6 +127,7 @@ Snapshot Store::snapshot() const {
   s.latest = latest_;
   s.writer_alive = writer_alive_;
   s.targets = targets_;
+  s.target_info = target_info_;
   s.history.assign(history_.begin(), history_.end());
   s.version = version_;
   return s;
@@ -114,6 +153,16 @@ void Store::notify_all() const {
 std::size_t Store::target_count() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return targets_.size();
+}
+
+std::size_t Store::target_info_count() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return target_info_.size();
+}
+
+bool Store::knows_target(const std::string& id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return targets_.count(id) > 0 || target_info_.count(id) > 0;
 }
 
 }  // namespace shipauto::web

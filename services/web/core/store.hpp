@@ -15,13 +15,19 @@
 
 namespace shipauto::web {
 
-// The topics the display shows, one latest sample each (targets: one per target_id).
-enum class Role { kStability, kWave, kPlan, kOwnShip, kTrack, kCriteria, kTargets };
-inline constexpr std::array<Role, 7> kAllRoles{Role::kStability, Role::kWave,     Role::kPlan,   Role::kOwnShip,
-                                               Role::kTrack,     Role::kCriteria, Role::kTargets};
+// The topics the display shows, one latest sample each (targets: one per target_id, each
+// with its TargetInfo when one came).
+enum class Role { kStability, kWave, kPlan, kOwnShip, kTrack, kCriteria, kOwnShipQuality, kTargets };
+inline constexpr std::array<Role, 8> kAllRoles{Role::kStability,      Role::kWave,   Role::kPlan,
+                                               Role::kOwnShip,        Role::kTrack,  Role::kCriteria,
+                                               Role::kOwnShipQuality, Role::kTargets};
 inline constexpr std::size_t kRoleCount = kAllRoles.size();
-// The key of a role in /api/state: "stability", "wave", "plan", "own_ship", "track", "criteria", "targets".
+// The key of a role in /api/state: "stability", "wave", "plan", "own_ship", "track", "criteria",
+// "own_ship_quality", "targets".
 const char* role_key(Role role);
+// A role only some sources publish (OwnShipStateQuality: the sensor bridge, not the
+// simulator): never listed as missing; stale when it came and then stopped.
+bool role_optional(Role role);
 
 // Times are steady-clock nanoseconds (the receive time, which also holds for a replay of an
 // old recording); the HTTP side reads snapshots, never the DDS readers.
@@ -47,7 +53,8 @@ struct Snapshot {
   std::array<std::optional<Latest>, kRoleCount> latest;  // kTargets unused here
   std::array<bool, kRoleCount> writer_alive{};           // a matched writer is alive (per role)
   std::map<std::string, Latest> targets;
-  std::vector<HistoryPoint> history;  // oldest first
+  std::map<std::string, Latest> target_info;  // TargetInfo by target_id (with or without a TargetTrack)
+  std::vector<HistoryPoint> history;          // oldest first
   std::uint64_t version = 0;
 };
 
@@ -68,7 +75,14 @@ class Store {
   void put(Role role, std::string json, SteadyNs now_ns);
   // False (nothing stored) when `id` is new and max_targets targets are known already.
   bool put_target(const std::string& id, std::string json, SteadyNs now_ns);
-  // Forgets targets not heard of for more than `age_s`; how many.
+  // The TargetInfo of `id`; false (nothing stored) when `id` is new and max_targets infos are
+  // known already (bounded on its own, as the TargetTracks).
+  bool put_target_info(const std::string& id, std::string json, SteadyNs now_ns);
+  // A disposed TargetTrack: the target and its TargetInfo are forgotten; false if unknown.
+  bool erase_target(const std::string& id);
+  // A disposed TargetInfo: only the info is forgotten; false if unknown.
+  bool erase_target_info(const std::string& id);
+  // Forgets targets and TargetInfos not heard of for more than `age_s`; how many targets.
   std::size_t drop_targets_older_than(double age_s, SteadyNs now_ns);
   // Keeps the point unless the previous one is younger than history_period_s.
   void add_history(HistoryPoint point);
@@ -83,6 +97,9 @@ class Store {
   // Wakes every waiter (e.g. at shutdown, after the caller set its stop flag).
   void notify_all() const;
   std::size_t target_count() const;
+  std::size_t target_info_count() const;
+  // A TargetTrack or a TargetInfo of `id` is kept.
+  bool knows_target(const std::string& id) const;
   const StoreLimits& limits() const { return limits_; }
 
  private:
@@ -93,6 +110,7 @@ class Store {
   std::array<std::optional<Latest>, kRoleCount> latest_;
   std::array<bool, kRoleCount> writer_alive_{};
   std::map<std::string, Latest> targets_;
+  std::map<std::string, Latest> target_info_;
   std::deque<HistoryPoint> history_;
   std::uint64_t version_ = 0;
 };

@@ -2,6 +2,7 @@
 // nlohmann::json as an independent reader), the client limits and the request policy.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -115,6 +116,69 @@ TEST(WebStateJson, StaleByAgeOrLostWriterMissingWhenNeverReceived) {
   EXPECT_TRUE(k["stability"]["stale"].get<bool>());
   EXPECT_FALSE(k["stability"]["writer_alive"].get<bool>());
   EXPECT_EQ(k["stale"], json::array({"stability", "plan"}));
+}
+
+TEST(WebStateJson, TargetInfoIsMergedPerTargetAndUntrackedOnesListedApart) {
+  StoreLimits limits;
+  limits.max_targets = 2;
+  Store store(limits);
+  store.put_target("211000001", R"({"target_id":"211000001","x_m":100})", 10 * kS);
+  store.put_target("211000002", R"({"target_id":"211000002","x_m":200})", 10 * kS);
+  EXPECT_TRUE(store.put_target_info("211000001", R"({"name":"MV ONE","length_m":120.5,"beam_m":null})", 9 * kS));
+  EXPECT_TRUE(store.put_target_info("211000003", R"({"name":"NO TRACK","missing":"course"})", 10 * kS));
+  EXPECT_FALSE(store.put_target_info("211000004", R"({"name":"ONE TOO MANY"})", 10 * kS));  // bounded (2)
+  EXPECT_EQ(store.target_info_count(), 2u);
+  for (const Role r : kAllRoles) store.set_writer_alive(r, true);
+  DisplaySettings settings;  // targets stale after 10 s
+  json j = json::parse(render_state(store.snapshot(), settings, 12 * kS));
+  const json& one = j["targets"]["211000001"];
+  EXPECT_EQ(one["sample"]["x_m"], 100);
+  EXPECT_EQ(one["info"]["sample"]["name"], "MV ONE");
+  EXPECT_EQ(one["info"]["sample"]["length_m"], 120.5);
+  EXPECT_TRUE(one["info"]["sample"]["beam_m"].is_null());
+  EXPECT_NEAR(one["info"]["age_s"].get<double>(), 3.0, 1e-9);
+  EXPECT_FALSE(one["info"]["stale"].get<bool>());
+  EXPECT_TRUE(j["targets"]["211000002"]["info"].is_null());
+  ASSERT_EQ(j["untracked_targets"].size(), 1u);
+  EXPECT_EQ(j["untracked_targets"]["211000003"]["sample"]["missing"], "course");
+  // The info ages by the targets' stale_after_s.
+  j = json::parse(render_state(store.snapshot(), settings, 19 * kS + kS / 2));
+  EXPECT_TRUE(j["targets"]["211000001"]["info"]["stale"].get<bool>());
+
+  // A disposed TargetTrack takes its TargetInfo with it; a disposed TargetInfo only itself.
+  EXPECT_TRUE(store.erase_target("211000001"));
+  EXPECT_FALSE(store.knows_target("211000001"));
+  EXPECT_TRUE(store.erase_target_info("211000003"));
+  EXPECT_FALSE(store.erase_target_info("211000003"));
+  EXPECT_EQ(store.target_info_count(), 0u);
+  EXPECT_EQ(store.target_count(), 1u);
+  EXPECT_TRUE(store.put_target_info("211000004", R"({"name":"NOW THERE IS ROOM"})", 22 * kS));
+  // Infos are forgotten by age as the tracks are.
+  EXPECT_EQ(store.drop_targets_older_than(5, 26 * kS), 1u);  // 211000002 (16 s)
+  EXPECT_EQ(store.target_info_count(), 1u);                  // 4 s old: kept
+  EXPECT_EQ(store.drop_targets_older_than(5, 30 * kS), 0u);
+  EXPECT_EQ(store.target_info_count(), 0u);
+  j = json::parse(render_state(store.snapshot(), settings, 30 * kS));
+  EXPECT_TRUE(j["targets"].empty());
+  EXPECT_TRUE(j["untracked_targets"].empty());
+}
+
+TEST(WebStateJson, OwnShipQualityIsOptionalNeverMissingButStaleWhenItStops) {
+  Store store;
+  for (const Role r : kAllRoles) store.set_writer_alive(r, true);
+  store.put(Role::kOwnShip, R"({"x_m":1,"y_m":2,"heel_deg":null})", 10 * kS);
+  DisplaySettings settings;  // own_ship_quality stale after 2 s
+  json j = json::parse(render_state(store.snapshot(), settings, 10 * kS));
+  EXPECT_TRUE(j["own_ship_quality"].is_null());  // the simulator publishes none: not "missing"
+  for (const auto& m : j["missing"]) EXPECT_NE(m, "own_ship_quality");
+  EXPECT_TRUE(j["own_ship"]["sample"]["heel_deg"].is_null());
+  store.put(Role::kOwnShipQuality, R"({"heel":{"status":"MISSING","source":"","age_s":-1}})", 10 * kS);
+  j = json::parse(render_state(store.snapshot(), settings, 11 * kS));
+  EXPECT_EQ(j["own_ship_quality"]["sample"]["heel"]["status"], "MISSING");
+  EXPECT_FALSE(j["own_ship_quality"]["stale"].get<bool>());
+  j = json::parse(render_state(store.snapshot(), settings, 12 * kS + kS / 2));
+  EXPECT_TRUE(j["own_ship_quality"]["stale"].get<bool>());
+  EXPECT_NE(std::find(j["stale"].begin(), j["stale"].end(), "own_ship_quality"), j["stale"].end()) << j["stale"];
 }
 
 TEST(WebStateJson, StringsAreEscapedAndNumbersRoundTrip) {
