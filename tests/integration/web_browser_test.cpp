@@ -5,12 +5,16 @@
 // to the console, which Chromium (--enable-logging=stderr) writes to its log; the test reads
 // those lines. It checks that the page shows the level the monitor published, follows a
 // change of level within 2 s of the monitor publishing it, draws the plan, and shows the
-// stability input as stale when the monitor is killed.
+// stability input as stale when the monitor is killed. A second test (domain 67) feeds the
+// page what the sensor bridge publishes when its motion sensor fails: OwnShipState with NaN
+// heel, OwnShipStateQuality saying heel MISSING, and an AIS target with its TargetInfo; the
+// page must show heel as not available (console line and DOM) and label the target by name.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <mutex>
 #include <regex>
 #include <set>
@@ -21,8 +25,10 @@
 #include "common/dds/writer.hpp"
 #include "services/stability_monitor/level_idl.hpp"
 #include "shipauto_idl/OwnShipStatePubSubTypes.h"
+#include "shipauto_idl/OwnShipStateQualityPubSubTypes.h"
 #include "shipauto_idl/ProgrammedTrackPubSubTypes.h"
 #include "shipauto_idl/StabilityStatusPubSubTypes.h"
+#include "shipauto_idl/TargetInfoPubSubTypes.h"
 #include "shipauto_idl/TargetTrackPubSubTypes.h"
 #include "shipauto_idl/WaveEstimatePubSubTypes.h"
 #include "tests/integration/web_support.hpp"
@@ -71,6 +77,14 @@ class ConsoleLines {
   struct Line {
     std::string level, stale, plan, text;
     Clock::time_point seen;
+    // "key=value" of the rest of the line ("" when absent), e.g. field("own_na") == "heel".
+    std::string field(const std::string& key) const {
+      std::smatch m;
+      if (!std::regex_search(text, m, std::regex(" " + key + "=(\\S*)"))) return "";
+      std::string v = m[1];
+      if (!v.empty() && v.back() == '"') v.pop_back();
+      return v;
+    }
   };
   // Reads what was appended since the last call.
   void poll() {
@@ -245,6 +259,11 @@ TEST(WebBrowser, ShowsTheMonitorsLevelFollowsItsChangesAndShowsStaleInputs) {
                       << read_file(dir + "/chromium.log").substr(0, 4000);
   const std::string level1 = console.at(shown).level;
   std::cout << "page: " << console.at(shown).text << std::endl;
+  // The simulator's case (no OwnShipStateQuality, every value finite): nothing is marked, and
+  // a target without TargetInfo is labelled by its id.
+  EXPECT_EQ(console.at(shown).field("own_na"), "none") << console.at(shown).text;
+  EXPECT_EQ(console.at(shown).field("own_marked"), "none") << console.at(shown).text;
+  EXPECT_EQ(console.at(shown).field("labels"), "target-1") << console.at(shown).text;
 
   // 2. A heavier sea: the monitor publishes another level; the page follows within 2 s.
   const std::size_t mark = published.size();
@@ -281,6 +300,163 @@ TEST(WebBrowser, ShowsTheMonitorsLevelFollowsItsChangesAndShowsStaleInputs) {
   chromium.terminate(10s);
   EXPECT_EQ(web.process().terminate(20s).value_or(-1), 0) << web.process().log();
   EXPECT_EQ(planner.terminate(20s).value_or(-1), 0) << planner.log();
+}
+
+// The page's DOM as headless Chromium has it once loaded (the state is embedded in the page
+// and rendered by the script before the load event): --dump-dom writes it to stdout.
+std::string dump_dom(const std::string& url, const std::string& dir, int round) {
+  const std::string out = dir + "/dom-" + std::to_string(round) + ".html";
+  Process p({kChromium, "--headless", "--no-sandbox", "--disable-gpu", "--window-size=1280,800",
+             "--user-data-dir=" + dir + "/chromium-dom-profile", "--dump-dom", url},
+            out);
+  if (!p.wait(60s)) p.kill_hard();
+  return read_file(out);
+}
+
+// The element with id `id` in `dom` (its opening tag to the next "</div>", enough for the
+// own-ship cells, which hold only spans).
+std::string element(const std::string& dom, const std::string& id) {
+  const auto at = dom.find("id=\"" + id + "\"");
+  if (at == std::string::npos) return "";
+  const auto start = dom.rfind('<', at);
+  const auto end = dom.find("</div>", at);
+  return dom.substr(start, end == std::string::npos ? std::string::npos : end + 6 - start);
+}
+
+TEST(WebBrowser, ShowsAMissingHeelAsNotAvailableAndTargetsByName) {
+  ASSERT_TRUE(std::filesystem::exists(kChromium)) << "Debian's chromium is needed (apt-get install chromium)";
+  constexpr int kBridgeDomain = 67;
+  const std::string dir = make_temp_dir("web-browser-bridge");
+  std::string web_yaml = read_file(std::string(SHIPAUTO_SOURCE_DIR) + "/config/web.yaml");
+  ASSERT_TRUE(replace_all(web_yaml, "domain_id: 42", "domain_id: " + std::to_string(kBridgeDomain)));
+  ASSERT_TRUE(replace_all(web_yaml, "port: 8080", "port: 0"));
+  WebService web("web-browser-bridge-service", web_yaml);
+  ASSERT_GT(web.port(), 0) << web.process().log();
+
+  config::DdsSettings dds;
+  dds.domain_id = kBridgeDomain;
+  dds::Participant participant(dds, "web-browser-bridge-test");
+  dds::Writer<OwnShipStatePubSubType> own_writer(participant, topic("OwnShipState", 0, false, 5));
+  dds::Writer<OwnShipStateQualityPubSubType> quality_writer(participant, topic("OwnShipStateQuality", 0, false, 5));
+  dds::Writer<TargetTrackPubSubType> target_writer(participant, topic("TargetTrack", 0, false, 5));
+  dds::Writer<TargetInfoPubSubType> info_writer(participant, topic("TargetInfo", 0, false, 5));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto quality = [](ValueStatus status, const std::string& source, double age_s) {
+    ValueQuality q;
+    q.status(status);
+    q.source(source);
+    q.age_s(age_s);
+    return q;
+  };
+  std::atomic<bool> stop{false};
+  std::thread publisher([&] {
+    // As the sensor bridge with a failed motion sensor: 10 Hz own ship, 1 Hz AIS.
+    for (int tick = 0; !stop; ++tick) {
+      OwnShipState s;
+      s.vessel_id("own");
+      s.stamp_ns(utc_now_ns());
+      s.x_m(0);
+      s.y_m(0);
+      s.speed_mps(6);
+      s.course_deg(10);
+      s.heading_deg(12);
+      s.rate_of_turn_dps(0.1);
+      s.heel_deg(nan);  // the motion sensor failed
+      s.draft_m(4.0);
+      own_writer.write(s);
+      OwnShipStateQuality q;
+      q.vessel_id("own");
+      q.stamp_ns(s.stamp_ns());
+      q.state_published(true);
+      for (auto* v : {&q.position(), &q.course(), &q.speed()}) *v = quality(VALUE_VALID, "gpsd", 0.3);
+      q.heading(quality(VALUE_VALID, "udp", 0.1));
+      q.rate_of_turn(quality(VALUE_VALID, "udp", 0.1));
+      q.heel(quality(VALUE_MISSING, "", -1));
+      q.pitch(quality(VALUE_MISSING, "", -1));
+      q.pitch_deg(nan);
+      q.stale("heel (udp never); pitch (udp never)");
+      quality_writer.write(q);
+      if (tick % 10 == 0) {
+        TargetTrack t;
+        t.target_id("211000001");
+        t.stamp_ns(utc_now_ns());
+        t.x_m(2500);
+        t.y_m(3000);
+        t.course_deg(250);
+        t.speed_mps(6);
+        target_writer.write(t);
+        TargetInfo i;
+        i.target_id("211000001");
+        i.stamp_ns(utc_now_ns());
+        i.mmsi(211000001);
+        i.ais_class("A");
+        i.name("MV SHIPAUTO TEST");
+        i.call_sign("DABC1");
+        i.heading_deg(248);
+        i.rate_of_turn_dps(nan);
+        i.length_m(120);
+        i.beam_m(18);
+        i.position_age_s(0.2);
+        i.static_age_s(30);
+        i.track_published(true);
+        i.missing("rate of turn");
+        info_writer.write(i);
+      }
+      std::this_thread::sleep_for(100ms);  // the publishing rate, not a synchronisation
+    }
+  });
+  struct Joiner {
+    std::atomic<bool>& stop;
+    std::thread& t;
+    ~Joiner() {
+      stop = true;
+      if (t.joinable()) t.join();
+    }
+  } joiner{stop, publisher};
+
+  const std::string url = "http://127.0.0.1:" + std::to_string(web.port()) + "/";
+  Process chromium({kChromium, "--headless", "--no-sandbox", "--disable-gpu", "--enable-logging=stderr", "--v=0",
+                    "--user-data-dir=" + dir + "/chromium-profile", "--window-size=1280,800", url},
+                   dir + "/chromium.log");
+  ConsoleLines console(dir + "/chromium.log");
+  // The console line: heel not available and marked (MISSING), nothing else; the target
+  // labelled by its AIS name in the plan view.
+  const long shown = console.wait_for([&](const ConsoleLines::Line& l) {
+    return l.field("own_na") == "heel,pitch" && l.field("own_marked") == "heel,pitch" &&
+           l.field("labels") == "MV%20SHIPAUTO%20TEST";
+  });
+  ASSERT_GE(shown, 0) << "the page never showed heel as not available with the target's name; last lines:\n"
+                      << console.tail() << "\nweb log:\n"
+                      << web.process().log();
+  std::cout << "page: " << console.at(shown).text << std::endl;
+
+  // The DOM: the heel cell says "—", not available, MISSING; the target list names the
+  // target with its call sign and dimensions.
+  std::string dom, heel;
+  int round = 0;
+  ASSERT_TRUE(eventually([&] {
+    dom = dump_dom(url, dir, round++);
+    heel = element(dom, "own-heel");
+    return heel.find("MISSING") != std::string::npos && dom.find("MV SHIPAUTO TEST") != std::string::npos;
+  })) << dom.substr(0, 6000);
+  std::cout << "heel in the DOM: " << heel << std::endl;
+  EXPECT_NE(heel.find("class=\"ov na bad\""), std::string::npos) << heel;
+  EXPECT_NE(heel.find("<span class=\"v\">—</span>"), std::string::npos) << heel;
+  EXPECT_NE(heel.find("not available"), std::string::npos) << heel;
+  EXPECT_EQ(heel.find("0.0"), std::string::npos) << "heel shown as a number: " << heel;
+  const std::string heading = element(dom, "own-heading");
+  EXPECT_NE(heading.find("12.0°"), std::string::npos) << heading;
+  EXPECT_NE(heading.find("VALID udp"), std::string::npos) << heading;
+  EXPECT_EQ(heading.find(" bad"), std::string::npos) << heading;
+  const auto list = dom.find("id=\"target-list\"");
+  ASSERT_NE(list, std::string::npos);
+  const std::string targets = dom.substr(list, dom.find("</table>", list) - list);
+  for (const char* want : {"MV SHIPAUTO TEST", "DABC1", "120 × 18 m", "248°"}) {
+    EXPECT_NE(targets.find(want), std::string::npos) << want << " not in " << targets;
+  }
+
+  chromium.terminate(10s);
+  EXPECT_EQ(web.process().terminate(20s).value_or(-1), 0) << web.process().log();
 }
 
 }  // namespace
