@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -163,6 +164,8 @@ struct PublishedLevels {
   }
 };
 
+void maybe_screenshot(const std::string& url, const std::string& dir, const std::string& name);
+
 TEST(WebBrowser, ShowsTheMonitorsLevelFollowsItsChangesAndShowsStaleInputs) {
   ASSERT_TRUE(std::filesystem::exists(kChromium)) << "Debian's chromium is needed (apt-get install chromium)";
   const std::string dir = make_temp_dir("web-browser");
@@ -284,6 +287,7 @@ TEST(WebBrowser, ShowsTheMonitorsLevelFollowsItsChangesAndShowsStaleInputs) {
   std::cout << "level " << level1 << " -> " << level2 << ": the page showed " << console.at(followed).level << " "
             << lag_s << " s after the monitor's sample reached this test" << std::endl;
   EXPECT_LE(lag_s, 2.0) << "issue 15: the page updates within 2 s of a change";
+  maybe_screenshot(url, dir, "web_display");
 
   // 3. The monitor killed: the page shows the stability input stale (the writer's liveliness
   // is lost within its 2 s lease, or the sample ages past web.stale_after_s.stability).
@@ -300,6 +304,19 @@ TEST(WebBrowser, ShowsTheMonitorsLevelFollowsItsChangesAndShowsStaleInputs) {
   chromium.terminate(10s);
   EXPECT_EQ(web.process().terminate(20s).value_or(-1), 0) << web.process().log();
   EXPECT_EQ(planner.terminate(20s).value_or(-1), 0) << planner.log();
+}
+
+// With SHIPAUTO_WEB_SCREENSHOT_DIR set, a 1280x800 screenshot of the page as it is now
+// (docs/figures/web_display.png is the first test's); nothing otherwise.
+void maybe_screenshot(const std::string& url, const std::string& dir, const std::string& name) {
+  const char* out = std::getenv("SHIPAUTO_WEB_SCREENSHOT_DIR");
+  if (out == nullptr || *out == '\0') return;
+  const std::string png = std::string(out) + "/" + name + ".png";
+  Process p({kChromium, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars", "--window-size=1280,800",
+             "--user-data-dir=" + dir + "/chromium-shot-profile", "--screenshot=" + png, url},
+            dir + "/screenshot-" + name + ".log");
+  if (!p.wait(60s)) p.kill_hard();
+  std::cout << "screenshot: " << png << (std::filesystem::exists(png) ? "" : " (not written)") << std::endl;
 }
 
 // The page's DOM as headless Chromium has it once loaded (the state is embedded in the page
@@ -440,6 +457,7 @@ TEST(WebBrowser, ShowsAMissingHeelAsNotAvailableAndTargetsByName) {
     return heel.find("MISSING") != std::string::npos && dom.find("MV SHIPAUTO TEST") != std::string::npos;
   })) << dom.substr(0, 6000);
   std::cout << "heel in the DOM: " << heel << std::endl;
+  maybe_screenshot(url, dir, "web_display_bridge");
   EXPECT_NE(heel.find("class=\"ov na bad\""), std::string::npos) << heel;
   EXPECT_NE(heel.find("<span class=\"v\">—</span>"), std::string::npos) << heel;
   EXPECT_NE(heel.find("not available"), std::string::npos) << heel;
