@@ -28,6 +28,13 @@ TEST(WebConfig, TheShippedFileLoads) {
   EXPECT_EQ(c.stability_topic.durability, config::Durability::kTransientLocal);
   EXPECT_EQ(c.own_ship_topic.durability, config::Durability::kVolatile);
   EXPECT_EQ(c.stability_topic.liveliness_lease_ms, 0);  // any writer matches
+  // The sensor bridge's two further topics, as it writes them (RELIABLE, VOLATILE).
+  EXPECT_EQ(c.own_ship_quality_topic.name, "OwnShipStateQuality");
+  EXPECT_EQ(c.own_ship_quality_topic.durability, config::Durability::kVolatile);
+  EXPECT_EQ(c.own_ship_quality_topic.reliability, config::Reliability::kReliable);
+  EXPECT_EQ(c.target_info_topic.name, "TargetInfo");
+  EXPECT_EQ(c.target_info_topic.durability, config::Durability::kVolatile);
+  EXPECT_EQ(c.display.stale_after_s[static_cast<std::size_t>(Role::kOwnShipQuality)], 2);
 }
 
 TEST(WebConfig, DefaultsAreLoopbackAndBounded) {
@@ -40,6 +47,11 @@ TEST(WebConfig, DefaultsAreLoopbackAndBounded) {
   EXPECT_EQ(c.polar.length_m, 0);  // no polar without the ship's length
   EXPECT_EQ(c.display.stale_after_s[static_cast<std::size_t>(Role::kStability)], 3);
   EXPECT_EQ(c.display.stale_after_s[static_cast<std::size_t>(Role::kTrack)], 0);
+  EXPECT_EQ(c.display.stale_after_s[static_cast<std::size_t>(Role::kOwnShipQuality)], 2);
+  EXPECT_EQ(c.own_ship_quality_topic.name, "OwnShipStateQuality");
+  EXPECT_EQ(c.own_ship_quality_topic.depth, 1);
+  EXPECT_EQ(c.target_info_topic.name, "TargetInfo");
+  EXPECT_EQ(c.target_info_topic.depth, 1);
 }
 
 TEST(WebConfig, EveryProblemAtOnceWithItsKey) {
