@@ -22,8 +22,6 @@
 
 namespace shipauto::cli {
 
-namespace {
-
 Fields fields_of(const shipauto::OwnShipState& s) {
   return {{"vessel_id", s.vessel_id()},
           {"stamp_ns", std::int64_t{s.stamp_ns()}},
@@ -37,6 +35,7 @@ Fields fields_of(const shipauto::OwnShipState& s) {
           {"draft_m", s.draft_m()}};
 }
 
+namespace {
 const char* value_status_name(shipauto::ValueStatus s) {
   switch (s) {
     case shipauto::VALUE_VALID: return "VALID";
@@ -46,6 +45,7 @@ const char* value_status_name(shipauto::ValueStatus s) {
   }
   return "UNKNOWN";
 }
+}  // namespace
 
 Fields fields_of(const shipauto::OwnShipStateQuality& s) {
   Fields f{
@@ -202,6 +202,8 @@ Fields fields_of(const shipauto::WaveEstimate& s) {
           {"status", wave_estimator::status_name(s.status())},
           {"reason", s.reason()}};
 }
+
+namespace {
 
 using Decoder = std::function<Result<Fields>(const std::vector<std::uint8_t>&)>;
 

@@ -7,6 +7,16 @@
 #include <vector>
 
 #include "common/core/result.hpp"
+#include "shipauto_idl/OwnShipState.h"
+#include "shipauto_idl/OwnShipStateQuality.h"
+#include "shipauto_idl/ProgrammedTrack.h"
+#include "shipauto_idl/ReturnPlan.h"
+#include "shipauto_idl/StabilityCriteria.h"
+#include "shipauto_idl/StabilityStatus.h"
+#include "shipauto_idl/TargetInfo.h"
+#include "shipauto_idl/TargetTrack.h"
+#include "shipauto_idl/WaveElevation.h"
+#include "shipauto_idl/WaveEstimate.h"
 
 namespace shipauto::cli {
 
@@ -24,6 +34,21 @@ struct Field {
 using Fields = std::vector<Field>;
 
 // The one place that knows the fields of shipauto's topic types (echo, export, tests).
+
+// Every field of a sample in IDL order (library shipauto_sample_fields: echo, export, the web
+// display). A nested struct's members are "outer.member" (OwnShipStateQuality's
+// "heel.status", "heel.source", "heel.age_s"); enums are their names (ValueStatus VALID,
+// STALE, MISSING, NOT_USED); NaN stays NaN.
+Fields fields_of(const shipauto::OwnShipState& s);
+Fields fields_of(const shipauto::OwnShipStateQuality& s);
+Fields fields_of(const shipauto::TargetInfo& s);
+Fields fields_of(const shipauto::ProgrammedTrack& s);
+Fields fields_of(const shipauto::ReturnPlan& s);
+Fields fields_of(const shipauto::StabilityCriteria& s);
+Fields fields_of(const shipauto::StabilityStatus& s);
+Fields fields_of(const shipauto::TargetTrack& s);
+Fields fields_of(const shipauto::WaveElevation& s);
+Fields fields_of(const shipauto::WaveEstimate& s);
 
 // True for the shipauto topic type names ("shipauto::OwnShipState", ...).
 bool is_shipauto_type(const std::string& type_name);

@@ -24,7 +24,7 @@ add_library(web_config STATIC config.cpp)
 target_link_libraries(web_config PUBLIC web_core shipauto_config PRIVATE shipauto_warnings)
 
 add_library(web_lib STATIC node.cpp http_server.cpp ${WEB_ASSETS_CPP})
-target_link_libraries(web_lib PUBLIC web_config web_core stability_monitor_core stability_monitor_level wave_estimator_core shipauto_config
+target_link_libraries(web_lib PUBLIC web_config web_core shipauto_sample_fields stability_monitor_core stability_monitor_level wave_estimator_core shipauto_config
                       shipauto_dds shipauto_runtime shipauto_idl PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
                       PRIVATE shipauto_warnings)
 shipauto_service(shipauto-web web_lib)

@@ -7,9 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "common/core/angles.hpp"
+#include "services/cli/sample_fields.hpp"
 #include "services/stability_monitor/core/guidance.hpp"
 #include "services/stability_monitor/level_idl.hpp"
-#include "services/wave_estimator/status_idl.hpp"
 
 namespace shipauto::web {
 
@@ -47,137 +47,24 @@ bool no_infinity(const json& j) {
 
 std::string dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
 
-json to_json(const shipauto::StabilityStatus& s) {
-  return {{"vessel_id", s.vessel_id()},
-          {"stamp_ns", s.stamp_ns()},
-          {"heel_deg", s.heel_deg()},
-          {"restoring_moment_Nm", s.restoring_moment_Nm()},
-          {"restoring_moment_min_Nm", s.restoring_moment_min_Nm()},
-          {"restoring_moment_calm_Nm", s.restoring_moment_calm_Nm()},
-          {"reduction_pct", s.reduction_pct()},
-          {"reference_heel_deg", s.reference_heel_deg()},
-          {"reference_moment_min_Nm", s.reference_moment_min_Nm()},
-          {"reference_reduction_pct", s.reference_reduction_pct()},
-          {"level", stability_monitor::level_name(s.level())},
-          {"inputs_fresh", s.inputs_fresh()},
-          {"reason", s.reason()}};
-}
-
-json to_json(const shipauto::WaveEstimate& s) {
-  return {{"vessel_id", s.vessel_id()},
-          {"stamp_ns", s.stamp_ns()},
-          {"amplitude_m", s.amplitude_m()},
-          {"wavelength_m", s.wavelength_m()},
-          {"wave_period_s", s.wave_period_s()},
-          {"encounter_period_s", s.encounter_period_s()},
-          {"celerity_mps", s.celerity_mps()},
-          {"relative_heading_deg", s.relative_heading_deg()},
-          {"quality", s.quality()},
-          {"status", wave_estimator::status_name(s.status())},
-          {"reason", s.reason()}};
-}
-
-json to_json(const shipauto::ReturnPlan& s) {
-  return {{"vessel_id", s.vessel_id()},
-          {"stamp_ns", s.stamp_ns()},
-          {"trajectory_type", s.trajectory_type()},
-          {"return_course_deg", s.return_course_deg()},
-          {"t_bn_s", s.t_bn_s()},
-          {"t_bk_s", s.t_bk_s()},
-          {"t_kn_s", s.t_kn_s()},
-          {"t_kk_s", s.t_kk_s()},
-          {"min_distance_m", s.min_distance_m()},
-          {"safe_distance_m", s.safe_distance_m()},
-          {"admissible", s.admissible()},
-          {"iterations", s.iterations()},
-          {"cross_track_m", s.cross_track_m()},
-          {"situation", s.situation()},
-          {"paired_maneuver", s.paired_maneuver()},
-          {"reason", s.reason()}};
-}
-
-json to_json(const shipauto::OwnShipState& s) {
-  return {{"vessel_id", s.vessel_id()},
-          {"stamp_ns", s.stamp_ns()},
-          {"x_m", s.x_m()},
-          {"y_m", s.y_m()},
-          {"course_deg", s.course_deg()},
-          {"heading_deg", s.heading_deg()},
-          {"speed_mps", s.speed_mps()},
-          {"rate_of_turn_dps", s.rate_of_turn_dps()},
-          {"heel_deg", s.heel_deg()},
-          {"draft_m", s.draft_m()}};
-}
-
-const char* value_status_name(shipauto::ValueStatus s) {
-  switch (s) {
-    case shipauto::VALUE_VALID: return "VALID";
-    case shipauto::VALUE_STALE: return "STALE";
-    case shipauto::VALUE_MISSING: return "MISSING";
-    case shipauto::VALUE_NOT_USED: return "NOT_USED";
+// A sample as JSON from the one field list of its type (services/cli/sample_fields: the same
+// names `shipauto echo` prints): a nested struct's "outer.member" fields as an object
+// {"outer": {"member": ...}} (OwnShipStateQuality's per-value status, source and age).
+template <typename Sample>
+json to_json(const Sample& s) {
+  json j = json::object();
+  for (const cli::Field& f : cli::fields_of(s)) {
+    const auto dot = f.name.find('.');
+    json& slot = dot == std::string::npos ? j[f.name] : j[f.name.substr(0, dot)][f.name.substr(dot + 1)];
+    std::visit([&slot](const auto& v) { slot = v; }, f.value);
   }
-  return "UNKNOWN";
+  return j;
 }
 
-json to_json(const shipauto::ValueQuality& q) {
-  return {{"status", value_status_name(q.status())}, {"source", q.source()}, {"age_s", q.age_s()}};
-}
-
-json to_json(const shipauto::OwnShipStateQuality& s) {
-  return {{"vessel_id", s.vessel_id()},
-          {"stamp_ns", s.stamp_ns()},
-          {"state_published", s.state_published()},
-          {"position", to_json(s.position())},
-          {"course", to_json(s.course())},
-          {"speed", to_json(s.speed())},
-          {"heading", to_json(s.heading())},
-          {"rate_of_turn", to_json(s.rate_of_turn())},
-          {"heel", to_json(s.heel())},
-          {"pitch", to_json(s.pitch())},
-          {"pitch_deg", s.pitch_deg()},
-          {"stale", s.stale()}};
-}
-
-json to_json(const shipauto::TargetInfo& s) {
-  return {{"target_id", s.target_id()},
-          {"stamp_ns", s.stamp_ns()},
-          {"mmsi", s.mmsi()},
-          {"ais_class", s.ais_class()},
-          {"message_type", s.message_type()},
-          {"nav_status", s.nav_status()},
-          {"heading_deg", s.heading_deg()},
-          {"rate_of_turn_dps", s.rate_of_turn_dps()},
-          {"position_age_s", s.position_age_s()},
-          {"static_age_s", s.static_age_s()},
-          {"track_published", s.track_published()},
-          {"missing", s.missing()},
-          {"name", s.name()},
-          {"call_sign", s.call_sign()},
-          {"destination", s.destination()},
-          {"ship_type", s.ship_type()},
-          {"to_bow_m", s.to_bow_m()},
-          {"to_stern_m", s.to_stern_m()},
-          {"to_port_m", s.to_port_m()},
-          {"to_starboard_m", s.to_starboard_m()},
-          {"length_m", s.length_m()},
-          {"beam_m", s.beam_m()},
-          {"draught_m", s.draught_m()}};
-}
-
-json to_json(const shipauto::TargetTrack& s) {
-  return {{"target_id", s.target_id()},   {"stamp_ns", s.stamp_ns()},  {"x_m", s.x_m()}, {"y_m", s.y_m()},
-          {"course_deg", s.course_deg()}, {"speed_mps", s.speed_mps()}};
-}
-
-json to_json(const shipauto::ProgrammedTrack& s) {
-  return {{"vessel_id", s.vessel_id()},
-          {"stamp_ns", s.stamp_ns()},
-          {"x_m", s.x_m()},
-          {"y_m", s.y_m()},
-          {"course_deg", s.course_deg()}};
-}
-
-json to_json(const shipauto::StabilityCriteria& s) {
+// The criteria: their parallel sequences criterion_{name,value,required,pass} as one list
+// "criteria" of {name, value, required, pass} (the page's table).
+json criteria_json(const shipauto::StabilityCriteria& s) {
+  json j = to_json(s);
   json criteria = json::array();
   const std::size_t n = std::min({s.criterion_name().size(), s.criterion_value().size(), s.criterion_required().size(),
                                   s.criterion_pass().size()});
@@ -187,31 +74,9 @@ json to_json(const shipauto::StabilityCriteria& s) {
                         {"required", s.criterion_required()[i]},
                         {"pass", static_cast<bool>(s.criterion_pass()[i])}});
   }
-  return {{"vessel_id", s.vessel_id()},
-          {"stamp_ns", s.stamp_ns()},
-          {"draft_m", s.draft_m()},
-          {"kg_m", s.kg_m()},
-          {"displacement_t", s.displacement_t()},
-          {"gm_m", s.gm_m()},
-          {"gz_max_m", s.gz_max_m()},
-          {"angle_gz_max_deg", s.angle_gz_max_deg()},
-          {"vanishing_angle_deg", s.vanishing_angle_deg()},
-          {"loll_angle_deg", s.loll_angle_deg()},
-          {"curve_heel_deg", s.curve_heel_deg()},
-          {"curve_gz_m", s.curve_gz_m()},
-          {"wave_gz_m", s.wave_gz_m()},
-          {"wave_area_0_30_mrad", s.wave_area_0_30_mrad()},
-          {"criteria", criteria},
-          {"criteria_pass", s.criteria_pass()},
-          {"guidance_valid", s.guidance_valid()},
-          {"encounter_period_s", s.encounter_period_s()},
-          {"roll_period_s", s.roll_period_s()},
-          {"surf_riding", s.surf_riding()},
-          {"successive_high_waves", s.successive_high_waves()},
-          {"synchronous_roll", s.synchronous_roll()},
-          {"parametric_roll", s.parametric_roll()},
-          {"advice", s.advice()},
-          {"notes", s.notes()}};
+  for (const char* k : {"criterion_name", "criterion_value", "criterion_required", "criterion_pass"}) j.erase(k);
+  j["criteria"] = std::move(criteria);
+  return j;
 }
 
 }  // namespace
@@ -357,7 +222,7 @@ void WebNode::on_wake() {
 // pair per cell with the ZoneBit mask, own ship's speed and heading).
 void WebNode::update_polar() {
   if (!criteria_) return;
-  json j = to_json(*criteria_);
+  json j = criteria_json(*criteria_);
   const bool own_known = own_ && std::isfinite(own_->heading_deg()) && std::isfinite(own_->speed_mps());
   if (config_.polar.length_m > 0 && criteria_->guidance_valid() && wave_ && own_ && !own_known) {
     // The bridge sends NaN for a heading or speed that is not valid: no polar, and why.

@@ -264,9 +264,13 @@ TEST(WebBrowser, ShowsTheMonitorsLevelFollowsItsChangesAndShowsStaleInputs) {
   std::cout << "page: " << console.at(shown).text << std::endl;
   // The simulator's case (no OwnShipStateQuality, every value finite): nothing is marked, and
   // a target without TargetInfo is labelled by its id.
-  EXPECT_EQ(console.at(shown).field("own_na"), "none") << console.at(shown).text;
-  EXPECT_EQ(console.at(shown).field("own_marked"), "none") << console.at(shown).text;
-  EXPECT_EQ(console.at(shown).field("labels"), "target-1") << console.at(shown).text;
+  // (The target comes at 1 Hz: wait for the first line that has it.)
+  const long with_target = console.wait_for([](const ConsoleLines::Line& l) { return l.field("labels") != ""; },
+                                            static_cast<std::size_t>(shown));
+  ASSERT_GE(with_target, 0) << console.tail();
+  EXPECT_EQ(console.at(with_target).field("labels"), "target-1") << console.at(with_target).text;
+  EXPECT_EQ(console.at(with_target).field("own_na"), "none") << console.at(with_target).text;
+  EXPECT_EQ(console.at(with_target).field("own_marked"), "none") << console.at(with_target).text;
 
   // 2. A heavier sea: the monitor publishes another level; the page follows within 2 s.
   const std::size_t mark = published.size();
