@@ -6,7 +6,7 @@ dds:
   discovery_server: ""
 topics:
   own_ship_state: {name: OwnShipState, reliability: reliable, depth: 5}
-  target_track: {name: TargetTrack, reliability: reliable, depth: 5}
+  target_track: {name: TargetTrack, reliability: reliable, depth: 5, max_instances: 256}   # the planner plans for at most 256 targets
   programmed_track: {name: ProgrammedTrack, reliability: reliable, durability: transient_local, depth: 1}
   return_plan: {name: ReturnPlan, reliability: reliable, durability: transient_local, depth: 1,
                 deadline_ms: 2000, liveliness_lease_ms: 3000}

@@ -8,8 +8,8 @@ dds:
 topics:
   own_ship_state: {name: OwnShipState, reliability: reliable, depth: 5, deadline_ms: 500}
   own_ship_state_quality: {name: OwnShipStateQuality, reliability: reliable, depth: 1}
-  target_track: {name: TargetTrack, reliability: reliable, depth: 5}
-  target_info: {name: TargetInfo, reliability: reliable, depth: 5}
+  target_track: {name: TargetTrack, reliability: reliable, depth: 5, max_instances: 1000}   # AIS targets at a busy port
+  target_info: {name: TargetInfo, reliability: reliable, depth: 5, max_instances: 1000}
   programmed_track: {name: ProgrammedTrack, reliability: reliable, durability: transient_local, depth: 1}
 own_ship:
   vessel_id: own

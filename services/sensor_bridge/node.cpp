@@ -501,6 +501,11 @@ std::string SensorBridgeNode::status() const {
   for (const auto& [reason, n] : rejects_) rej += fmt::format("{}{} {}", rej.empty() ? "" : ", ", reason, n);
   out += " | rejects " + (rej.empty() ? std::string("none") : rej);
   if (queue_.dropped() > 0) out += fmt::format(" | input queue dropped {}", queue_.dropped());
+  const auto failed = target_writer_.failed() + info_writer_.failed();
+  if (failed > 0) {
+    out += fmt::format(" | {} target writes failed (more targets than topics.target_track/target_info.max_instances?)",
+                       failed);
+  }
   out += " | stale " + (stale_text_.empty() ? std::string("none") : stale_text_);
   return out;
 }
