@@ -176,36 +176,27 @@ GpsdClient::GpsdClient(const GpsdSettings& settings, InputQueue& queue)
     : settings_(settings), queue_(queue), thread_([this] { run(); }) {}
 
 GpsdClient::~GpsdClient() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
-  }
-  cv_.notify_all();
+  stop_.request();
   thread_.join();
-}
-
-bool GpsdClient::wait_or_stop(double seconds) {
-  std::unique_lock<std::mutex> lock(mutex_);
-  return cv_.wait_for(lock, std::chrono::duration<double>(seconds), [this] { return stop_.load(); });
 }
 
 void GpsdClient::run() {
   const std::string port = std::to_string(settings_.port);
   double backoff = settings_.reconnect_min_s;
   std::string last_error;
-  while (!stop_) {
+  while (!stop_.requested()) {
     struct gps_data_t data;
     std::memset(&data, 0, sizeof data);
     std::string why;
-    const bool answers = port_answers(settings_.host, port, stop_, 5.0, why);
-    if (stop_) break;
+    const bool answers = port_answers(settings_.host, port, stop_.flag(), 5.0, why);
+    if (stop_.requested()) break;
     if (!answers || gps_open(settings_.host.c_str(), port.c_str(), &data) != 0) {
       const std::string error = std::string("cannot connect to gpsd at ") + settings_.host + ":" + port + ": " +
                                 (answers ? std::string(gps_errstr(errno)) : why);
       if (error != last_error)
         spdlog::warn("{}; retrying every {}..{} s", error, settings_.reconnect_min_s, settings_.reconnect_max_s);
       last_error = error;
-      if (wait_or_stop(backoff)) break;
+      if (stop_.wait(backoff)) break;
       backoff = std::min(backoff * 2.0, settings_.reconnect_max_s);
       continue;
     }
@@ -217,7 +208,7 @@ void GpsdClient::run() {
     queue_.push(Input{Source::kGpsd, monotonic_ns(), ConnectionInput{true, settings_.host + ":" + port}});
     bool good = false;  // a report arrived on this connection: the back-off starts again from its minimum
     std::string reason = "closed";
-    while (!stop_) {
+    while (!stop_.requested()) {
       if (!gps_waiting(&data, 200000)) continue;
       char buf[8192];  // one JSON report or sentence (gpsd caps its responses at 4096 bytes)
       buf[0] = '\0';
@@ -255,11 +246,11 @@ void GpsdClient::run() {
     }
     gps_close(&data);
     connected_ = false;
-    if (stop_) break;
+    if (stop_.requested()) break;
     spdlog::warn("gpsd connection lost ({}); reconnecting", reason);
     queue_.push(Input{Source::kGpsd, monotonic_ns(), ConnectionInput{false, reason}});
     if (good) backoff = settings_.reconnect_min_s;
-    if (wait_or_stop(backoff)) break;
+    if (stop_.wait(backoff)) break;
     backoff = std::min(backoff * 2.0, settings_.reconnect_max_s);
   }
 }
@@ -395,21 +386,12 @@ StreamInput::StreamInput(const TcpSettings& tcp, InputQueue& queue)
 }
 
 StreamInput::~StreamInput() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
-  }
-  cv_.notify_all();
+  stop_.request();
   thread_.join();
 }
 
-bool StreamInput::wait_or_stop(double seconds) {
-  std::unique_lock<std::mutex> lock(mutex_);
-  return cv_.wait_for(lock, std::chrono::duration<double>(seconds), [this] { return stop_.load(); });
-}
-
 int StreamInput::open_stream(std::string& error) {
-  if (source_ == Source::kTcp) return connect_tcp(tcp_.host, tcp_.port, stop_, 5.0, error);
+  if (source_ == Source::kTcp) return connect_tcp(tcp_.host, tcp_.port, stop_.flag(), 5.0, error);
   const int fd = ::open(serial_.device.c_str(), O_RDONLY | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
     error = std::strerror(errno);
@@ -438,10 +420,10 @@ void StreamInput::run() {
   constexpr std::size_t kMaxLine = 4096;
   double backoff = reconnect_min_s_;
   std::string last_error;
-  while (!stop_) {
+  while (!stop_.requested()) {
     std::string error;
     const int fd = open_stream(error);
-    if (stop_) {
+    if (stop_.requested()) {
       if (fd >= 0) ::close(fd);
       break;
     }
@@ -449,7 +431,7 @@ void StreamInput::run() {
       if (error != last_error)
         spdlog::warn("cannot open {}: {}; retrying every {}..{} s", name_, error, reconnect_min_s_, reconnect_max_s_);
       last_error = error;
-      if (wait_or_stop(backoff)) break;
+      if (stop_.wait(backoff)) break;
       backoff = std::min(backoff * 2.0, reconnect_max_s_);
       continue;
     }
@@ -461,7 +443,7 @@ void StreamInput::run() {
     std::string reason = source_ == Source::kTcp ? "the peer closed the connection" : "end of the device";
     std::string line;
     char buf[4096];
-    while (!stop_) {
+    while (!stop_.requested()) {
       pollfd p{fd, POLLIN, 0};
       const int r = ::poll(&p, 1, 200);
       if (r == 0) continue;
@@ -488,11 +470,11 @@ void StreamInput::run() {
     }
     ::close(fd);
     connected_ = false;
-    if (stop_) break;
+    if (stop_.requested()) break;
     ++losses_;
     spdlog::warn("{} lost ({}); reopening", name_, reason);
     if (good) backoff = reconnect_min_s_;
-    if (wait_or_stop(backoff)) break;
+    if (stop_.wait(backoff)) break;
     backoff = std::min(backoff * 2.0, reconnect_max_s_);
   }
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -64,6 +65,30 @@ class InputQueue {
 
 std::int64_t monotonic_ns();
 
+// A stop request an input thread can sleep on (its reconnect back-off): wait() returns at
+// once, true, when stop is requested.
+class StopFlag {
+ public:
+  void request() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+  }
+  bool requested() const { return stop_.load(); }
+  const std::atomic<bool>& flag() const { return stop_; }
+  bool wait(double seconds) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return cv_.wait_for(lock, std::chrono::duration<double>(seconds), [this] { return stop_.load(); });
+  }
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::mutex mutex_;
+  std::condition_variable cv_;
+};
+
 // A thread that keeps a gpsd connection (libgps, WATCH json + nmea), reconnecting with
 // back-off (reconnect_min_s doubling up to reconnect_max_s); never blocks the loop.
 class GpsdClient {
@@ -77,14 +102,11 @@ class GpsdClient {
 
  private:
   void run();
-  bool wait_or_stop(double seconds);
   GpsdSettings settings_;
   InputQueue& queue_;
-  std::atomic<bool> stop_{false};
+  StopFlag stop_;
   std::atomic<bool> connected_{false};
   std::atomic<std::uint64_t> connects_{0};
-  std::mutex mutex_;
-  std::condition_variable cv_;
   std::thread thread_;
 };
 
@@ -132,17 +154,15 @@ class StreamInput {
  private:
   int open_stream(std::string& error);  // the fd, or -1 with `error` set
   void run();
-  bool wait_or_stop(double seconds);
   Source source_;
   std::string name_;
   SerialSettings serial_;
   TcpSettings tcp_;
   double reconnect_min_s_, reconnect_max_s_;
   InputQueue& queue_;
-  std::atomic<bool> stop_{false}, connected_{false};
+  StopFlag stop_;
+  std::atomic<bool> connected_{false};
   std::atomic<std::uint64_t> connects_{0}, losses_{0}, bytes_{0};
-  std::mutex mutex_;
-  std::condition_variable cv_;
   std::thread thread_;
 };
 
