@@ -44,10 +44,13 @@ WebConfig load_web_config(const std::string& path) {
   t.name = "OwnShipState";
   c.own_ship_topic = config::parse_topic(topics, "own_ship_state", t);
   t.name = "TargetTrack";
+  t.max_instances = 0;  // not given: web.max_targets, below
   c.target_topic = config::parse_topic(topics, "target_track", t);
   t.name = "OwnShipStateQuality";
+  t.max_instances = config::TopicSettings{}.max_instances;
   c.own_ship_quality_topic = config::parse_topic(topics, "own_ship_quality", t);
   t.name = "TargetInfo";
+  t.max_instances = 0;
   c.target_info_topic = config::parse_topic(topics, "target_info", t);
 
   auto w = root.section("web");
@@ -66,6 +69,18 @@ WebConfig load_web_config(const std::string& path) {
     w.error("history_period_s", "web.history_s / web.history_period_s must be at most 2000 points");
   }
   c.store.max_targets = static_cast<std::size_t>(w.integer("max_targets", 64, 1, 1024));
+  // The target readers keep as many instances as the display shows: by default exactly
+  // web.max_targets; a smaller topics.<role>.max_instances would refuse targets silently.
+  for (auto [key, topic] : {std::pair<const char*, config::TopicSettings*>{"target_track", &c.target_topic},
+                            std::pair<const char*, config::TopicSettings*>{"target_info", &c.target_info_topic}}) {
+    if (topic->max_instances == 0) {
+      topic->max_instances = static_cast<int>(c.store.max_targets);
+    } else if (static_cast<std::size_t>(topic->max_instances) < c.store.max_targets) {
+      w.error("max_targets", std::to_string(c.store.max_targets) + " is more than topics." + key + ".max_instances " +
+                                 std::to_string(topic->max_instances) +
+                                 ": that reader would refuse targets the display shows");
+    }
+  }
   c.max_target_age_s = w.number("max_target_age_s", 60, Range::positive(), "s");
 
   auto polar = w.section("polar");

@@ -54,6 +54,26 @@ TEST(WebConfig, DefaultsAreLoopbackAndBounded) {
   EXPECT_EQ(c.target_info_topic.depth, 1);
 }
 
+// The target readers keep as many instances as the display shows targets.
+TEST(WebConfig, TargetReadersKeepAsManyInstancesAsTheDisplayShows) {
+  const WebConfig c = load_web_config(write("many.yaml", "web: {max_targets: 500}\n"));
+  EXPECT_EQ(c.target_topic.max_instances, 500);
+  EXPECT_EQ(c.target_info_topic.max_instances, 500);
+  EXPECT_EQ(c.own_ship_topic.max_instances, 64);  // other topics keep the common default
+  const WebConfig more =
+      load_web_config(write("more.yaml", "web: {max_targets: 100}\ntopics: {target_track: {max_instances: 300}}\n"));
+  EXPECT_EQ(more.target_topic.max_instances, 300);
+  EXPECT_EQ(more.target_info_topic.max_instances, 100);
+  try {
+    load_web_config(write("few.yaml", "web: {max_targets: 200}\ntopics: {target_info: {max_instances: 50}}\n"));
+    FAIL() << "no error";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("web.max_targets: 200 is more than topics.target_info.max_instances 50"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(WebConfig, EveryProblemAtOnceWithItsKey) {
   const std::string file = write("bad.yaml",
                                  "http:\n"
