@@ -15,5 +15,9 @@ target_link_libraries(shipauto_runtime PUBLIC shipauto_config spdlog::spdlog CLI
 add_library(shipauto_sqlite STATIC sqlite/sqlite.cpp)
 target_link_libraries(shipauto_sqlite PUBLIC shipauto_core SQLite::SQLite3 PRIVATE shipauto_warnings)
 
+# IPv4 UDP receivers (unicast or a joined multicast group) for the NMEA inputs.
+add_library(shipauto_net STATIC net/udp.cpp)
+target_link_libraries(shipauto_net PUBLIC shipauto_core PRIVATE shipauto_warnings)
+
 # NMEA 0183 / IEC 61162-1 and -450 framing, sentence and AIS decoding: pure, no DDS or YAML.
 shipauto_core_library(shipauto_nmea nmea/sentence.cpp nmea/messages.cpp nmea/ais.cpp nmea/check.cpp)

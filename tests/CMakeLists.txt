@@ -21,6 +21,7 @@ shipauto_test(processing_time_test unit SOURCES unit/common/processing_time_test
 shipauto_test(unique_fd_test unit SOURCES unit/common/unique_fd_test.cpp LIBS shipauto_core)
 shipauto_test(sqlite_test unit SOURCES unit/common/sqlite_test.cpp LIBS shipauto_sqlite)
 shipauto_test(shm_ports_test unit SOURCES unit/common/shm_ports_test.cpp LIBS shipauto_dds)
+shipauto_test(udp_test unit SOURCES unit/common/udp_test.cpp LIBS shipauto_net)
 target_link_libraries(config_test PRIVATE wave_estimator_lib return_planner_lib)
 shipauto_test(stability_core_test unit SOURCES unit/stability_monitor/restoring_moment_test.cpp
               unit/stability_monitor/assessment_test.cpp unit/stability_monitor/level_decision_test.cpp

@@ -4,7 +4,7 @@ target_link_libraries(alerts_core PUBLIC shipauto_nmea)
 
 # The configuration alone (shipauto validate-config and the fuzz target link it).
 add_library(alerts_config STATIC config.cpp)
-target_link_libraries(alerts_config PUBLIC alerts_core shipauto_config PRIVATE shipauto_warnings)
+target_link_libraries(alerts_config PUBLIC alerts_core shipauto_config shipauto_net PRIVATE shipauto_warnings)
 
 add_library(alerts_lib STATIC node.cpp udp.cpp)
 target_link_libraries(alerts_lib PUBLIC alerts_config shipauto_nmea shipauto_dds shipauto_runtime shipauto_idl

@@ -1,8 +1,8 @@
 #include "services/alerts/config.hpp"
 
-#include <arpa/inet.h>
-
 #include <cctype>
+
+#include "common/net/udp.hpp"
 
 namespace shipauto::alerts {
 
@@ -10,15 +10,10 @@ using config::Range;
 
 namespace {
 
-bool is_ipv4(const std::string& a) {
-  in_addr out{};
-  return ::inet_pton(AF_INET, a.c_str(), &out) == 1;
-}
-
 UdpEndpoint parse_endpoint(config::Section s, const std::string& default_address, int min_port) {
   UdpEndpoint e;
   e.address = s.string("address", default_address);
-  if (!is_ipv4(e.address)) s.error("address", "must be an IPv4 address (a.b.c.d), got '" + e.address + "'");
+  if (!net::is_ipv4(e.address)) s.error("address", "must be an IPv4 address (a.b.c.d), got '" + e.address + "'");
   e.port = static_cast<int>(s.integer("port", 0, min_port, 65535));
   if (!s.has("port")) s.error("port", "is required (" + std::to_string(min_port) + "..65535)");
   return e;

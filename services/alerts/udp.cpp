@@ -10,6 +10,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "common/net/udp.hpp"
+
 namespace shipauto::alerts {
 
 namespace {
@@ -55,30 +57,9 @@ int UdpSender::send(const std::string& datagram, std::string* last_error) {
 }
 
 UdpReceiver::UdpReceiver(const UdpEndpoint& listen) {
-  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
-  if (fd_ < 0) throw std::runtime_error(std::string("cannot create a UDP socket: ") + std::strerror(errno));
-  const int one = 1;
-  ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
-  sockaddr_in a = to_sockaddr(listen);
-  const bool multicast = (ntohl(a.sin_addr.s_addr) >> 28) == 0xe;
-  if (multicast) {
-    ip_mreq m{};
-    m.imr_multiaddr = a.sin_addr;
-    m.imr_interface.s_addr = htonl(INADDR_ANY);
-    if (::setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &m, sizeof m) != 0) {
-      const std::string e = std::strerror(errno);
-      ::close(fd_);
-      throw std::runtime_error("cannot join multicast group " + where(listen) + ": " + e);
-    }
-  }
-  if (::bind(fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0) {
-    const std::string e = std::strerror(errno);
-    ::close(fd_);
-    throw std::runtime_error("cannot listen on UDP " + where(listen) + ": " + e);
-  }
-  sockaddr_in bound{};
-  socklen_t len = sizeof bound;
-  port_ = ::getsockname(fd_, reinterpret_cast<sockaddr*>(&bound), &len) == 0 ? ntohs(bound.sin_port) : listen.port;
+  const net::UdpSocket socket = net::bind_udp_receiver("input.listen", listen.address, listen.port);
+  fd_ = socket.fd;
+  port_ = socket.port;
 }
 
 UdpReceiver::~UdpReceiver() {

@@ -3,7 +3,7 @@ target_link_libraries(sensor_bridge_core PUBLIC shipauto_nmea)
 
 # The configuration alone (no libgps): `shipauto validate-config` links only this.
 add_library(sensor_bridge_config STATIC config.cpp)
-target_link_libraries(sensor_bridge_config PUBLIC sensor_bridge_core shipauto_config PRIVATE shipauto_warnings)
+target_link_libraries(sensor_bridge_config PUBLIC sensor_bridge_core shipauto_config shipauto_net PRIVATE shipauto_warnings)
 
 pkg_check_modules(LIBGPS REQUIRED IMPORTED_TARGET libgps)
 

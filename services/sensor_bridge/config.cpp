@@ -1,8 +1,8 @@
 #include "services/sensor_bridge/config.hpp"
 
-#include <arpa/inet.h>
-
 #include <set>
+
+#include "common/net/udp.hpp"
 
 namespace shipauto::sensor_bridge {
 
@@ -95,34 +95,30 @@ SensorBridgeConfig load_sensor_bridge_config(const std::string& path) {
                         o.required_number("lon_deg", Range::closed(-180, 180), "deg")};
   }
 
-  auto g = root.section("gpsd");
-  c.gpsd.enabled = g.boolean("enabled", true);
-  c.gpsd.host = g.string("host", "127.0.0.1");
-  if (c.gpsd.host.empty()) g.error("host", "must not be empty");
-  c.gpsd.port = static_cast<int>(g.integer("port", 2947, 1, 65535));
-  c.gpsd.reconnect_min_s = g.number("reconnect_min_s", 0.5, Range::closed(0.01, 60), "s");
-  c.gpsd.reconnect_max_s = g.number("reconnect_max_s", 8, Range::closed(0.01, 600), "s");
-  if (c.gpsd.reconnect_max_s < c.gpsd.reconnect_min_s) g.error("reconnect_max_s", "must be >= reconnect_min_s");
-
-  auto u = root.section("nmea_udp");
-  c.udp.enabled = u.boolean("enabled", root.has("nmea_udp"));
-  c.udp.address = u.string("address", "0.0.0.0");
-  in_addr a{};
-  if (inet_pton(AF_INET, c.udp.address.c_str(), &a) != 1)
-    u.error("address", "'" + c.udp.address + "' is not an IPv4 address");
-  c.udp.port = static_cast<int>(u.integer("port", 10110, 1, 65535));
-  c.udp.interface = u.string("interface", "0.0.0.0");
-  in_addr ifa{};
-  if (inet_pton(AF_INET, c.udp.interface.c_str(), &ifa) != 1) {
-    u.error("interface", "'" + c.udp.interface + "' is not an IPv4 address");
-  } else if (u.has("interface") && (ntohl(a.s_addr) >> 28) != 0xe) {
-    u.error("interface", "only with a multicast group as nmea_udp.address (224.0.0.0 to 239.255.255.255)");
-  }
+  // The reconnect back-off of every input that connects (gpsd, serial, TCP).
   const auto backoff = [](config::Section& x, double& min_s, double& max_s) {
     min_s = x.number("reconnect_min_s", 0.5, Range::closed(0.01, 60), "s");
     max_s = x.number("reconnect_max_s", 8, Range::closed(0.01, 600), "s");
     if (max_s < min_s) x.error("reconnect_max_s", "must be >= reconnect_min_s");
   };
+  auto g = root.section("gpsd");
+  c.gpsd.enabled = g.boolean("enabled", true);
+  c.gpsd.host = g.string("host", "127.0.0.1");
+  if (c.gpsd.host.empty()) g.error("host", "must not be empty");
+  c.gpsd.port = static_cast<int>(g.integer("port", 2947, 1, 65535));
+  backoff(g, c.gpsd.reconnect_min_s, c.gpsd.reconnect_max_s);
+
+  auto u = root.section("nmea_udp");
+  c.udp.enabled = u.boolean("enabled", root.has("nmea_udp"));
+  c.udp.address = u.string("address", "0.0.0.0");
+  if (!net::is_ipv4(c.udp.address)) u.error("address", "'" + c.udp.address + "' is not an IPv4 address");
+  c.udp.port = static_cast<int>(u.integer("port", 10110, 1, 65535));
+  c.udp.interface = u.string("interface", "0.0.0.0");
+  if (!net::is_ipv4(c.udp.interface)) {
+    u.error("interface", "'" + c.udp.interface + "' is not an IPv4 address");
+  } else if (u.has("interface") && !net::is_ipv4_multicast(c.udp.address)) {
+    u.error("interface", "only with a multicast group as nmea_udp.address (224.0.0.0 to 239.255.255.255)");
+  }
   auto se = root.section("nmea_serial");
   c.serial.enabled = se.boolean("enabled", root.has("nmea_serial"));
   c.serial.device = c.serial.enabled ? se.required_string("device") : se.string("device", "");

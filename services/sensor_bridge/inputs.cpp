@@ -16,6 +16,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "common/net/udp.hpp"
 #include "common/nmea/sentence.hpp"
 
 namespace shipauto::sensor_bridge {
@@ -256,37 +257,9 @@ void GpsdClient::run() {
 }
 
 UdpInput::UdpInput(const UdpSettings& settings, InputQueue& queue) : queue_(queue) {
-  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-  if (fd_ < 0) throw std::runtime_error(std::string("nmea_udp: socket: ") + std::strerror(errno));
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(static_cast<std::uint16_t>(settings.port));
-  ::inet_pton(AF_INET, settings.address.c_str(), &addr.sin_addr);
-  // Unicast: no SO_REUSEADDR, a second process on the port is an error at start, not a silent
-  // split. A multicast group (IEC 61162-450) is shared by every listener of the network: the
-  // socket is bound to the group and port with SO_REUSEADDR and joins the group.
-  if ((ntohl(addr.sin_addr.s_addr) >> 28) == 0xe) {
-    const int one = 1;
-    ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
-    ip_mreq m{};
-    m.imr_multiaddr = addr.sin_addr;
-    ::inet_pton(AF_INET, settings.interface.c_str(), &m.imr_interface);
-    if (::setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &m, sizeof m) != 0) {
-      const std::string error = std::strerror(errno);
-      ::close(fd_);
-      throw std::runtime_error("nmea_udp: cannot join multicast group " + settings.address + " on interface " +
-                               settings.interface + ": " + error);
-    }
-  }
-  if (::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
-    const std::string error = std::strerror(errno);
-    ::close(fd_);
-    throw std::runtime_error("nmea_udp: cannot bind " + settings.address + ":" + std::to_string(settings.port) + ": " +
-                             error);
-  }
-  socklen_t len = sizeof addr;
-  ::getsockname(fd_, reinterpret_cast<sockaddr*>(&addr), &len);
-  port_ = ntohs(addr.sin_port);
+  const net::UdpSocket socket = net::bind_udp_receiver("nmea_udp", settings.address, settings.port, settings.interface);
+  fd_ = socket.fd;
+  port_ = socket.port;
   thread_ = std::thread([this] { run(); });
 }
 
