@@ -222,7 +222,7 @@ void SensorBridgeNode::publish_target_info(const Target& t, bool track_published
   };
   note(!t.heading_deg, "heading");
   note(!s.name, "name");
-  note(!s.to_bow_m || !s.to_stern_m || !s.to_port_m || !s.to_starboard_m, "dimensions");
+  note(!s.length_m() || !s.beam_m(), "dimensions");
   out.missing(na);
   out.name(s.name.value_or(""));
   out.call_sign(s.callsign.value_or(""));
@@ -232,8 +232,8 @@ void SensorBridgeNode::publish_target_info(const Target& t, bool track_published
   out.to_stern_m(num(s.to_stern_m));
   out.to_port_m(num(s.to_port_m));
   out.to_starboard_m(num(s.to_starboard_m));
-  out.length_m(s.to_bow_m && s.to_stern_m ? *s.to_bow_m + *s.to_stern_m : nan);
-  out.beam_m(s.to_port_m && s.to_starboard_m ? *s.to_port_m + *s.to_starboard_m : nan);
+  out.length_m(num(s.length_m()));
+  out.beam_m(num(s.beam_m()));
   out.draught_m(num(s.draught_m));
   if (info_writer_.write(out)) ++infos_published_;
 }

@@ -20,6 +20,14 @@ struct StaticInfo {
   std::optional<int> to_bow_m, to_stern_m, to_port_m, to_starboard_m;  // antenna position
   std::optional<double> draught_m;
   std::int64_t heard_ns = 0;  // monotonic clock of the bridge; 0: never
+
+  // Overall length and beam: the antenna's distances summed, when both are known.
+  std::optional<int> length_m() const {
+    return to_bow_m && to_stern_m ? std::optional<int>(*to_bow_m + *to_stern_m) : std::nullopt;
+  }
+  std::optional<int> beam_m() const {
+    return to_port_m && to_starboard_m ? std::optional<int>(*to_port_m + *to_starboard_m) : std::nullopt;
+  }
 };
 
 // One AIS target in the local plane. Values the transponder marks "not available" stay empty.

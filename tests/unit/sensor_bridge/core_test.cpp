@@ -313,7 +313,8 @@ TEST(TargetTable, KeepsStaticDataWithZeroAsNotAvailableAndForgetsItWithTheTarget
   EXPECT_EQ(info.name.value(), "CROSSING A");
   EXPECT_EQ(info.callsign.value(), "DA1234");
   EXPECT_EQ(info.destination.value(), "KIEL");
-  EXPECT_EQ(info.to_bow_m.value() + info.to_stern_m.value(), 100);
+  EXPECT_EQ(info.length_m().value(), 100);  // 80 to the bow + 20 to the stern
+  EXPECT_EQ(info.beam_m().value(), 13);
   EXPECT_EQ(info.draught_m.value(), 5.5);
   EXPECT_EQ(info.heard_ns, 0);
   // Type 24 part B with zero dimensions (not available) keeps nothing of them; part A, the name.
@@ -329,6 +330,7 @@ TEST(TargetTable, KeepsStaticDataWithZeroAsNotAvailableAndForgetsItWithTheTarget
   auto bt = t.position(report(244000002, 54.0, 10.01), false, plane, 2 * kS);
   ASSERT_TRUE(bt.ok());
   EXPECT_FALSE(bt.value()->info.to_bow_m.has_value());
+  EXPECT_FALSE(bt.value()->info.length_m().has_value());
   EXPECT_FALSE(bt.value()->info.draught_m.has_value());
   EXPECT_EQ(bt.value()->info.ship_type.value(), 37);
   nmea::ais::StaticData part_a;
