@@ -49,29 +49,7 @@ int free_port(int type) {
 }
 
 // A child in a process group of its own (gpsd, gpspipe), killed as a group.
-struct Child {
-  pid_t pid = -1;
-  Child(std::vector<std::string> args, const std::string& out) {
-    pid = fork();
-    if (pid == 0) {
-      setpgid(0, 0);
-      const int fd = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(fd, 1);
-      dup2(fd, 2);
-      std::vector<char*> argv;
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
-    setpgid(pid, pid);
-  }
-  ~Child() {
-    kill(-pid, SIGKILL);
-    int st = 0;
-    waitpid(pid, &st, 0);
-  }
-};
+using Child = test::ProcessGroup;
 
 bool wait_for(const std::function<bool()>& done, std::chrono::seconds limit) {
   const auto until = Clock::now() + limit;

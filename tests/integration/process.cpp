@@ -17,6 +17,32 @@
 
 namespace shipauto::test {
 
+ProcessGroup::ProcessGroup(std::vector<std::string> argv, const std::string& log_file) {
+  pid_ = ::fork();
+  if (pid_ == 0) {
+    ::setpgid(0, 0);
+    const int fd = ::open(log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      ::dup2(fd, 1);
+      ::dup2(fd, 2);
+    }
+    std::vector<char*> args;
+    for (auto& a : argv) args.push_back(a.data());
+    args.push_back(nullptr);
+    ::execv(args[0], args.data());
+    ::_exit(127);
+  }
+  ::setpgid(pid_, pid_);  // also here: no race with the child's own setpgid
+}
+
+void ProcessGroup::kill_group() {
+  if (pid_ <= 0) return;
+  ::kill(-pid_, SIGKILL);
+  int status = 0;
+  ::waitpid(pid_, &status, 0);
+  pid_ = -1;
+}
+
 Process::Process(std::vector<std::string> argv, const std::string& log_file) : log_file_(log_file) {
   std::vector<char*> args;
   for (auto& a : argv) args.push_back(a.data());

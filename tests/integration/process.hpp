@@ -9,6 +9,21 @@
 
 namespace shipauto::test {
 
+// A child in a process group of its own, its stdout and stderr going to a log file, killed
+// (SIGKILL) as a group: for programs that start others and do not stop them on SIGTERM
+// (gpsfake 3.22 leaves its gpsd running). argv[0] is the executable's path.
+class ProcessGroup {
+ public:
+  ProcessGroup(std::vector<std::string> argv, const std::string& log_file);
+  ~ProcessGroup() { kill_group(); }
+  ProcessGroup(const ProcessGroup&) = delete;
+  ProcessGroup& operator=(const ProcessGroup&) = delete;
+  void kill_group();  // SIGKILL to the group, and reap the leader; idempotent
+
+ private:
+  pid_t pid_ = -1;
+};
+
 // A child process of a test, its stdout and stderr going to a log file.
 class Process {
  public:

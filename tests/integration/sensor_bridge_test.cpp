@@ -119,37 +119,16 @@ int free_tcp_port() {
 
 // gpsfake (and the gpsd it starts) in a process group of their own: SIGTERM does not stop
 // gpsfake 3.22 and leaves its gpsd running, so they are killed as a group.
-class GpsFake {
+class GpsFake : public ProcessGroup {
  public:
-  GpsFake(std::vector<std::string> args, const std::string& log_file) {
-    args.insert(args.begin(), "/usr/bin/gpsfake");
-    pid_ = fork();
-    if (pid_ == 0) {
-      setpgid(0, 0);
-      const int fd = open(log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (fd >= 0) {
-        dup2(fd, 1);
-        dup2(fd, 2);
-      }
-      std::vector<char*> argv;
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
-    setpgid(pid_, pid_);
-  }
-  ~GpsFake() { kill_group(); }
-  void kill_group() {
-    if (pid_ <= 0) return;
-    ::kill(-pid_, SIGKILL);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-    pid_ = -1;
-  }
+  GpsFake(std::vector<std::string> args, const std::string& log_file)
+      : ProcessGroup(with_gpsfake(std::move(args)), log_file) {}
 
  private:
-  pid_t pid_ = -1;
+  static std::vector<std::string> with_gpsfake(std::vector<std::string> args) {
+    args.insert(args.begin(), "/usr/bin/gpsfake");
+    return args;
+  }
 };
 
 // The gyro: $HEHDT and $HEROT every 50 ms, alternately as plain datagrams and in the
