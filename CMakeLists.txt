@@ -44,7 +44,7 @@ endfunction()
 # A service executable: main.cpp plus its library of config and node.
 function(shipauto_service name)
   add_executable(${name} main.cpp)
-  target_link_libraries(${name} PRIVATE ${ARGN} shipauto_warnings)
+  target_link_libraries(${name} PRIVATE ${ARGN} shipauto_service_main shipauto_warnings)
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 

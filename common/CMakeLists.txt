@@ -12,6 +12,10 @@ add_library(shipauto_runtime STATIC runtime/run_loop.cpp runtime/systemd_notifie
 target_link_libraries(shipauto_runtime PUBLIC shipauto_config spdlog::spdlog CLI11::CLI11 PkgConfig::SYSTEMD
                                               Threads::Threads PRIVATE shipauto_warnings)
 
+# The life of every service executable (arguments, config, loop), compiled once.
+add_library(shipauto_service_main STATIC runtime/service_main.cpp)
+target_link_libraries(shipauto_service_main PUBLIC shipauto_runtime shipauto_dds PRIVATE shipauto_warnings)
+
 add_library(shipauto_sqlite STATIC sqlite/sqlite.cpp)
 target_link_libraries(shipauto_sqlite PUBLIC shipauto_core SQLite::SQLite3 PRIVATE shipauto_warnings)
 

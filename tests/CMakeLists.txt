@@ -1,11 +1,22 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Test code (not the libraries it tests, nor the benchmarks: tests/bench sets -O2 again) is
+# built with -O1: it compiles in about two thirds of the time, and the tests' run time is in
+# the libraries and the processes they start.
+add_compile_options(-O1)
+
+# Child processes of the integration tests (tests/integration/process.hpp), compiled once.
+add_library(shipauto_test_process STATIC integration/process.cpp)
+target_link_libraries(shipauto_test_process PRIVATE shipauto_warnings)
+target_compile_definitions(shipauto_test_process PRIVATE SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+
 # A GoogleTest program registered with ctest, one ctest entry per test case.
 function(shipauto_test name label)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main shipauto_warnings)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} shipauto_test_process GTest::gtest GTest::gtest_main
+                                        shipauto_warnings)
   target_compile_definitions(${name} PRIVATE SHIPAUTO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                              SHIPAUTO_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
   if(NOT T_TIMEOUT)
@@ -41,45 +52,45 @@ shipauto_test(planner_core_test unit SOURCES unit/return_planner/planner_test.cp
 shipauto_test(recorder_storage_test unit SOURCES unit/recorder/storage_test.cpp LIBS recorder_storage cli_lib)
 shipauto_test(recorder_storage_pages_test unit SOURCES unit/recorder/storage_pages_test.cpp LIBS recorder_storage)
 shipauto_test(recorder_config_test unit SOURCES unit/recorder/config_test.cpp LIBS recorder_lib)
-shipauto_test(recorder_test integration SOURCES integration/recorder_test.cpp integration/process.cpp
+shipauto_test(recorder_test integration SOURCES integration/recorder_test.cpp
               LIBS recorder_lib TIMEOUT 180)
 shipauto_test(launch_test unit SOURCES unit/cli/launch_test.cpp LIBS cli_lib)
-shipauto_test(pipeline_test integration SOURCES integration/pipeline_test.cpp integration/process.cpp
+shipauto_test(pipeline_test integration SOURCES integration/pipeline_test.cpp
               LIBS cli_lib TIMEOUT 300)
-shipauto_test(transport_test integration SOURCES integration/transport_test.cpp integration/process.cpp
+shipauto_test(transport_test integration SOURCES integration/transport_test.cpp
               LIBS shipauto_dds shipauto_idl TIMEOUT 120)
 shipauto_test(stability_deadline_test integration SOURCES integration/stability_deadline_test.cpp
-              integration/process.cpp LIBS shipauto_dds shipauto_idl TIMEOUT 120)
+ LIBS shipauto_dds shipauto_idl TIMEOUT 120)
 shipauto_test(calc_wave_test unit SOURCES unit/cli/calc_wave_test.cpp LIBS cli_lib)
 shipauto_test(recording_tools_test unit SOURCES unit/cli/recording_tools_test.cpp LIBS cli_lib)
-shipauto_test(replay_test integration SOURCES integration/replay_test.cpp integration/process.cpp
+shipauto_test(replay_test integration SOURCES integration/replay_test.cpp
               LIBS cli_lib TIMEOUT 180)
 shipauto_test(planner_situation_test integration SOURCES integration/planner_situation_test.cpp
-              integration/process.cpp LIBS shipauto_dds shipauto_idl TIMEOUT 120)
+ LIBS shipauto_dds shipauto_idl TIMEOUT 120)
 shipauto_test(input_driven_test integration SOURCES integration/input_driven_test.cpp
-              integration/process.cpp LIBS shipauto_dds shipauto_idl TIMEOUT 180)
+ LIBS shipauto_dds shipauto_idl TIMEOUT 180)
 add_dependencies(input_driven_test shipauto-wave-estimator shipauto-stability-monitor shipauto-return-planner)
 shipauto_test(calc_plan_test unit SOURCES unit/cli/calc_plan_test.cpp LIBS cli_lib)
 shipauto_test(calc_moment_test unit SOURCES unit/cli/calc_moment_test.cpp support/moment_oracle.cpp LIBS cli_lib)
 shipauto_test(calc_guidance_test unit SOURCES unit/cli/calc_guidance_test.cpp LIBS cli_lib)
 shipauto_test(calc_gz_test unit SOURCES unit/cli/calc_gz_test.cpp LIBS cli_lib)
 shipauto_test(cli_args_test unit SOURCES unit/cli/echo_args_test.cpp unit/cli/topic_format_test.cpp LIBS cli_lib)
-shipauto_test(topic_test integration SOURCES integration/topic_test.cpp integration/process.cpp
+shipauto_test(topic_test integration SOURCES integration/topic_test.cpp
               LIBS cli_lib TIMEOUT 240)
 add_dependencies(topic_test shipauto shipauto-simulator)
 shipauto_test(web_core_test unit SOURCES unit/web/web_core_test.cpp LIBS web_core nlohmann_json::nlohmann_json)
-shipauto_test(web_config_test unit SOURCES unit/web/web_config_test.cpp integration/process.cpp LIBS web_config)
+shipauto_test(web_config_test unit SOURCES unit/web/web_config_test.cpp LIBS web_config)
 # shipauto-web as a process: paths, methods, sizes, DDS -> /api/state and /events, 50 clients
 # (5 s here; 60 s as web_http_soak, label soak).
-shipauto_test(web_http_test integration SOURCES integration/web_http_test.cpp integration/process.cpp
+shipauto_test(web_http_test integration SOURCES integration/web_http_test.cpp
               LIBS web_lib TIMEOUT 180)
 add_dependencies(web_http_test shipauto-web)
 # The page in Debian's headless Chromium with the real monitor, planner and shipauto-web.
-shipauto_test(web_browser_test integration SOURCES integration/web_browser_test.cpp integration/process.cpp
+shipauto_test(web_browser_test integration SOURCES integration/web_browser_test.cpp
               LIBS web_lib TIMEOUT 240)
 add_dependencies(web_browser_test shipauto-web shipauto-stability-monitor shipauto-return-planner)
-add_executable(web_http_soak integration/web_http_test.cpp integration/process.cpp)
-target_link_libraries(web_http_soak PRIVATE web_lib GTest::gtest GTest::gtest_main shipauto_warnings)
+add_executable(web_http_soak integration/web_http_test.cpp)
+target_link_libraries(web_http_soak PRIVATE web_lib shipauto_test_process GTest::gtest GTest::gtest_main shipauto_warnings)
 target_compile_definitions(web_http_soak PRIVATE SHIPAUTO_WEB_SOAK SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_test(NAME web_http_soak COMMAND web_http_soak --gtest_filter=WebHttpSoak.*)
 set_tests_properties(web_http_soak PROPERTIES LABELS soak TIMEOUT 300)
@@ -90,7 +101,8 @@ find_package(benchmark REQUIRED)
 function(shipauto_bench name)
   cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${B_SOURCES})
-  target_link_libraries(${name} PRIVATE ${B_LIBS} shipauto_warnings)
+  target_link_libraries(${name} PRIVATE ${B_LIBS} shipauto_test_process shipauto_warnings)
+  target_compile_options(${name} PRIVATE -O2)  # measured code is built as the product is
   target_compile_definitions(${name} PRIVATE SHIPAUTO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS bench TIMEOUT 900)
@@ -104,14 +116,14 @@ shipauto_bench(bench_gz SOURCES bench/bench_gz.cpp support/gz_oracle.cpp LIBS st
 
 # Memory soak of the demo's services at 10x sample rates (10 min): label soak, never in the
 # default run; `ctest -L soak -V` or build/default/bin/soak_memory [--duration S].
-add_executable(soak_memory bench/soak_memory.cpp integration/process.cpp)
-target_link_libraries(soak_memory PRIVATE shipauto_warnings)
+add_executable(soak_memory bench/soak_memory.cpp)
+target_link_libraries(soak_memory PRIVATE shipauto_test_process shipauto_warnings)
 target_compile_definitions(soak_memory PRIVATE SHIPAUTO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_test(NAME soak_memory COMMAND soak_memory)
 set_tests_properties(soak_memory PROPERTIES LABELS soak TIMEOUT 900)
 # Recorder throughput against the storage alone and a null reader (issue 6); starts shipauto-recorder.
-shipauto_bench(bench_recorder_throughput SOURCES bench/bench_recorder_throughput.cpp integration/process.cpp
+shipauto_bench(bench_recorder_throughput SOURCES bench/bench_recorder_throughput.cpp
                LIBS recorder_lib)
 target_compile_definitions(bench_recorder_throughput PRIVATE SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(bench_recorder_throughput shipauto-recorder)
@@ -129,7 +141,7 @@ foreach(part deploy interop security fuzz badinput fault systemd)
 endforeach()
 # End-to-end latency (issue 8): raw Fast DDS hop (defaults, ours, tuning levers), Cyclone's
 # ddsperf and the input-driven pipeline in one run; bench/LATENCY.md has the figures.
-shipauto_bench(bench_latency SOURCES bench/bench_latency.cpp integration/process.cpp
+shipauto_bench(bench_latency SOURCES bench/bench_latency.cpp
                LIBS shipauto_dds shipauto_idl)
 target_compile_definitions(bench_latency PRIVATE SHIPAUTO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
@@ -142,21 +154,21 @@ add_executable(make_nmea_scenario support/make_nmea_scenario.cpp)
 target_link_libraries(make_nmea_scenario PRIVATE shipauto_nmea shipauto_warnings)
 shipauto_test(sensor_bridge_core_test unit SOURCES unit/sensor_bridge/core_test.cpp support/geodesic_oracle.cpp
               LIBS sensor_bridge_core)
-shipauto_test(sensor_bridge_test integration SOURCES integration/sensor_bridge_test.cpp integration/process.cpp
+shipauto_test(sensor_bridge_test integration SOURCES integration/sensor_bridge_test.cpp
               support/geodesic_oracle.cpp LIBS shipauto_nmea shipauto_dds shipauto_idl TIMEOUT 300)
 add_dependencies(sensor_bridge_test shipauto-sensor-bridge shipauto-stability-monitor shipauto)
 
 # The stability alerts as IEC 61162-1 sentences (issue 16, alerts out).
 shipauto_test(alerts_core_test unit SOURCES unit/alerts/alerts_test.cpp LIBS alerts_core)
-shipauto_test(alerts_test integration SOURCES integration/alerts_test.cpp integration/process.cpp
+shipauto_test(alerts_test integration SOURCES integration/alerts_test.cpp
               LIBS shipauto_nmea TIMEOUT 300)
 add_dependencies(alerts_test shipauto-alerts shipauto-stability-monitor)
 # shipauto-web (issue 15): /api/state requests/s and /events latency beside a static file.
-shipauto_bench(bench_web SOURCES bench/bench_web.cpp integration/process.cpp LIBS web_lib)
+shipauto_bench(bench_web SOURCES bench/bench_web.cpp LIBS web_lib)
 target_compile_definitions(bench_web PRIVATE SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(bench_web shipauto-web)
 # gpsd -> sensor bridge -> DDS beside gpspipe on the same gpsd (needs gpsd, gpsd-clients).
-shipauto_bench(bench_sensor_bridge SOURCES bench/bench_sensor_bridge.cpp integration/process.cpp
+shipauto_bench(bench_sensor_bridge SOURCES bench/bench_sensor_bridge.cpp
                LIBS shipauto_nmea shipauto_dds shipauto_idl)
 target_compile_definitions(bench_sensor_bridge PRIVATE SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(bench_sensor_bridge shipauto-sensor-bridge shipauto)

@@ -1,118 +1,50 @@
 #pragma once
 
-#include <spdlog/spdlog.h>
-
-#include <CLI/CLI.hpp>
-#include <chrono>
-#include <cstdio>
-#include <iostream>
+#include <functional>
 #include <memory>
 #include <string>
 
-#include "common/config/document.hpp"
-#include "common/dds/participant.hpp"
-#include "common/runtime/exit_codes.hpp"
-#include "common/runtime/logging.hpp"
-#include "common/runtime/run_loop.hpp"
+#include "common/config/common_sections.hpp"
 #include "common/runtime/service_node.hpp"
-#include "common/runtime/signal_watcher.hpp"
-#include "common/runtime/systemd_notifier.hpp"
-
-#ifndef SHIPAUTO_VERSION
-#define SHIPAUTO_VERSION "0.0.0"
-#endif
 
 namespace shipauto::runtime {
+
+class RunLoop;
 
 struct ServiceInfo {
   std::string binary;       // e.g. "shipauto-stability-monitor"
   std::string description;  // one line for --help
 };
 
+// What run_service() needs of one service, with its types erased: `load` reads and checks
+// the configuration file (throws config::ConfigError naming every problem) and returns its
+// service section; `make_node` creates the node (its DDS entities) from the loaded config.
+struct ServiceHooks {
+  std::function<const config::ServiceSettings&(const std::string& path)> load;
+  std::function<std::unique_ptr<ServiceNode>(RunLoop& loop)> make_node;
+};
+
 // The whole life of a service, the same for all (docs/ARCHITECTURE.md "Runtime"):
 // arguments -> config (exit 2 with every problem) -> logger -> signals -> node (DDS
 // entities) -> READY=1 -> loop -> STOPPING=1 -> node deleted -> exit code.
-// Config must have `.common.service.{name,log_level,status_log_period_s}`;
-// Node must derive from ServiceNode and be constructible from (const Config&, RunLoop&).
+// Compiled once (service_main.cpp): the argument parser and the loop are not built again
+// in every service's main.
+int run_service(int argc, char** argv, const ServiceInfo& info, const ServiceHooks& hooks);
+
+// Config must have `.common.service` (config::ServiceSettings); Node must derive from
+// ServiceNode and be constructible from (const Config&, RunLoop&).
 template <typename Config, typename Node>
 int service_main(int argc, char** argv, const ServiceInfo& info, Config (*load_config)(const std::string& path)) {
-  CLI::App app{info.description, info.binary};
-  std::string config_path;
-  bool validate_only = false;
-  app.add_option("--config", config_path, "YAML configuration file")->required()->type_name("FILE");
-  app.add_flag("--validate-config", validate_only, "check the configuration, print every problem, exit");
-  app.set_version_flag("--version", std::string(info.binary) + " " + SHIPAUTO_VERSION);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? kExitOk : kExitBadConfig;
-  }
-
   Config config;
-  try {
-    config = load_config(config_path);
-  } catch (const config::ConfigError& e) {
-    std::cerr << info.binary << ": " << e.what() << std::endl;
-    return kExitBadConfig;
-  } catch (const std::exception& e) {
-    std::cerr << info.binary << ": " << config_path << ": " << e.what() << std::endl;
-    return kExitBadConfig;
-  }
-  if (validate_only) {
-    std::cout << info.binary << ": " << config_path << ": configuration OK" << std::endl;
-    return kExitOk;
-  }
-
-  setup_logging(config.common.service.name, config.common.service.log_level);
-  RunLoop loop;
-  SignalWatcher signals([&loop](const char* name) {
-    spdlog::info("{} received, stopping", name);
-    loop.request_stop(name);
-  });
-  SystemdNotifier notifier;
-  std::unique_ptr<Node> node;
-  try {
-    node = std::make_unique<Node>(config, loop);
-  } catch (const dds::SecurityError& e) {
-    spdlog::critical("cannot start: {}", e.what());
-    return kExitBadConfig;
-  } catch (const std::exception& e) {
-    spdlog::critical("cannot start: {}", e.what());
-    return kExitRuntimeFailure;
-  }
-  spdlog::info("{} {} running ({})", info.binary, SHIPAUTO_VERSION, config_path);
-  notifier.ready(node->status());
-
-  using Clock = std::chrono::steady_clock;
-  const auto status_period = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(config.common.service.status_log_period_s));
-  auto next_status = Clock::now() + status_period;
-  RunLoop::Handlers handlers;
-  handlers.on_wake = [&] { node->on_wake(); };
-  handlers.on_tick = [&] {
-    node->on_tick();
-    if (Clock::now() >= next_status) {
-      const std::string line = node->status();
-      spdlog::info("status: {}", line);
-      notifier.status(line);
-      next_status = Clock::now() + status_period;
-    }
+  ServiceHooks hooks;
+  hooks.load = [&config, load_config](const std::string& path) -> const config::ServiceSettings& {
+    config = load_config(path);
+    return config.common.service;
   };
-  handlers.tick_period = node->tick_period();
-  loop.run(handlers, notifier);
-
-  notifier.stopping("stopping: " + loop.stop_reason());
-  try {
-    node->on_stop();
-    spdlog::info("final status: {}", node->status());
-    node.reset();
-  } catch (const std::exception& e) {
-    spdlog::error("error while stopping: {}", e.what());
-    return kExitRuntimeFailure;
-  }
-  spdlog::info("stopped ({})", loop.stop_reason());
-  return loop.failed() ? kExitRuntimeFailure : kExitOk;
+  hooks.make_node = [&config](RunLoop& loop) -> std::unique_ptr<ServiceNode> {
+    return std::make_unique<Node>(config, loop);
+  };
+  return run_service(argc, argv, info, hooks);
 }
 
 }  // namespace shipauto::runtime

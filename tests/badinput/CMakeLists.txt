@@ -9,7 +9,7 @@ add_dependencies(cli_badinput_test shipauto shipauto-simulator shipauto-wave-est
 # processes, Fast DDS writers of our types and a raw writer of garbage payloads
 # (dds_badinput_test.cpp, domains 220..224), and the checks of one sample as pure functions
 # (tests/unit/<service>/validation_test.cpp).
-shipauto_test(dds_badinput_test badinput SOURCES dds_badinput_test.cpp ../integration/process.cpp
+shipauto_test(dds_badinput_test badinput SOURCES dds_badinput_test.cpp
               LIBS recorder_lib shipauto_dds shipauto_idl SQLite::SQLite3 TIMEOUT 180)
 add_dependencies(dds_badinput_test shipauto-wave-estimator shipauto-stability-monitor shipauto-return-planner
                  shipauto-recorder)

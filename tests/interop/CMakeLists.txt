@@ -31,7 +31,7 @@ set_target_properties(shipauto_cyclone_interop PROPERTIES C_STANDARD 11 C_STANDA
 target_compile_options(shipauto_cyclone_interop PRIVATE -Wall -Wextra -Wpedantic)
 
 # The driver starts our services (shipped configs on domains 151/152) and the Cyclone program.
-shipauto_test(cyclone_interop_test interop SOURCES cyclone_interop_test.cpp ../integration/process.cpp
+shipauto_test(cyclone_interop_test interop SOURCES cyclone_interop_test.cpp
               TIMEOUT 240)
 target_compile_definitions(cyclone_interop_test PRIVATE
                            SHIPAUTO_CYCLONE_INTEROP="$<TARGET_FILE:shipauto_cyclone_interop>")

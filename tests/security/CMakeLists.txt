@@ -1,2 +1,2 @@
-shipauto_test(security_test integration SOURCES security_test.cpp ../integration/process.cpp
+shipauto_test(security_test integration SOURCES security_test.cpp
               LIBS shipauto_dds shipauto_idl TIMEOUT 120)
