@@ -70,8 +70,8 @@ int run_service(int argc, char** argv, const ServiceInfo& info, const ServiceHoo
   notifier.ready(node->status());
 
   using Clock = std::chrono::steady_clock;
-  const auto status_period = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(service->status_log_period_s));
+  const auto status_period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(service->status_log_period_s));
   auto next_status = Clock::now() + status_period;
   RunLoop::Handlers handlers;
   handlers.on_wake = [&] { node->on_wake(); };

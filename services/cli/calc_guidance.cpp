@@ -17,6 +17,7 @@
 #include "common/core/angles.hpp"
 #include "common/runtime/exit_codes.hpp"
 #include "services/cli/gnuplot.hpp"
+#include "services/cli/text_format.hpp"
 
 namespace shipauto::cli {
 
@@ -24,20 +25,10 @@ namespace st = shipauto::stability;
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os << std::setprecision(15) << v;
-  return os.str();
-}
-
 std::string fix(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
-}
-
-std::string bad(const char* option, const std::string& rule, double got) {
-  return std::string(option) + ": " + rule + ", got " + num(got);
 }
 
 bool in_range(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
@@ -116,29 +107,29 @@ bool hatch(int i, int j, bool rising) { return ((rising ? i - j : i + j) % 9 + 9
 
 std::optional<std::string> validate(const GuidanceArgs& a) {
   if (!in_open_closed(a.length_m, 0.0, st::kMaxLengthM))
-    return bad("--length", "must be a finite number in (0, " + num(st::kMaxLengthM) + "] m", a.length_m);
+    return bad_value("--length", "must be a finite number in (0, " + num15(st::kMaxLengthM) + "] m", a.length_m);
   if (!in_range(a.speed_kn, 0.0, st::kMaxSpeedKn))
-    return bad("--speed-kn", "must be a finite number in [0, " + num(st::kMaxSpeedKn) + "] kn", a.speed_kn);
+    return bad_value("--speed-kn", "must be a finite number in [0, " + num15(st::kMaxSpeedKn) + "] kn", a.speed_kn);
   if (!in_range(a.heading_deg, 0.0, 360.0))
-    return bad("--heading-deg", "must be a finite number in [0, 360] deg (true)", a.heading_deg);
+    return bad_value("--heading-deg", "must be a finite number in [0, 360] deg (true)", a.heading_deg);
   if (!in_open_closed(a.wave_period_s, 0.0, st::kMaxWavePeriodS))
-    return bad("--wave-period-s", "must be a finite number in (0, " + num(st::kMaxWavePeriodS) + "] s",
-               a.wave_period_s);
+    return bad_value("--wave-period-s", "must be a finite number in (0, " + num15(st::kMaxWavePeriodS) + "] s",
+                     a.wave_period_s);
   if (!in_range(a.wave_from_deg, 0.0, 360.0))
-    return bad("--wave-from-deg", "must be a finite number in [0, 360] deg (true, where the waves come from)",
-               a.wave_from_deg);
+    return bad_value("--wave-from-deg", "must be a finite number in [0, 360] deg (true, where the waves come from)",
+                     a.wave_from_deg);
   if (!in_open_closed(a.roll_period_s, 0.0, st::kMaxRollPeriodS))
-    return bad("--roll-period-s", "must be a finite number in (0, " + num(st::kMaxRollPeriodS) + "] s",
-               a.roll_period_s);
+    return bad_value("--roll-period-s", "must be a finite number in (0, " + num15(st::kMaxRollPeriodS) + "] s",
+                     a.roll_period_s);
   if (a.wave_height_m && !in_range(*a.wave_height_m, 0.0, st::kMaxWaveHeightM))
-    return bad("--wave-height-m", "must be a finite number in [0, " + num(st::kMaxWaveHeightM) + "] m",
-               *a.wave_height_m);
+    return bad_value("--wave-height-m", "must be a finite number in [0, " + num15(st::kMaxWaveHeightM) + "] m",
+                     *a.wave_height_m);
   if (!in_open_closed(a.synchronous_band, 0.0, st::kMaxRelBand))
-    return bad("--synchronous-band", "must be a finite fraction in (0, " + num(st::kMaxRelBand) + "]",
-               a.synchronous_band);
+    return bad_value("--synchronous-band", "must be a finite fraction in (0, " + num15(st::kMaxRelBand) + "]",
+                     a.synchronous_band);
   if (!in_open_closed(a.parametric_band, 0.0, st::kMaxRelBand))
-    return bad("--parametric-band", "must be a finite fraction in (0, " + num(st::kMaxRelBand) + "]",
-               a.parametric_band);
+    return bad_value("--parametric-band", "must be a finite fraction in (0, " + num15(st::kMaxRelBand) + "]",
+                     a.parametric_band);
   return std::nullopt;
 }
 
@@ -310,7 +301,7 @@ Result<GuidanceFigureFiles> write_guidance_figure(const std::string& png_path, c
   const st::GuidanceBands& b = in.bands;
   std::ostringstream gp;
   const std::string title =
-      "MSC.1/Circ.1228 guidance to the master: L = " + num(in.length_m) + " m, TW = " + fix(in.wave_period_s, 2) +
+      "MSC.1/Circ.1228 guidance to the master: L = " + num15(in.length_m) + " m, TW = " + fix(in.wave_period_s, 2) +
       " s (λ = " + fix(now.wave_length_m, 1) +
       " m), Hs = " + (in.wave_height_m ? fix(*in.wave_height_m, 2) + " m" : std::string("not given")) +
       ", TR = " + fix(in.roll_period_s, 2) + " s";
@@ -320,8 +311,8 @@ Result<GuidanceFigureFiles> write_guidance_figure(const std::string& png_path, c
      << "set label " << gp_quote(title) << " at screen 0.5,0.965 center front font 'Sans,14:Bold'\n"
      << "set size ratio -1\n"
      << "unset border\nunset xtics\nunset ytics\nunset key\n"
-     << "set xrange [" << num(-lim) << ":" << num(lim) << "]\n"
-     << "set yrange [" << num(-lim) << ":" << num(lim) << "]\n"
+     << "set xrange [" << num15(-lim) << ":" << num15(lim) << "]\n"
+     << "set yrange [" << num15(-lim) << ":" << num15(lim) << "]\n"
      << "set lmargin at screen 0.0\nset rmargin at screen 0.61\n"
      << "set bmargin at screen 0.08\nset tmargin at screen 0.93\n"
      << "set style textbox opaque noborder\n";
@@ -329,21 +320,21 @@ Result<GuidanceFigureFiles> write_guidance_figure(const std::string& png_path, c
   int obj = 1;
   for (double s = 5.0; s <= r + 1e-9; s += 5.0) {
     const bool rim = std::fabs(s - r) < 1e-9;
-    gp << "set object " << obj++ << " circle at 0,0 size " << num(s) << " front fs empty border lc rgb '"
+    gp << "set object " << obj++ << " circle at 0,0 size " << num15(s) << " front fs empty border lc rgb '"
        << (rim ? "black" : "gray55") << "' lw " << (rim ? 1.5 : 0.8) << "\n";
     const double a = deg_to_rad(15.0);  // speed labels along the 015° spoke
-    gp << "set label " << gp_quote(num(s) + " kn") << " at " << num(s * std::sin(a)) << "," << num(s * std::cos(a))
-       << " center front boxed font 'Sans,10' tc rgb 'black'\n";
+    gp << "set label " << gp_quote(num15(s) + " kn") << " at " << num15(s * std::sin(a)) << ","
+       << num15(s * std::cos(a)) << " center front boxed font 'Sans,10' tc rgb 'black'\n";
   }
   for (int h = 0; h < 360; h += 10) {
     const double a = deg_to_rad(h);
     const bool major = h % 30 == 0;
-    gp << "set arrow from " << (major ? "0,0" : num(0.97 * r * std::sin(a)) + "," + num(0.97 * r * std::cos(a)))
-       << " to " << num(r * std::sin(a)) << "," << num(r * std::cos(a)) << " nohead front lc rgb 'gray55' lw 0.8"
+    gp << "set arrow from " << (major ? "0,0" : num15(0.97 * r * std::sin(a)) + "," + num15(0.97 * r * std::cos(a)))
+       << " to " << num15(r * std::sin(a)) << "," << num15(r * std::cos(a)) << " nohead front lc rgb 'gray55' lw 0.8"
        << (major ? " dt 3" : "") << "\n";
     if (major) {
-      gp << "set label " << gp_quote(deg3(h)) << " at " << num(1.07 * r * std::sin(a)) << ","
-         << num(1.07 * r * std::cos(a)) << " center front font 'Sans,11'\n";
+      gp << "set label " << gp_quote(deg3(h)) << " at " << num15(1.07 * r * std::sin(a)) << ","
+         << num15(1.07 * r * std::cos(a)) << " center front font 'Sans,11'\n";
     }
   }
   // Waves: an arrow outside the rim from where they come, pointing along their travel, and
@@ -352,19 +343,20 @@ Result<GuidanceFigureFiles> write_guidance_figure(const std::string& png_path, c
   {
     const double a = deg_to_rad(in.wave_from_deg);
     const double ux = std::sin(a), uy = std::cos(a);
-    gp << "set arrow from " << num(1.35 * r * ux) << "," << num(1.35 * r * uy) << " to " << num(1.16 * r * ux) << ","
-       << num(1.16 * r * uy) << " head filled size screen 0.018,25 front lw 4 lc rgb '" << wave_colour << "'\n";
-    gp << "set arrow from " << num(r * ux) << "," << num(r * uy) << " to " << num(-r * ux) << "," << num(-r * uy)
-       << " nohead front lw 1.2 dt 2 lc rgb '" << wave_colour << "'\n";
+    gp << "set arrow from " << num15(1.35 * r * ux) << "," << num15(1.35 * r * uy) << " to " << num15(1.16 * r * ux)
+       << "," << num15(1.16 * r * uy) << " head filled size screen 0.018,25 front lw 4 lc rgb '" << wave_colour
+       << "'\n";
+    gp << "set arrow from " << num15(r * ux) << "," << num15(r * uy) << " to " << num15(-r * ux) << ","
+       << num15(-r * uy) << " nohead front lw 1.2 dt 2 lc rgb '" << wave_colour << "'\n";
     const double px = -uy, py = ux;  // perpendicular, for the label beside the arrow
     gp << "set label " << gp_quote("waves from " + deg3(in.wave_from_deg)) << " at "
-       << num(1.24 * r * ux + 0.09 * r * px) << "," << num(1.24 * r * uy + 0.09 * r * py) << " center front tc rgb '"
-       << wave_colour << "' font 'Sans,11'\n";
+       << num15(1.24 * r * ux + 0.09 * r * px) << "," << num15(1.24 * r * uy + 0.09 * r * py)
+       << " center front tc rgb '" << wave_colour << "' font 'Sans,11'\n";
   }
   // Own ship: its speed vector and the tip.
   const double hx = in.speed_kn * std::sin(deg_to_rad(in.heading_deg));
   const double hy = in.speed_kn * std::cos(deg_to_rad(in.heading_deg));
-  gp << "set arrow from 0,0 to " << num(hx) << "," << num(hy) << " nohead front lw 2.5 lc rgb 'black'\n";
+  gp << "set arrow from 0,0 to " << num15(hx) << "," << num15(hy) << " nohead front lw 2.5 lc rgb 'black'\n";
 
   // Legend: a swatch and its lines of text per entry, top to bottom at the right.
   double y = 0.90;
@@ -372,15 +364,15 @@ Result<GuidanceFigureFiles> write_guidance_figure(const std::string& png_path, c
   const auto entry = [&](const std::string& swatch, const std::vector<std::string>& lines) {
     gp << swatch;
     for (std::size_t k = 0; k < lines.size(); ++k) {
-      gp << "set label " << gp_quote(lines[k]) << " at screen " << num(tx) << "," << num(y - k * line) << " left front"
-         << (k == 0 ? " font 'Sans,11:Bold'" : " font 'Sans,10.5'") << "\n";
+      gp << "set label " << gp_quote(lines[k]) << " at screen " << num15(tx) << "," << num15(y - k * line)
+         << " left front" << (k == 0 ? " font 'Sans,11:Bold'" : " font 'Sans,10.5'") << "\n";
     }
     y -= line * static_cast<double>(lines.size()) + 0.022;
   };
   const auto rect = [&](const Rgb& c, const std::string& fill) {
     std::ostringstream o;
-    o << "set object " << obj++ << " rect from screen " << num(sx0) << "," << num(y - 0.011) << " to screen "
-      << num(sx1) << "," << num(y + 0.011) << " front fc rgb '" << hex(c) << "' fs " << fill << " border lc rgb '"
+    o << "set object " << obj++ << " rect from screen " << num15(sx0) << "," << num15(y - 0.011) << " to screen "
+      << num15(sx1) << "," << num15(y + 0.011) << " front fc rgb '" << hex(c) << "' fs " << fill << " border lc rgb '"
       << hex(c) << "' lw 1.5\n";
     return o.str();
   };
@@ -432,7 +424,7 @@ Result<GuidanceFigureFiles> write_guidance_figure(const std::string& png_path, c
     add(now.synchronous_roll, "synchronous roll");
     add(now.parametric_roll, "parametric roll");
     std::ostringstream sw;
-    sw << "set object " << obj++ << " circle at screen " << num(0.5 * (sx0 + sx1)) << "," << num(y)
+    sw << "set object " << obj++ << " circle at screen " << num15(0.5 * (sx0 + sx1)) << "," << num15(y)
        << " size screen 0.008 front fc rgb 'black' fs solid 1.0 border lc rgb 'white'\n";
     std::string te = now.encounter_period_s ? "|TE| = " + fix(*now.encounter_period_s, 2) + " s" : "TE unbounded";
     if (now.encounter == st::Encounter::kShipOvertakesWaves) te += " (overtaking the waves)";
@@ -447,7 +439,7 @@ Result<GuidanceFigureFiles> write_guidance_figure(const std::string& png_path, c
   }
   {
     std::ostringstream sw;
-    sw << "set arrow from screen " << num(sx0) << "," << num(y) << " to screen " << num(sx1) << "," << num(y)
+    sw << "set arrow from screen " << num15(sx0) << "," << num15(y) << " to screen " << num15(sx1) << "," << num15(y)
        << " head filled size screen 0.012,25 front lw 3 lc rgb '" << wave_colour << "'\n";
     entry(sw.str(),
           {"waves from " + deg3(in.wave_from_deg) + " (travelling towards " + deg3(in.wave_from_deg + 180.0) + ")",
@@ -465,12 +457,12 @@ Result<GuidanceFigureFiles> write_guidance_figure(const std::string& png_path, c
      << " at screen 0.01,0.017 left front font 'Sans,12:Bold'\n";
 
   gp << "plot " << gp_quote(std::filesystem::path(files.image).filename().string()) << " binary array=(" << n << ","
-     << n << ") dx=" << num(pixel) << " dy=" << num(pixel) << " origin=(" << num(-r + 0.5 * pixel) << ","
-     << num(-r + 0.5 * pixel) << ") format='%uchar' with rgbalpha, \\\n"
+     << n << ") dx=" << num15(pixel) << " dy=" << num15(pixel) << " origin=(" << num15(-r + 0.5 * pixel) << ","
+     << num15(-r + 0.5 * pixel) << ") format='%uchar' with rgbalpha, \\\n"
      << "     '-' using 1:2 with points pt 7 ps 2.4 lc rgb 'black', \\\n"
      << "     '-' using 1:2 with points pt 7 ps 1.0 lc rgb 'white'\n"
-     << num(hx) << " " << num(hy) << "\ne\n"
-     << num(hx) << " " << num(hy) << "\ne\n";
+     << num15(hx) << " " << num15(hy) << "\ne\n"
+     << num15(hx) << " " << num15(hy) << "\ne\n";
 
   const auto ran = run_gnuplot(files.script, gp.str());
   if (!ran.ok()) return Error{ran.error()};
@@ -504,10 +496,11 @@ int calc_guidance(const GuidanceArgs& args, bool json, std::ostream& out, std::o
     return runtime::kExitOk;
   }
   const st::GuidanceAdvice adv = st::advise(in, r);
-  out << "MSC.1/Circ.1228 guidance for L = " << num(in.length_m) << " m at " << num(in.speed_kn) << " kn, heading "
-      << num(in.heading_deg) << " deg; waves from " << num(in.wave_from_deg) << " deg, TW = " << num(in.wave_period_s)
-      << " s, Hs = " << (in.wave_height_m ? num(*in.wave_height_m) + " m" : std::string("not given"))
-      << "; TR = " << num(in.roll_period_s) << " s\n";
+  out << "MSC.1/Circ.1228 guidance for L = " << num15(in.length_m) << " m at " << num15(in.speed_kn) << " kn, heading "
+      << num15(in.heading_deg) << " deg; waves from " << num15(in.wave_from_deg)
+      << " deg, TW = " << num15(in.wave_period_s)
+      << " s, Hs = " << (in.wave_height_m ? num15(*in.wave_height_m) + " m" : std::string("not given"))
+      << "; TR = " << num15(in.roll_period_s) << " s\n";
   out << "alpha = " << fix(r.alpha_deg, 1) << " deg (waves " << st::wave_side(r.alpha_deg)
       << "), lambda = " << fix(r.wave_length_m, 1) << " m, ";
   if (r.encounter_period_s) {

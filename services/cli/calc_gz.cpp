@@ -18,7 +18,7 @@ namespace shipauto::cli {
 
 namespace {
 
-std::string num(double v, int digits = 6) {
+std::string num_g(double v, int digits = 6) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
@@ -57,8 +57,8 @@ Result<Hull> load_hull(const GzArgs& a) {
                      {"depth_m", f.depth()},
                      {"symmetric_fore_aft", f.symmetric_fore_aft()}};
     h.text = "offsets " + a.offsets_path + " (" + std::to_string(f.station_count()) + " stations x " +
-             std::to_string(f.waterline_count()) + " waterlines, length " + num(f.length()) + " m, depth " +
-             num(f.depth()) + " m)";
+             std::to_string(f.waterline_count()) + " waterlines, length " + num_g(f.length()) + " m, depth " +
+             num_g(f.depth()) + " m)";
     h.form = std::move(form).value();
     return h;
   }
@@ -69,7 +69,7 @@ Result<Hull> load_hull(const GzArgs& a) {
   auto form = stability::make_box_hull(*a.length_m, *a.beam_m, *a.depth_m);
   if (!form) return Error{"box hull: " + form.error()};
   h.description = {{"type", "box"}, {"length_m", *a.length_m}, {"beam_m", *a.beam_m}, {"depth_m", *a.depth_m}};
-  h.text = "box L = " + num(*a.length_m) + " m, B = " + num(*a.beam_m) + " m, D = " + num(*a.depth_m) + " m";
+  h.text = "box L = " + num_g(*a.length_m) + " m, B = " + num_g(*a.beam_m) + " m, D = " + num_g(*a.depth_m) + " m";
   h.form = std::move(form).value();
   return h;
 }
@@ -83,23 +83,23 @@ Result<bool> draw_figure(const std::string& path, const stability::HullForm& hul
   std::ostringstream data;
   data << "$calm << EOD\n";
   stability::GzEvaluator ev(calm.value());
-  for (int d = 0; d <= 90; ++d) data << d << " " << num(ev.gz(deg_to_rad(d)), 10) << "\n";
+  for (int d = 0; d <= 90; ++d) data << d << " " << num_g(ev.gz(deg_to_rad(d)), 10) << "\n";
   data << "EOD\n";
   if (r.wave) {
     auto wm = stability::GzModel::create(hull, in.loading, in.water, r.wave->wave, stability::Balance::kHeave);
     if (!wm) return Error{wm.error()};
     stability::GzEvaluator wv(wm.value());
     data << "$wave << EOD\n";
-    for (int d = 0; d <= 90; ++d) data << d << " " << num(wv.gz(deg_to_rad(d)), 10) << "\n";
+    for (int d = 0; d <= 90; ++d) data << d << " " << num_g(wv.gz(deg_to_rad(d)), 10) << "\n";
     data << "EOD\n";
   }
   std::ostringstream label;
   for (const auto& c : r.criteria.general)
-    label << c.name << " " << num(c.value, 4) << " (>= " << num(c.required, 3) << ") " << verdict(c.pass) << "\\n";
+    label << c.name << " " << num_g(c.value, 4) << " (>= " << num_g(c.required, 3) << ") " << verdict(c.pass) << "\\n";
   const auto& w = r.criteria.weather;
   if (w.evaluated)
-    label << "weather: a " << num(w.area_a_mrad, 4) << ", b " << num(w.area_b_mrad, 4) << ", theta0 "
-          << num(w.theta0_deg, 3) << " deg " << verdict(w.pass) << "\\n";
+    label << "weather: a " << num_g(w.area_a_mrad, 4) << ", b " << num_g(w.area_b_mrad, 4) << ", theta0 "
+          << num_g(w.theta0_deg, 3) << " deg " << verdict(w.pass) << "\\n";
   else
     label << "weather: not evaluated\\n";
   label << "IS Code 2008 Part A: " << verdict(r.criteria.pass);
@@ -118,16 +118,16 @@ Result<bool> draw_figure(const std::string& path, const stability::HullForm& hul
     gp << "set arrow from " << *in.criteria.flooding_angle_deg << ", graph 0 to " << *in.criteria.flooding_angle_deg
        << ", graph 1 nohead dt 3 lc rgb '#cc0000'\n";
   gp << "set label 1 \"" << label.str() << "\" at graph 0.02, graph 0.97 left front font ',10'\n";
-  gp << "set label 2 'GZmax " << num(r.summary.gz_max_m, 4) << " m' at " << r.summary.angle_gz_max_deg << ", "
+  gp << "set label 2 'GZmax " << num_g(r.summary.gz_max_m, 4) << " m' at " << r.summary.angle_gz_max_deg << ", "
      << r.summary.gz_max_m << " offset 0.5,0.8 front\n";
   gp << "plot $calm using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'GZ, calm water'";
   if (r.wave)
     gp << ", $wave using 1:2 with lines lw 2 lc rgb '#d62728' title 'GZ on the wave (lambda " +
-              num(r.wave->wave.length_m, 4) + " m, H " + num(r.wave->wave.height_m, 3) + " m, phase " +
-              num(rad_to_deg(r.wave->wave.phase_rad), 3) + " deg)'";
+              num_g(r.wave->wave.length_m, 4) + " m, H " + num_g(r.wave->wave.height_m, 3) + " m, phase " +
+              num_g(rad_to_deg(r.wave->wave.phase_rad), 3) + " deg)'";
   if (w.evaluated)
-    gp << ", " << w.lw1_m << " with lines dt 4 lc rgb '#2ca02c' title 'lw1 " << num(w.lw1_m, 3) << " m', " << w.lw2_m
-       << " with lines dt 5 lc rgb '#ff7f0e' title 'lw2 " << num(w.lw2_m, 3) << " m'";
+    gp << ", " << w.lw1_m << " with lines dt 4 lc rgb '#2ca02c' title 'lw1 " << num_g(w.lw1_m, 3) << " m', " << w.lw2_m
+       << " with lines dt 5 lc rgb '#ff7f0e' title 'lw2 " << num_g(w.lw2_m, 3) << " m'";
   gp << ", '+' using (" << r.summary.angle_gz_max_deg << "):(" << r.summary.gz_max_m
      << ") every ::0::0 with points pt 7 ps 1.3 lc rgb '#000000' notitle\n";
   std::string script_path = png.string();
@@ -148,16 +148,16 @@ int calc_gz(const GzArgs& a, bool json, std::ostream& out, std::ostream& err) {
   if (!hull) return fail(hull.error());
   const stability::HullForm& form = *hull.value().form;
   if (!(std::isfinite(a.draft_m) && a.draft_m > form.keel_z() && a.draft_m < form.depth()))
-    return fail("--draft: must be a finite number above the keel and below the depth (" + num(form.depth()) +
-                " m), got " + num(a.draft_m));
-  if (!std::isfinite(a.kg_m)) return fail("--kg: must be a finite number [m], got " + num(a.kg_m));
+    return fail("--draft: must be a finite number above the keel and below the depth (" + num_g(form.depth()) +
+                " m), got " + num_g(a.draft_m));
+  if (!std::isfinite(a.kg_m)) return fail("--kg: must be a finite number [m], got " + num_g(a.kg_m));
   if (!(std::isfinite(a.free_surface_m) && a.free_surface_m >= 0.0))
-    return fail("--fsc: must be a finite number >= 0 [m], got " + num(a.free_surface_m));
+    return fail("--fsc: must be a finite number >= 0 [m], got " + num_g(a.free_surface_m));
   if (!(std::isfinite(a.density_kgpm3) && a.density_kgpm3 > 0.0)) return fail("--density: must be > 0 [kg/m^3]");
   if (!(std::isfinite(a.gravity_mps2) && a.gravity_mps2 > 0.0)) return fail("--gravity: must be > 0 [m/s^2]");
   if (a.flooding_angle_deg &&
       !(std::isfinite(*a.flooding_angle_deg) && *a.flooding_angle_deg > 0.0 && *a.flooding_angle_deg <= 90.0))
-    return fail("--flooding-angle-deg: must be in (0, 90], got " + num(*a.flooding_angle_deg));
+    return fail("--flooding-angle-deg: must be in (0, 90], got " + num_g(*a.flooding_angle_deg));
   auto heels = stability::parse_heel_range(a.heels);
   if (!heels) return fail("--heels: " + heels.error());
   const bool is_box = a.offsets_path.empty();
@@ -297,20 +297,21 @@ int calc_gz(const GzArgs& a, bool json, std::ostream& out, std::ostream& err) {
     out << j.dump() << "\n";
   } else {
     out << "hull: " << hull.value().text << "\n";
-    out << "loading: draft " << num(a.draft_m) << " m (even keel), KG " << num(a.kg_m) << " m, FSC "
-        << num(a.free_surface_m) << " m; balance at each heel: " << balance << "\n";
-    out << "upright: volume " << num(u.volume_m3, 8) << " m^3, displacement " << num(u.displacement_t, 8) << " t, KB "
-        << num(u.kb_m) << " m, BM " << num(u.bm_m) << " m, KM " << num(u.km_m) << " m, GM " << num(u.gm_m)
-        << " m (solid " << num(u.gm_solid_m) << " m), LCB " << num(u.lcb_m) << " m, CB " << num(u.block_coefficient)
-        << "\n";
-    out << "GZmax " << num(r.summary.gz_max_m) << " m at " << num(r.summary.angle_gz_max_deg, 4) << " deg; deck edge "
-        << (r.summary.deck_edge_immersion_deg ? "immersed at " + num(*r.summary.deck_edge_immersion_deg, 4) + " deg"
+    out << "loading: draft " << num_g(a.draft_m) << " m (even keel), KG " << num_g(a.kg_m) << " m, FSC "
+        << num_g(a.free_surface_m) << " m; balance at each heel: " << balance << "\n";
+    out << "upright: volume " << num_g(u.volume_m3, 8) << " m^3, displacement " << num_g(u.displacement_t, 8)
+        << " t, KB " << num_g(u.kb_m) << " m, BM " << num_g(u.bm_m) << " m, KM " << num_g(u.km_m) << " m, GM "
+        << num_g(u.gm_m) << " m (solid " << num_g(u.gm_solid_m) << " m), LCB " << num_g(u.lcb_m) << " m, CB "
+        << num_g(u.block_coefficient) << "\n";
+    out << "GZmax " << num_g(r.summary.gz_max_m) << " m at " << num_g(r.summary.angle_gz_max_deg, 4)
+        << " deg; deck edge "
+        << (r.summary.deck_edge_immersion_deg ? "immersed at " + num_g(*r.summary.deck_edge_immersion_deg, 4) + " deg"
                                               : std::string("dry to 90 deg"))
         << "; vanishing stability "
-        << (r.summary.vanishing_angle_deg ? "at " + num(*r.summary.vanishing_angle_deg, 4) + " deg"
+        << (r.summary.vanishing_angle_deg ? "at " + num_g(*r.summary.vanishing_angle_deg, 4) + " deg"
                                           : std::string("beyond 90 deg"));
     if (r.summary.loll_angle_deg)
-      out << "; NEGATIVE GM: angle of loll " << num(*r.summary.loll_angle_deg, 4) << " deg";
+      out << "; NEGATIVE GM: angle of loll " << num_g(*r.summary.loll_angle_deg, 4) << " deg";
     else if (u.gm_m <= 0.0)
       out << "; NEGATIVE GM: no positive GZ up to 90 deg";
     out << "\n  heel_deg      gz_m\n";
@@ -328,22 +329,22 @@ int calc_gz(const GzArgs& a, bool json, std::ostream& out, std::ostream& err) {
     }
     out << "2.3 severe wind and rolling (" << windage_note << "):\n";
     if (in.criteria.weather) {
-      out << "  lw1 " << num(w.lw1_m) << " m, lw2 " << num(w.lw2_m) << " m; B/d " << num(w.b_over_d) << " X1 "
-          << num(w.x1) << ", CB " << num(w.block_coefficient) << " X2 " << num(w.x2) << ", k " << num(w.k) << ", OG "
-          << num(w.og_m) << " m r " << num(w.r) << ", C " << num(w.c) << " T " << num(w.roll_period_s) << " s s "
-          << num(w.s) << "\n";
+      out << "  lw1 " << num_g(w.lw1_m) << " m, lw2 " << num_g(w.lw2_m) << " m; B/d " << num_g(w.b_over_d) << " X1 "
+          << num_g(w.x1) << ", CB " << num_g(w.block_coefficient) << " X2 " << num_g(w.x2) << ", k " << num_g(w.k)
+          << ", OG " << num_g(w.og_m) << " m r " << num_g(w.r) << ", C " << num_g(w.c) << " T "
+          << num_g(w.roll_period_s) << " s s " << num_g(w.s) << "\n";
       if (w.evaluated)
-        out << "  theta0 " << num(w.theta0_deg, 5) << " deg (limit " << num(w.theta0_limit_deg, 4) << "), theta1 "
-            << num(w.theta1_deg, 5) << " deg, lw2 meets GZ at " << num(w.theta_c1_deg, 5) << " deg"
-            << (w.theta_c_deg ? " and " + num(*w.theta_c_deg, 5) + " deg" : std::string()) << ", theta2 "
-            << num(w.theta2_deg, 4) << " deg; area a " << num(w.area_a_mrad) << " m·rad, area b " << num(w.area_b_mrad)
-            << " m·rad: " << verdict(w.pass) << "\n";
+        out << "  theta0 " << num_g(w.theta0_deg, 5) << " deg (limit " << num_g(w.theta0_limit_deg, 4) << "), theta1 "
+            << num_g(w.theta1_deg, 5) << " deg, lw2 meets GZ at " << num_g(w.theta_c1_deg, 5) << " deg"
+            << (w.theta_c_deg ? " and " + num_g(*w.theta_c_deg, 5) + " deg" : std::string()) << ", theta2 "
+            << num_g(w.theta2_deg, 4) << " deg; area a " << num_g(w.area_a_mrad) << " m·rad, area b "
+            << num_g(w.area_b_mrad) << " m·rad: " << verdict(w.pass) << "\n";
     }
     for (const auto& n : w.notes) out << "  note: " << n << "\n";
     if (r.wave) {
-      out << "on the wave (lambda " << num(r.wave->wave.length_m) << " m, H " << num(r.wave->wave.height_m)
-          << " m, phase " << num(a.wave_phase_deg) << " deg: 0 crest amidships; heave balance): GZmax "
-          << num(r.wave->gz_max_m) << " m at " << num(r.wave->angle_gz_max_deg, 4) << " deg\n";
+      out << "on the wave (lambda " << num_g(r.wave->wave.length_m) << " m, H " << num_g(r.wave->wave.height_m)
+          << " m, phase " << num_g(a.wave_phase_deg) << " deg: 0 crest amidships; heave balance): GZmax "
+          << num_g(r.wave->gz_max_m) << " m at " << num_g(r.wave->angle_gz_max_deg, 4) << " deg\n";
       out << "  heel_deg   calm_gz   wave_gz    loss_m\n";
       for (const auto& p : r.wave->curve) {
         char line[80];
@@ -352,14 +353,14 @@ int calc_gz(const GzArgs& a, bool json, std::ostream& out, std::ostream& err) {
         out << line;
       }
       for (const auto& ar : r.wave->areas)
-        out << "  " << ar.name << ": calm " << num(ar.calm_mrad) << ", on the wave " << num(ar.wave_mrad)
-            << " m·rad, lost " << num(ar.loss_mrad) << "\n";
+        out << "  " << ar.name << ": calm " << num_g(ar.calm_mrad) << ", on the wave " << num_g(ar.wave_mrad)
+            << " m·rad, lost " << num_g(ar.loss_mrad) << "\n";
     }
     out << "verdict (2008 IS Code Part A 2.2 and 2.3): " << verdict(r.criteria.pass) << "\n";
   }
   if (!a.figure_path.empty()) {
     const std::string title =
-        hull.value().text + ", T " + num(a.draft_m) + " m, KG " + num(a.kg_m) + " m, GM " + num(u.gm_m, 4) + " m";
+        hull.value().text + ", T " + num_g(a.draft_m) + " m, KG " + num_g(a.kg_m) + " m, GM " + num_g(u.gm_m, 4) + " m";
     const auto drawn = draw_figure(a.figure_path, form, in, r, title);
     if (!drawn) {
       err << me << "--figure: " << drawn.error() << "\n";

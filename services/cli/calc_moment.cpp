@@ -10,6 +10,7 @@
 
 #include "common/core/angles.hpp"
 #include "common/runtime/exit_codes.hpp"
+#include "services/cli/text_format.hpp"
 #include "services/stability_monitor/core/restoring_moment.hpp"
 
 namespace shipauto::cli {
@@ -17,20 +18,10 @@ namespace shipauto::cli {
 namespace {
 
 // Readable number for messages: up to 15 significant digits, no trailing zeros.
-std::string num(double v) {
-  std::ostringstream os;
-  os << std::setprecision(15) << v;
-  return os.str();
-}
-
 std::string sci(double v) {
   std::ostringstream os;
   os << std::scientific << std::setprecision(6) << v;
   return os.str();
-}
-
-std::string bad(const char* option, const std::string& rule, double got) {
-  return std::string(option) + ": " + rule + ", got " + num(got);
 }
 
 bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
@@ -63,19 +54,20 @@ void sin_range(double p0, double span, double& s_min, double& s_max) {
 
 std::optional<std::string> validate(const MomentArgs& a) {
   const std::string positive = "must be a finite number > 0";
-  if (!finite_positive(a.length_m)) return bad("--length", positive + " [m]", a.length_m);
-  if (!finite_positive(a.beam_m)) return bad("--beam", positive + " [m]", a.beam_m);
-  if (!finite_positive(a.depth_m)) return bad("--depth", positive + " [m]", a.depth_m);
-  if (!finite_positive(a.draft_m)) return bad("--draft", positive + " [m]", a.draft_m);
-  if (!(a.draft_m < a.depth_m)) return bad("--draft", "must be less than --depth (" + num(a.depth_m) + ")", a.draft_m);
+  if (!finite_positive(a.length_m)) return bad_value("--length", positive + " [m]", a.length_m);
+  if (!finite_positive(a.beam_m)) return bad_value("--beam", positive + " [m]", a.beam_m);
+  if (!finite_positive(a.depth_m)) return bad_value("--depth", positive + " [m]", a.depth_m);
+  if (!finite_positive(a.draft_m)) return bad_value("--draft", positive + " [m]", a.draft_m);
+  if (!(a.draft_m < a.depth_m))
+    return bad_value("--draft", "must be less than --depth (" + num15(a.depth_m) + ")", a.draft_m);
   if (!(std::isfinite(a.heel_deg) && std::fabs(a.heel_deg) < 90.0))
-    return bad("--heel-deg", "must be a finite number with |heel| < 90 [deg]", a.heel_deg);
+    return bad_value("--heel-deg", "must be a finite number with |heel| < 90 [deg]", a.heel_deg);
   if (!(std::isfinite(a.amplitude_m) && a.amplitude_m >= 0.0))
-    return bad("--amplitude", "must be a finite number >= 0 [m]", a.amplitude_m);
-  if (!finite_positive(a.wavelength_m)) return bad("--wavelength", positive + " [m]", a.wavelength_m);
-  if (!std::isfinite(a.phase_deg)) return bad("--phase-deg", "must be a finite number [deg]", a.phase_deg);
-  if (!finite_positive(a.density_kgpm3)) return bad("--density", positive + " [kg/m^3]", a.density_kgpm3);
-  if (!finite_positive(a.gravity_mps2)) return bad("--gravity", positive + " [m/s^2]", a.gravity_mps2);
+    return bad_value("--amplitude", "must be a finite number >= 0 [m]", a.amplitude_m);
+  if (!finite_positive(a.wavelength_m)) return bad_value("--wavelength", positive + " [m]", a.wavelength_m);
+  if (!std::isfinite(a.phase_deg)) return bad_value("--phase-deg", "must be a finite number [deg]", a.phase_deg);
+  if (!finite_positive(a.density_kgpm3)) return bad_value("--density", positive + " [kg/m^3]", a.density_kgpm3);
+  if (!finite_positive(a.gravity_mps2)) return bad_value("--gravity", positive + " [m/s^2]", a.gravity_mps2);
   return std::nullopt;
 }
 
@@ -143,11 +135,11 @@ int calc_moment(const MomentArgs& args, bool json, std::ostream& out, std::ostre
     out << j.dump() << "\n";
     return runtime::kExitOk;
   }
-  out << "M_x = " << sci(mx) << " N·m for L = " << num(args.length_m) << " m, B = " << num(args.beam_m)
-      << " m, H = " << num(args.depth_m) << " m, T = " << num(args.draft_m) << " m, heel = " << num(args.heel_deg)
-      << " deg, A = " << num(args.amplitude_m) << " m, lambda = " << num(args.wavelength_m)
-      << " m, Delta = " << num(args.phase_deg) << " deg, rho = " << num(args.density_kgpm3)
-      << " kg/m^3, g = " << num(args.gravity_mps2) << " m/s^2\n";
+  out << "M_x = " << sci(mx) << " N·m for L = " << num15(args.length_m) << " m, B = " << num15(args.beam_m)
+      << " m, H = " << num15(args.depth_m) << " m, T = " << num15(args.draft_m) << " m, heel = " << num15(args.heel_deg)
+      << " deg, A = " << num15(args.amplitude_m) << " m, lambda = " << num15(args.wavelength_m)
+      << " m, Delta = " << num15(args.phase_deg) << " deg, rho = " << num15(args.density_kgpm3)
+      << " kg/m^3, g = " << num15(args.gravity_mps2) << " m/s^2\n";
   out << "M_x·cos(heel) = " << sci(mx_cos)
       << " N·m (the reading that matches the paper's quoted totals, e.g. 7.8e7 N·m at 30 deg"
          " for its Table 1 ship)\n";

@@ -25,7 +25,7 @@ constexpr double kWindowMarginS = 1.0;
 // stray epoch timestamp among relative ones) would exhaust time and memory.
 constexpr double kMaxSpanS = 3600;
 
-nlohmann::ordered_json number_or_null(double v) {
+nlohmann::ordered_json ordered_number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
@@ -52,19 +52,19 @@ nlohmann::ordered_json to_json(const WaveArgs& args, const WaveCsv& csv, const w
   const Span span = span_of(csv);
   nlohmann::ordered_json j;
   j["status"] = wave::to_string(e.status);
-  j["amplitude_m"] = number_or_null(e.amplitude_m);
-  j["wavelength_m"] = number_or_null(e.wavelength_m);
-  j["encounter_period_s"] = number_or_null(e.encounter_period_s);
-  j["wave_period_s"] = number_or_null(e.wave_period_s);
-  j["relative_heading_deg"] = number_or_null(heading_deg(e.relative_heading_rad));
+  j["amplitude_m"] = ordered_number_or_null(e.amplitude_m);
+  j["wavelength_m"] = ordered_number_or_null(e.wavelength_m);
+  j["encounter_period_s"] = ordered_number_or_null(e.encounter_period_s);
+  j["wave_period_s"] = ordered_number_or_null(e.wave_period_s);
+  j["relative_heading_deg"] = ordered_number_or_null(heading_deg(e.relative_heading_rad));
   j["heading_measured"] = e.heading_measured;
-  j["encounter_frequency_radps"] = number_or_null(e.encounter_frequency_radps);
-  j["celerity_mps"] = number_or_null(e.celerity_mps);
-  j["phase_rad"] = number_or_null(e.phase_rad);
-  j["quality"] = number_or_null(e.quality);
+  j["encounter_frequency_radps"] = ordered_number_or_null(e.encounter_frequency_radps);
+  j["celerity_mps"] = ordered_number_or_null(e.celerity_mps);
+  j["phase_rad"] = ordered_number_or_null(e.phase_rad);
+  j["quality"] = ordered_number_or_null(e.quality);
   j["reason"] = e.reason;
   j["candidate_wavelengths_m"] = nlohmann::ordered_json::array();
-  for (double c : e.candidate_wavelengths_m) j["candidate_wavelengths_m"].push_back(number_or_null(c));
+  for (double c : e.candidate_wavelengths_m) j["candidate_wavelengths_m"].push_back(ordered_number_or_null(c));
   j["sensors_used"] = e.sensors_used;
   j["sensors"] = nlohmann::ordered_json::array();
   for (const auto& s : csv.sensors)

@@ -15,6 +15,7 @@
 #include "common/runtime/exit_codes.hpp"
 #include "services/cli/gnuplot.hpp"
 #include "services/cli/plan_figure.hpp"
+#include "services/cli/text_format.hpp"
 #include "services/stability_monitor/core/gz_analysis.hpp"
 #include "services/stability_monitor/core/restoring_moment.hpp"
 
@@ -58,12 +59,6 @@ constexpr std::array<double, 3> kHeelsDeg{10.0, 30.0, 60.0};
 // 4 red (Fig. 6).
 constexpr std::array<const char*, 3> kHeelColours{"#009e73", "#0072b2", "#d55e00"};
 constexpr std::array<const char*, 3> kAmpColours{"#0072b2", "#009e73", "#d55e00"};
-
-std::string num(double v) {
-  std::ostringstream os;
-  os << std::setprecision(15) << v;
-  return os.str();
-}
 
 // One CSV: header of column names (units in the names), rows of numbers.
 struct Table {
@@ -138,7 +133,7 @@ Result<bool> figure5(const std::string& out_dir, std::vector<std::string>& files
   Table t;
   t.columns.emplace_back("x_m");
   for (const double h : kHeelsDeg) {
-    const std::string tag = "theta" + num(h);
+    const std::string tag = "theta" + num15(h);
     t.columns.push_back("Mx_0_to_x_" + tag + "_Nm");
     t.columns.push_back("Mx_0_to_x_cos_" + tag + "_Nm");
     t.columns.push_back("y1_" + tag + "_m");
@@ -177,9 +172,9 @@ Result<bool> figure5(const std::string& out_dir, std::vector<std::string>& files
   for (int i = 0; i < 3; ++i) {
     const int c = 2 + 4 * i;
     s << "'" << csv << "' skip 1 using 1:($" << c << "/1e7) with lines lw 2 lc rgb '" << kHeelColours[i]
-      << "' title 'θ = " << num(kHeelsDeg[i]) << "°', "
+      << "' title 'θ = " << num15(kHeelsDeg[i]) << "°', "
       << "'" << csv << "' skip 1 using 1:($" << c + 1 << "/1e7) with lines lw 2 dt 2 lc rgb '" << kHeelColours[i]
-      << "' title 'θ = " << num(kHeelsDeg[i]) << "°, ·cos θ', ";
+      << "' title 'θ = " << num15(kHeelsDeg[i]) << "°, ·cos θ', ";
   }
   s << "$paper using 1:2 with points pt 7 ps 1.3 lc rgb 'black' title 'paper''s totals: 3.0, 7.8, "
        "9.2·10^7'\n"
@@ -190,9 +185,9 @@ Result<bool> figure5(const std::string& out_dir, std::vector<std::string>& files
   for (int i = 0; i < 3; ++i) {
     const int c = 4 + 4 * i;
     s << "'" << csv << "' skip 1 using 1:" << c << " with lines lw 2 lc rgb '" << kHeelColours[i]
-      << "' title 'y_1, θ = " << num(kHeelsDeg[i]) << "°', "
+      << "' title 'y_1, θ = " << num15(kHeelsDeg[i]) << "°', "
       << "'" << csv << "' skip 1 using 1:" << c + 1 << " with lines lw 2 dt 2 lc rgb '" << kHeelColours[i]
-      << "' title 'y_2, θ = " << num(kHeelsDeg[i]) << "°', ";
+      << "' title 'y_2, θ = " << num15(kHeelsDeg[i]) << "°', ";
   }
   s << "6.5 with lines lw 1 lc rgb 'black' title '±B/2', -6.5 with lines lw 1 lc rgb 'black' "
        "notitle\n"
@@ -225,9 +220,9 @@ Result<bool> figure6(const std::string& out_dir, std::vector<std::string>& files
     << "plot ";
   for (int a = 0; a < 3; ++a) {
     s << "'" << csv << "' skip 1 using 1:($" << 2 + a << "/1e7) with lines lw 2 lc rgb '" << kAmpColours[a]
-      << "' title 'A = " << num(kAmps[a]) << " m', "
+      << "' title 'A = " << num15(kAmps[a]) << " m', "
       << "'" << csv << "' skip 1 using 1:($" << 5 + a << "/1e7) with lines lw 2 dt 2 lc rgb '" << kAmpColours[a]
-      << "' title 'A = " << num(kAmps[a]) << " m, ·cos θ'" << (a < 2 ? ", " : "\n");
+      << "' title 'A = " << num15(kAmps[a]) << " m, ·cos θ'" << (a < 2 ? ", " : "\n");
   }
   return emit(f, t, s.str(), files);
 }
@@ -241,7 +236,7 @@ Result<bool> figure7(const std::string& out_dir, std::vector<std::string>& files
   t.columns.emplace_back("phase_deg");
   for (const double l : kLambdas)
     for (const double h : kHeelsDeg) {
-      const std::string tag = "lambda" + num(l) + "_theta" + num(h);
+      const std::string tag = "lambda" + num15(l) + "_theta" + num15(h);
       t.columns.push_back("Mx_" + tag + "_Nm");
       t.columns.push_back("Mx_cos_" + tag + "_Nm");
     }
@@ -270,9 +265,9 @@ Result<bool> figure7(const std::string& out_dir, std::vector<std::string>& files
     for (int hi = 0; hi < 3; ++hi) {
       const int c = 2 + 2 * (3 * li + hi);
       s << "'" << csv << "' skip 1 using 1:($" << c << "/1e7) with lines lw 2 lc rgb '" << kHeelColours[hi]
-        << "' title 'θ = " << num(kHeelsDeg[hi]) << "°', "
+        << "' title 'θ = " << num15(kHeelsDeg[hi]) << "°', "
         << "'" << csv << "' skip 1 using 1:($" << c + 1 << "/1e7) with lines lw 2 dt 2 lc rgb '" << kHeelColours[hi]
-        << "' title 'θ = " << num(kHeelsDeg[hi]) << "°, ·cos θ'" << (hi < 2 ? ", " : "\n");
+        << "' title 'θ = " << num15(kHeelsDeg[hi]) << "°, ·cos θ'" << (hi < 2 ? ", " : "\n");
     }
   }
   s << "unset multiplot\n";

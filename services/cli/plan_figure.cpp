@@ -14,7 +14,7 @@ namespace shipauto::cli {
 
 namespace {
 
-std::string num(double v) {
+std::string num10(double v) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
@@ -55,8 +55,8 @@ void track_segment(const planner::Track& track, const std::vector<std::pair<doub
   const double pad = 0.1 * (hi - lo) + 100.0;
   lo -= pad;
   hi += pad;
-  out << num(track.x_m + lo * ux) << "," << num(track.y_m + lo * uy) << "\n"
-      << num(track.x_m + hi * ux) << "," << num(track.y_m + hi * uy) << "\n";
+  out << num10(track.x_m + lo * ux) << "," << num10(track.y_m + lo * uy) << "\n"
+      << num10(track.x_m + hi * ux) << "," << num10(track.y_m + hi * uy) << "\n";
 }
 
 const char* const kTargetColours[] = {"#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2"};
@@ -111,11 +111,11 @@ Result<PlanFigureFiles> write_plan_figure(const std::string& out_dir, const Scen
   const std::string png_file = stem + ".png";
   std::string title = sc.name + " - plan: type " + std::to_string(plan.trajectory_type);
   if (plan.trajectory_type == 3) {
-    title += " (hold " + num(plan.t_bn_s) + " s, " + std::to_string(plan.iterations) + " iterations)";
+    title += " (hold " + num10(plan.t_bn_s) + " s, " + std::to_string(plan.iterations) + " iterations)";
   }
-  title += ", K_b = " + num(std::round(rad_to_deg(plan.return_course_rad) * 10) / 10) + " deg, min L = " +
-           (std::isfinite(plan.min_distance_m) ? num(std::round(plan.min_distance_m)) + " m" : std::string("-")) +
-           " (L_d = " + num(plan.safe_distance_m) + " m)";
+  title += ", K_b = " + num10(std::round(rad_to_deg(plan.return_course_rad) * 10) / 10) + " deg, min L = " +
+           (std::isfinite(plan.min_distance_m) ? num10(std::round(plan.min_distance_m)) + " m" : std::string("-")) +
+           " (L_d = " + num10(plan.safe_distance_m) + " m)";
   if (plan.situation_details.classified) {
     title += ", Table 1: " + plan.situation + " " + plan.paired_maneuver;
   }
@@ -128,8 +128,8 @@ Result<PlanFigureFiles> write_plan_figure(const std::string& out_dir, const Scen
      << "set ylabel 'y, m north'\n"
      << "set size ratio -1\n"
      << "set clip two\n"  // the track segments may start and end outside the view
-     << "set xrange [" << num(x_lo) << ":" << num(x_hi) << "]\n"
-     << "set yrange [" << num(y_lo) << ":" << num(y_hi) << "]\n"
+     << "set xrange [" << num10(x_lo) << ":" << num10(x_hi) << "]\n"
+     << "set yrange [" << num10(y_lo) << ":" << num10(y_hi) << "]\n"
      << "set grid\n"
      << "set key outside below\n";
   gp << "$track << EOD\n";
@@ -147,7 +147,7 @@ Result<PlanFigureFiles> write_plan_figure(const std::string& out_dir, const Scen
       {"t_bn", plan.t_bn_s}, {"t_bk", plan.t_bk_s}, {"t_kn", plan.t_kn_s}, {"t_kk", plan.t_kk_s}};
   for (const auto& e : events) {
     const auto& s = at_time(trace, e.second);
-    gp << num(s.x_m) << "," << num(s.y_m) << "," << e.first << "=" << num(std::round(e.second)) << " s\n";
+    gp << num10(s.x_m) << "," << num10(s.y_m) << "," << e.first << "=" << num10(std::round(e.second)) << " s\n";
   }
   gp << "EOD\n";
   // Closest approach: own ship and the nearest target at min L.
@@ -164,12 +164,12 @@ Result<PlanFigureFiles> write_plan_figure(const std::string& out_dir, const Scen
       }
     }
     gp << "$minl << EOD\n"
-       << num(s.x_m) << "," << num(s.y_m) << "\n"
-       << num(s.targets[k].x_m) << "," << num(s.targets[k].y_m) << "\n"
+       << num10(s.x_m) << "," << num10(s.y_m) << "\n"
+       << num10(s.targets[k].x_m) << "," << num10(s.targets[k].y_m) << "\n"
        << "EOD\n";
   }
-  gp << "$start << EOD\n" << num(sc.own.x_m) << "," << num(sc.own.y_m) << "\n";
-  for (const auto& t : sc.targets) gp << num(t.state.x_m) << "," << num(t.state.y_m) << "\n";
+  gp << "$start << EOD\n" << num10(sc.own.x_m) << "," << num10(sc.own.y_m) << "\n";
+  for (const auto& t : sc.targets) gp << num10(t.state.x_m) << "," << num10(t.state.y_m) << "\n";
   gp << "EOD\n";
   // Ships first, the programmed tracks drawn over them (a target may run along one).
   gp << "plot " << gp_quote(csv_file)
@@ -180,7 +180,7 @@ Result<PlanFigureFiles> write_plan_figure(const std::string& out_dir, const Scen
        << gp_quote("target " + sc.targets[i].id);
   }
   gp << ", \\\n     $track using 1:2 with lines dt 2 lw 1.5 lc rgb 'gray20' title "
-     << gp_quote("programmed track, K0 = " + num(std::round(wrap_360(rad_to_deg(sc.track.course_rad)) * 10) / 10) +
+     << gp_quote("programmed track, K0 = " + num10(std::round(wrap_360(rad_to_deg(sc.track.course_rad)) * 10) / 10) +
                  " deg");
   for (std::size_t i = 0; i < sc.targets.size(); ++i) {
     if (!sc.targets[i].track) continue;
@@ -192,8 +192,8 @@ Result<PlanFigureFiles> write_plan_figure(const std::string& out_dir, const Scen
      << ", \\\n     $events using 1:2:3 with labels left offset 1,0.6 notitle";
   if (has_min) {
     gp << ", \\\n     $minl using 1:2 with linespoints dt 4 pt 2 lc rgb 'black' title "
-       << gp_quote("closest approach " + num(std::round(plan.min_distance_m)) +
-                   " m at t = " + num(std::round(plan.min_distance_time_s)) + " s");
+       << gp_quote("closest approach " + num10(std::round(plan.min_distance_m)) +
+                   " m at t = " + num10(std::round(plan.min_distance_time_s)) + " s");
   }
   gp << "\n";
   // Every datablock and the CSV are read with the ',' separator set above.
