@@ -1,9 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Test code (not the libraries it tests, nor the benchmarks: tests/bench sets -O2 again) is
-# built with -O1: it compiles in about two thirds of the time, and the tests' run time is in
-# the libraries and the processes they start.
+# Test code (not the libraries it tests, nor the benchmarks: shipauto_bench sets -O2 again)
+# is built with -O1: it compiles in about two thirds of the time, and the tests' run time is
+# in the libraries and the processes they start.
 add_compile_options(-O1)
 
 # Child processes of the integration tests (tests/integration/process.hpp), compiled once.
@@ -60,15 +60,15 @@ shipauto_test(pipeline_test integration SOURCES integration/pipeline_test.cpp
 shipauto_test(transport_test integration SOURCES integration/transport_test.cpp
               LIBS shipauto_dds shipauto_idl TIMEOUT 120)
 shipauto_test(stability_deadline_test integration SOURCES integration/stability_deadline_test.cpp
- LIBS shipauto_dds shipauto_idl TIMEOUT 120)
+              LIBS shipauto_dds shipauto_idl TIMEOUT 120)
 shipauto_test(calc_wave_test unit SOURCES unit/cli/calc_wave_test.cpp LIBS cli_lib)
 shipauto_test(recording_tools_test unit SOURCES unit/cli/recording_tools_test.cpp LIBS cli_lib)
 shipauto_test(replay_test integration SOURCES integration/replay_test.cpp
               LIBS cli_lib TIMEOUT 180)
 shipauto_test(planner_situation_test integration SOURCES integration/planner_situation_test.cpp
- LIBS shipauto_dds shipauto_idl TIMEOUT 120)
+              LIBS shipauto_dds shipauto_idl TIMEOUT 120)
 shipauto_test(input_driven_test integration SOURCES integration/input_driven_test.cpp
- LIBS shipauto_dds shipauto_idl TIMEOUT 180)
+              LIBS shipauto_dds shipauto_idl TIMEOUT 180)
 add_dependencies(input_driven_test shipauto-wave-estimator shipauto-stability-monitor shipauto-return-planner)
 shipauto_test(calc_plan_test unit SOURCES unit/cli/calc_plan_test.cpp LIBS cli_lib)
 shipauto_test(calc_moment_test unit SOURCES unit/cli/calc_moment_test.cpp support/moment_oracle.cpp LIBS cli_lib)
@@ -90,7 +90,8 @@ shipauto_test(web_browser_test integration SOURCES integration/web_browser_test.
               LIBS web_lib TIMEOUT 240)
 add_dependencies(web_browser_test shipauto-web shipauto-stability-monitor shipauto-return-planner)
 add_executable(web_http_soak integration/web_http_test.cpp)
-target_link_libraries(web_http_soak PRIVATE web_lib shipauto_test_process GTest::gtest GTest::gtest_main shipauto_warnings)
+target_link_libraries(web_http_soak PRIVATE web_lib shipauto_test_process GTest::gtest GTest::gtest_main
+                      shipauto_warnings)
 target_compile_definitions(web_http_soak PRIVATE SHIPAUTO_WEB_SOAK SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_test(NAME web_http_soak COMMAND web_http_soak --gtest_filter=WebHttpSoak.*)
 set_tests_properties(web_http_soak PROPERTIES LABELS soak TIMEOUT 300)

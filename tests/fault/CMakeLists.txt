@@ -8,8 +8,8 @@ endif()
 
 add_executable(fault_test fault_test.cpp)
 target_link_libraries(fault_test PRIVATE simulator_lib wave_estimator_lib stability_monitor_lib return_planner_lib
-                      recorder_lib shipauto_dds shipauto_idl SQLite::SQLite3 shipauto_test_process GTest::gtest GTest::gtest_main
-                      shipauto_warnings)
+                      recorder_lib shipauto_dds shipauto_idl SQLite::SQLite3 shipauto_test_process GTest::gtest
+                      GTest::gtest_main shipauto_warnings)
 target_compile_definitions(fault_test PRIVATE SHIPAUTO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            SHIPAUTO_BINARY_DIR="${CMAKE_BINARY_DIR}" SHIPAUTO_FASTDDS_TOOL="${SHIPAUTO_FAULT_FASTDDS}")
 add_dependencies(fault_test shipauto-simulator shipauto-wave-estimator shipauto-stability-monitor
