@@ -17,7 +17,6 @@ namespace shipauto::cli {
 
 namespace {
 
-// Readable number for messages: up to 15 significant digits, no trailing zeros.
 std::string sci(double v) {
   std::ostringstream os;
   os << std::scientific << std::setprecision(6) << v;

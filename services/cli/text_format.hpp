@@ -5,8 +5,8 @@
 
 namespace shipauto::cli {
 
-// A number with 15 significant digits (the shortest text that reads back as the same
-// double in practice: "0.1", "1e-06", "12.3456789012346").
+// A number for messages: up to 15 significant digits, no trailing zeros ("0.1", "1e-06",
+// "12.3456789012346").
 std::string num15(double v);
 
 // An argument's rule broken: "--beam-m: must be > 0, got -1".
