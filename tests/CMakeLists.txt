@@ -156,7 +156,7 @@ target_link_libraries(make_nmea_scenario PRIVATE shipauto_nmea shipauto_warnings
 shipauto_test(sensor_bridge_core_test unit SOURCES unit/sensor_bridge/core_test.cpp support/geodesic_oracle.cpp
               LIBS sensor_bridge_core)
 shipauto_test(sensor_bridge_test integration SOURCES integration/sensor_bridge_test.cpp
-              support/geodesic_oracle.cpp LIBS shipauto_nmea shipauto_dds shipauto_idl TIMEOUT 300)
+              support/geodesic_oracle.cpp LIBS shipauto_nmea shipauto_net shipauto_dds shipauto_idl TIMEOUT 300)
 add_dependencies(sensor_bridge_test shipauto-sensor-bridge shipauto-stability-monitor shipauto)
 
 # The stability alerts as IEC 61162-1 sentences (issue 16, alerts out).

@@ -59,4 +59,36 @@ UdpSocket bind_udp_receiver(const std::string& what, const std::string& address,
   return s;
 }
 
+int open_udp_sender(const std::string& what, int multicast_ttl, const std::string& interface) {
+  in_addr via{};
+  if (::inet_pton(AF_INET, interface.c_str(), &via) != 1)
+    throw std::runtime_error(what + ": '" + interface + "' is not an interface's IPv4 address");
+  if (multicast_ttl < 0 || multicast_ttl > 255)
+    throw std::runtime_error(what + ": multicast TTL " + std::to_string(multicast_ttl) + " is not in [0, 255]");
+  const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) throw std::runtime_error(what + ": cannot create a UDP socket: " + std::strerror(errno));
+  const unsigned char ttl = static_cast<unsigned char>(multicast_ttl);
+  const unsigned char loop = 1;
+  if (::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof ttl) != 0 ||
+      ::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_LOOP, &loop, sizeof loop) != 0 ||
+      ::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_IF, &via, sizeof via) != 0) {
+    const std::string error = std::strerror(errno);
+    ::close(fd);
+    throw std::runtime_error(what + ": cannot send multicast on interface " + interface + ": " + error);
+  }
+  return fd;
+}
+
+bool send_udp(int fd, const std::string& address, int port, const std::string& datagram, int flags) {
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(static_cast<std::uint16_t>(port));
+  if (::inet_pton(AF_INET, address.c_str(), &to.sin_addr) != 1) {
+    errno = EINVAL;
+    return false;
+  }
+  return ::sendto(fd, datagram.data(), datagram.size(), flags, reinterpret_cast<const sockaddr*>(&to), sizeof to) ==
+         static_cast<ssize_t>(datagram.size());
+}
+
 }  // namespace shipauto::net

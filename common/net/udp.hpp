@@ -1,6 +1,7 @@
 #pragma once
-// IPv4 UDP receivers shared by the services that take NMEA / IEC 61162-450 datagrams
-// (shipauto-sensor-bridge's input, shipauto-alerts' ACK/ACN input).
+// IPv4 UDP receivers and senders shared by the services that take or send NMEA /
+// IEC 61162-450 datagrams (shipauto-sensor-bridge's input, shipauto-alerts' ACK/ACN input and
+// its alert output).
 
 #include <string>
 
@@ -24,5 +25,15 @@ struct UdpSocket {
 // and the reason. The caller closes fd.
 UdpSocket bind_udp_receiver(const std::string& what, const std::string& address, int port,
                             const std::string& interface = "0.0.0.0");
+
+// A UDP socket for sending, close-on-exec. Datagrams to a multicast group go out with
+// `multicast_ttl` hops (0: they never leave this computer) on the interface with the address
+// `interface` ("0.0.0.0": the kernel's choice), and are looped back to this computer's own
+// listeners. Throws std::runtime_error naming `what` and the reason. The caller closes the fd.
+int open_udp_sender(const std::string& what, int multicast_ttl, const std::string& interface = "0.0.0.0");
+
+// One datagram from `fd` to address:port (an IPv4 literal); `flags` as for sendto (e.g.
+// MSG_DONTWAIT). False, with errno set, when the whole datagram was not sent.
+bool send_udp(int fd, const std::string& address, int port, const std::string& datagram, int flags = 0);
 
 }  // namespace shipauto::net

@@ -29,6 +29,7 @@
 
 #include "common/dds/participant.hpp"
 #include "common/dds/reader.hpp"
+#include "common/net/udp.hpp"
 #include "common/nmea/ais.hpp"
 #include "common/nmea/messages.hpp"
 #include "common/nmea/sentence.hpp"
@@ -738,20 +739,11 @@ TEST_F(SensorBridge, JoinsAnIec61162_450MulticastGroup) {
   udp_address_ = "239.192.0.64";
   udp_extra_ = ", interface: 127.0.0.1";
   start(79, false);  // heading: udp first (the default); no fix is sent, the quality goes out anyway
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  const unsigned char ttl = 0;
-  ::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof ttl);
-  in_addr lo{};
-  lo.s_addr = htonl(INADDR_LOOPBACK);
-  ::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_IF, &lo, sizeof lo);
-  sockaddr_in group{};
-  group.sin_family = AF_INET;
-  group.sin_port = htons(static_cast<std::uint16_t>(udp_port_));
-  ::inet_pton(AF_INET, "239.192.0.64", &group.sin_addr);
+  const int fd = net::open_udp_sender("gyro", 0, "127.0.0.1");  // TTL 0: never leaves this computer
   const std::string datagram = std::string(nmea::kUdPbCHeader) + nmea::encode_tag_block({{'s', "HE0001"}, {'n', "1"}}) +
                                nmea::encode_sentence("HEHDT", {"211.5", "T"});
   ASSERT_TRUE(eventually([&] {
-    ::sendto(fd, datagram.data(), datagram.size(), 0, reinterpret_cast<sockaddr*>(&group), sizeof group);
+    net::send_udp(fd, "239.192.0.64", udp_port_, datagram);
     poll();
     for (const auto& q : qualities_)
       if (q.heading().status() == VALUE_VALID && q.heading().source() == "udp") return true;

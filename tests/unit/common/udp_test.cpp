@@ -8,6 +8,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -43,17 +45,8 @@ TEST(Udp, AUnicastPortIsOneProcesssAMulticastGroupIsShared) {
   // Two receivers of one group and port (on loopback) both get a datagram sent to the group.
   const UdpSocket m1 = bind_udp_receiver("m1", "239.192.0.77", 0, "127.0.0.1");
   const UdpSocket m2 = bind_udp_receiver("m2", "239.192.0.77", m1.port, "127.0.0.1");
-  const int tx = ::socket(AF_INET, SOCK_DGRAM, 0);
-  const unsigned char ttl = 0;
-  ::setsockopt(tx, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof ttl);
-  in_addr lo{};
-  lo.s_addr = htonl(INADDR_LOOPBACK);
-  ::setsockopt(tx, IPPROTO_IP, IP_MULTICAST_IF, &lo, sizeof lo);
-  sockaddr_in group{};
-  group.sin_family = AF_INET;
-  group.sin_port = htons(static_cast<std::uint16_t>(m1.port));
-  ::inet_pton(AF_INET, "239.192.0.77", &group.sin_addr);
-  ASSERT_EQ(::sendto(tx, "x", 1, 0, reinterpret_cast<sockaddr*>(&group), sizeof group), 1);
+  const int tx = open_udp_sender("tx", 0, "127.0.0.1");  // TTL 0: never leaves this computer
+  ASSERT_TRUE(send_udp(tx, "239.192.0.77", m1.port, "x")) << std::strerror(errno);
   for (int fd : {m1.fd, m2.fd}) {
     pollfd p{fd, POLLIN, 0};
     EXPECT_EQ(::poll(&p, 1, 10000), 1);  // a generous bound: it arrives at once
@@ -77,6 +70,18 @@ TEST(Udp, BadAddressesAreNamed) {
       },
       std::runtime_error);
   EXPECT_THROW((void)bind_udp_receiver("x", "239.192.0.1", 0, "eth0"), std::runtime_error);  // a name, not an address
+  try {
+    (void)open_udp_sender("output", 1, "eth0");
+    FAIL() << "a sender on interface 'eth0' was opened";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "output: 'eth0' is not an interface's IPv4 address");
+  }
+  EXPECT_THROW((void)open_udp_sender("output", 256), std::runtime_error);
+  const int tx = open_udp_sender("tx", 0);
+  errno = 0;
+  EXPECT_FALSE(send_udp(tx, "localhost", 10110, "x"));  // not sent anywhere, and said so
+  EXPECT_EQ(errno, EINVAL);
+  ::close(tx);
 }
 
 }  // namespace
