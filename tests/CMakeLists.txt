@@ -162,7 +162,7 @@ add_dependencies(sensor_bridge_test shipauto-sensor-bridge shipauto-stability-mo
 # The stability alerts as IEC 61162-1 sentences (issue 16, alerts out).
 shipauto_test(alerts_core_test unit SOURCES unit/alerts/alerts_test.cpp LIBS alerts_core)
 shipauto_test(alerts_test integration SOURCES integration/alerts_test.cpp
-              LIBS shipauto_nmea TIMEOUT 300)
+              LIBS shipauto_nmea shipauto_net TIMEOUT 300)
 add_dependencies(alerts_test shipauto-alerts shipauto-stability-monitor)
 # shipauto-web (issue 15): /api/state requests/s and /events latency beside a static file.
 shipauto_bench(bench_web SOURCES bench/bench_web.cpp LIBS web_lib)

@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/net/udp.hpp"
 #include "tests/integration/process.hpp"
 #include "tests/support/eventually.hpp"
 
@@ -131,12 +132,8 @@ class Listener {
 };
 
 void send_to(int port, const std::string& datagram) {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::sendto(fd, datagram.data(), datagram.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  const int fd = net::open_udp_sender("test", 0);
+  net::send_udp(fd, "127.0.0.1", port, datagram);
   ::close(fd);
 }
 

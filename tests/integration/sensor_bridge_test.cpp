@@ -145,11 +145,7 @@ class Gyro {
 
  private:
   void run(int port, double heading, double rot) {
-    const int fd = socket(AF_INET, SOCK_DGRAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    const int fd = net::open_udp_sender("gyro", 0);
     char h[16], r[16];
     std::snprintf(h, sizeof h, "%.1f", heading);
     std::snprintf(r, sizeof r, "%.1f", rot);
@@ -163,7 +159,7 @@ class Gyro {
         d = std::string(nmea::kUdPbCHeader) + nmea::encode_tag_block({{'s', "HE0001"}, {'n', std::to_string(n)}}) +
             hdt + nmea::encode_tag_block({{'s', "HE0001"}}) + rotl;
       }
-      sendto(fd, d.data(), d.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a);
+      net::send_udp(fd, "127.0.0.1", port, d);
       ++sent_;
       std::this_thread::sleep_for(50ms);  // the gyro's own rate, not a synchronisation
     }
@@ -175,12 +171,8 @@ class Gyro {
 };
 
 void send_udp(int port, const std::string& datagram) {
-  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  sendto(fd, datagram.data(), datagram.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  const int fd = net::open_udp_sender("test", 0);
+  net::send_udp(fd, "127.0.0.1", port, datagram);
   close(fd);
 }
 
